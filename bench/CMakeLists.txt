@@ -1,0 +1,10 @@
+# Micro-benchmarks (Google Benchmark): one iso_bench executable from bench/*_bench.cpp.
+# Not CTest cases; CI builds it and runs a one-iteration smoke. Ratios against Ceres are measured
+# in the same run (see README, Performance).
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+add_executable(iso_bench ${bench_sources})
+target_link_libraries(iso_bench PRIVATE iso::iso benchmark::benchmark benchmark::benchmark_main)
+if(ISO_HAVE_CERES)
+  target_link_libraries(iso_bench PRIVATE Ceres::ceres)
+  target_compile_definitions(iso_bench PRIVATE ISO_BENCH_HAVE_CERES=1)
+endif()

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# iso developer entry point (the README's Quick start calls it).
+#   bash cmake/iso.sh demo   install what is missing, build, run the main job on the embedded demo
+#   bash cmake/iso.sh test   install what is missing, build, run the whole test suite (CTest summary)
+#   bash cmake/iso.sh asan   the same tests as C++20 with ASan+UBSan (CI runs it after 'test')
+#   bash cmake/iso.sh bench  build and run the micro-benchmarks
+# Idempotent: packages already installed are not touched, an up-to-date build does nothing.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+PACKAGES=(build-essential cmake ninja-build libeigen3-dev libgeographiclib-dev libceres-dev
+          doctest-dev libbenchmark-dev nlohmann-json3-dev)
+
+ensure_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "iso: installing ${missing[*]}" >&2
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  fi
+}
+
+jobs=$(nproc 2>/dev/null || echo 2)
+build() {  # $1 = preset
+  if [ ! -f "build/$1/CMakeCache.txt" ]; then
+    cmake --preset "$1" >&2
+  fi
+  cmake --build --preset "$1" -j "$jobs"
+}
+
+cmd="${1:-demo}"
+case "$cmd" in
+  demo)
+    ensure_packages
+    build dev >&2
+    ./build/dev/examples/iso_demo
+    ;;
+  test)
+    ensure_packages
+    build dev
+    ctest --preset dev
+    ;;
+  asan)
+    ensure_packages
+    build asan
+    ctest --preset asan
+    ;;
+  bench)
+    ensure_packages
+    build dev
+    ./build/dev/bench/iso_bench "${@:2}"
+    ;;
+  *)
+    echo "usage: bash cmake/iso.sh demo|test|asan|bench" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,87 @@
+# iso tests: one doctest executable per module (tests/<module>/*.cpp), one CTest entry per test case,
+# plus the layering, self-contained-header and install/consumer checks.
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_library(iso_test_main OBJECT support/doctest_main.cpp)
+target_link_libraries(iso_test_main PUBLIC doctest::doctest)
+
+add_library(iso_test_support INTERFACE)
+target_include_directories(iso_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(iso_test_support INTERFACE doctest::doctest)
+target_compile_definitions(iso_test_support INTERFACE "ISO_DATA_DIR=\"${ISO_DATA_DIR}\"")
+if(ISO_HAVE_CERES)
+  # Tests instantiate kernels with ceres::Jet (header-only part of Ceres) when it is available.
+  target_link_libraries(iso_test_support INTERFACE Ceres::ceres)
+  target_compile_definitions(iso_test_support INTERFACE ISO_TEST_HAVE_CERES=1)
+endif()
+
+# iso_add_module_tests(<module>): builds tests/<module>/*.cpp into iso_<module>_tests.
+function(iso_add_module_tests m)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${m}/*.cpp")
+  if(NOT sources OR NOT TARGET iso_${m})
+    return()
+  endif()
+  add_executable(iso_${m}_tests ${sources} $<TARGET_OBJECTS:iso_test_main>)
+  # Tests may use any module (the layering rules bind headers, not tests).
+  target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support)
+  doctest_discover_tests(iso_${m}_tests TEST_PREFIX "${m}/"
+    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${m}")
+endfunction()
+
+foreach(m core lie camera geodesy solve trajectory frames observation method imu simulation planning io report ceres)
+  iso_add_module_tests(${m})
+endforeach()
+
+# ---- Module boundaries ----------------------------------------------------------------------------
+add_executable(iso_layering_check support/layering_check.cpp)
+add_test(NAME "layering: module DAG, detail/ privacy and third-party includes"
+  COMMAND iso_layering_check "${PROJECT_BINARY_DIR}/iso_modules.txt" "${PROJECT_SOURCE_DIR}/include")
+add_test(NAME "layering: the check catches the three deliberate violations of the fixture"
+  COMMAND iso_layering_check "${CMAKE_CURRENT_SOURCE_DIR}/support/layering_fixture/modules.txt"
+          "${CMAKE_CURRENT_SOURCE_DIR}/support/layering_fixture/include")
+set_tests_properties("layering: the check catches the three deliberate violations of the fixture"
+  PROPERTIES PASS_REGULAR_EXPRESSION "layering: 4 headers checked, 3 violations")
+
+# Every public header compiles on its own: CMake verify-interface-header-sets, one TU per header.
+add_test(NAME "headers: every public header compiles on its own"
+  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target all_verify_interface_header_sets)
+set_tests_properties("headers: every public header compiles on its own" PROPERTIES TIMEOUT 1800 RUN_SERIAL ON)
+add_test(NAME "headers: fixture with a non-self-contained header fails"
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/support/header_fixture"
+          "${CMAKE_CURRENT_BINARY_DIR}/header_fixture" --build-generator "${CMAKE_GENERATOR}"
+          --build-target all_verify_interface_header_sets
+          --build-options "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+set_tests_properties("headers: fixture with a non-self-contained header fails"
+  PROPERTIES PASS_REGULAR_EXPRESSION "needs_vector.hpp[^\n]*error")
+
+# ---- Install and consume ---------------------------------------------------------------------------
+if(ISO_INSTALL)
+  set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-tree")
+  add_test(NAME "install: cmake --install into a staging prefix"
+    COMMAND "${CMAKE_COMMAND}" --install "${PROJECT_BINARY_DIR}" --prefix "${_prefix}")
+  set_tests_properties("install: cmake --install into a staging prefix" PROPERTIES FIXTURES_SETUP iso_installed)
+  set(_common "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}")
+  add_test(NAME "install: consumer builds with find_package(iso)"
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
+            "${CMAKE_CURRENT_BINARY_DIR}/consumer-package" --build-generator "${CMAKE_GENERATOR}"
+            --build-options ${_common} "-DCMAKE_PREFIX_PATH=${_prefix}" -DISO_CONSUMER_MODE=package
+            --test-command iso_consumer)
+  set_tests_properties("install: consumer builds with find_package(iso)" PROPERTIES FIXTURES_REQUIRED iso_installed
+    PASS_REGULAR_EXPRESSION "iso consumer ok")
+  if(ISO_HAVE_CERES)
+    add_test(NAME "install: consumer builds with find_package(iso COMPONENTS ceres)"
+      COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
+              "${CMAKE_CURRENT_BINARY_DIR}/consumer-package-ceres" --build-generator "${CMAKE_GENERATOR}"
+              --build-options ${_common} "-DCMAKE_PREFIX_PATH=${_prefix}" -DISO_CONSUMER_MODE=package
+              -DISO_CONSUMER_WITH_CERES=ON --test-command iso_consumer)
+    set_tests_properties("install: consumer builds with find_package(iso COMPONENTS ceres)" PROPERTIES
+      FIXTURES_REQUIRED iso_installed PASS_REGULAR_EXPRESSION "iso consumer ok \\(ceres\\)")
+  endif()
+  add_test(NAME "install: consumer builds with add_subdirectory(iso)"
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
+            "${CMAKE_CURRENT_BINARY_DIR}/consumer-subdirectory" --build-generator "${CMAKE_GENERATOR}"
+            --build-options ${_common} -DISO_CONSUMER_MODE=subdirectory "-DISO_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            --test-command iso_consumer)
+  set_tests_properties("install: consumer builds with add_subdirectory(iso)" PROPERTIES PASS_REGULAR_EXPRESSION "iso consumer ok")
+endif()

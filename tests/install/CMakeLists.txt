@@ -1,0 +1,25 @@
+# A consumer of iso, as an integrator would write it. Built by CTest against the installed tree
+# (ISO_CONSUMER_MODE=package, optionally with the ceres component) and via add_subdirectory.
+cmake_minimum_required(VERSION 3.24)
+project(iso_consumer LANGUAGES CXX)
+set(ISO_CONSUMER_MODE "package" CACHE STRING "package | subdirectory")
+option(ISO_CONSUMER_WITH_CERES "require the iso ceres component" OFF)
+
+if(ISO_CONSUMER_MODE STREQUAL "subdirectory")
+  set(ISO_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(ISO_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+  set(ISO_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
+  add_subdirectory("${ISO_SOURCE_DIR}" iso)
+elseif(ISO_CONSUMER_WITH_CERES)
+  find_package(iso 0.1 REQUIRED COMPONENTS ceres)
+else()
+  find_package(iso 0.1 REQUIRED)
+endif()
+
+add_executable(iso_consumer consumer.cpp)
+target_compile_features(iso_consumer PRIVATE cxx_std_17)
+target_link_libraries(iso_consumer PRIVATE iso::iso)
+if(ISO_CONSUMER_WITH_CERES)
+  target_link_libraries(iso_consumer PRIVATE iso::ceres)
+  target_compile_definitions(iso_consumer PRIVATE ISO_CONSUMER_WITH_CERES=1)
+endif()
