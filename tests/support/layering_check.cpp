@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -50,6 +49,23 @@ const std::set<std::string>& standard_headers() {
   return k;
 }
 
+// Parses `#  include <x>` / `#include "x"` (leading blanks allowed). std::regex is avoided: GCC 12
+// warns inside it at -O1 with sanitizers (-Wmaybe-uninitialized), and warnings are errors here.
+bool parse_include(const std::string& line, bool& quoted, std::string& target) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return false;
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return false;
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || (line[i] != '<' && line[i] != '"')) return false;
+  quoted = line[i] == '"';
+  const char close = quoted ? '"' : '>';
+  const std::size_t end = line.find(close, i + 1);
+  if (end == std::string::npos) return false;
+  target = line.substr(i + 1, end - i - 1);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,7 +101,6 @@ int main(int argc, char** argv) {
     std::cerr << "layering_check: no folder '" << iso_root.string() << "'\n";
     return 2;
   }
-  const std::regex include_re(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   int violations = 0;
   int files = 0;
   auto report = [&](const fs::path& file, int line, const std::string& what) {
@@ -118,10 +133,9 @@ int main(int argc, char** argv) {
     int lineno = 0;
     while (std::getline(in, text)) {
       ++lineno;
-      std::smatch m;
-      if (!std::regex_search(text, m, include_re)) continue;
-      const bool quoted = m[1] == "\"";
-      const std::string inc = m[2];
+      bool quoted = false;
+      std::string inc;
+      if (!parse_include(text, quoted, inc)) continue;
       if (inc.rfind("iso/", 0) == 0) {
         std::string rest = inc.substr(4);
         auto s2 = rest.find('/');
