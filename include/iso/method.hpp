@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// Module `method`: the photogrammetric block and the orientation methods of the thesis.
+///
+/// - `ImageBlock` (`image_block.hpp`): cameras, images, points, measurements, GNSS/IMU observations,
+///   system calibration; frames and units documented there.
+/// - `intersect_point` (`intersection.hpp`): forward intersection from known EO/IO.
+/// - `orient(block, config, backend)` (`orientation.hpp`): indirect SO, ISO with absolute/relative
+///   position and attitude control, Fast AT and spatio-temporal ISO as `OrientationConfig` presets,
+///   with any `solve` backend chosen at compile time; check-point statistics as in the thesis tables.
+/// - `direct_georeferencing` (`direct.hpp`): DiSO, EO from GNSS/IMU and the system calibration.
+///
+/// Example:
+/// \code
+///   auto sim = iso::simulation::simulate(*iso::simulation::preset("fw2"));
+///   auto r = iso::method::orient(sim->block, iso::method::OrientationConfig::iso_full_aerial_control(),
+///                                iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{});
+///   if (r.ok()) std::printf("ChP RMS Z %.3f m\n", r->checkpoints.rms_m.z());
+/// \endcode
+
+#include "iso/method/direct.hpp"
+#include "iso/method/image_block.hpp"
+#include "iso/method/intersection.hpp"
+#include "iso/method/orientation.hpp"

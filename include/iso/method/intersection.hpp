@@ -1,0 +1,94 @@
+#pragma once
+/// \file
+/// Forward intersection of an object point from images with known exterior and interior orientation:
+/// a linear least-squares intersection of the rays (the point minimising the sum of squared
+/// distances to the rays, r^m = R_c^m (x - x0, y - y0, -c), eq 2.6.3 without distortion), then
+/// Gauss-Newton on the full image model (eq 4.2.1 + Brown 4.3.1, `observation::ImagePointBrown`)
+/// with the measurement sigmas as weights.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "iso/core/status.hpp"
+#include "iso/lie/so3.hpp"
+#include "iso/method/image_block.hpp"
+#include "iso/observation/image_point.hpp"
+
+namespace iso::method {
+
+struct IntersectionResult {
+  Eigen::Vector3d x_in_m = Eigen::Vector3d::Zero();
+  double rms_mm = 0.0;                 ///< RMS of the image residuals
+  double max_intersection_angle_rad = 0.0;  ///< widest ray pair: small angles mean a weak height
+  int rays = 0;
+};
+
+/// Intersects one point from the measurements `meas` (indices into block.measurements) using the
+/// block's current EO/IO. Errors: fewer than 2 rays, images without EO, rays (nearly) parallel
+/// (max angle < min_angle_rad), or a point behind a camera.
+inline core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const std::vector<int>& meas,
+                                                        double min_angle_rad = 1e-3) {
+  if (meas.size() < 2)
+    return core::Status::invalid_argument("forward intersection needs >= 2 rays (got " + std::to_string(meas.size()) + ")");
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> dirs;
+  for (int k : meas) {
+    const ImageMeasurement& m = block.measurements[static_cast<std::size_t>(k)];
+    const Image& im = block.images[static_cast<std::size_t>(m.image)];
+    if (!im.has_eo) return core::Status::invalid_argument("forward intersection: image '" + im.id + "' has no EO");
+    const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
+    const Eigen::Matrix3d R = lie::rotation_from_angle_axis<double>(im.w_m_from_c);
+    Eigen::Vector3d d = R * Eigen::Vector3d(m.xy_mm.x() - cam.io[1], m.xy_mm.y() - cam.io[2], -cam.io[0]);
+    d.normalize();
+    dirs.push_back(d);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
+    A += P;
+    b += P * im.x0_in_m;
+  }
+  double max_angle = 0;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < dirs.size(); ++j)
+      max_angle = std::max(max_angle, std::acos(std::min(1.0, std::max(-1.0, dirs[i].dot(dirs[j])))));
+  if (max_angle < min_angle_rad)
+    return core::Status::rank_deficient("forward intersection: rays nearly parallel (max angle " +
+                                        std::to_string(max_angle) + " rad < " + std::to_string(min_angle_rad) + ")");
+  IntersectionResult res;
+  res.max_intersection_angle_rad = max_angle;
+  res.rays = static_cast<int>(meas.size());
+  res.x_in_m = A.ldlt().solve(b);
+  // Gauss-Newton on the image model, EO/IO fixed.
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    double ss = 0;
+    for (int k : meas) {
+      const ImageMeasurement& m = block.measurements[static_cast<std::size_t>(k)];
+      const Image& im = block.images[static_cast<std::size_t>(m.image)];
+      const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
+      observation::ImagePointBrown o;
+      o.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
+      double r[2], J[6];
+      if (!o.evaluate(im.x0_in_m.data(), im.w_m_from_c.data(), res.x_in_m.data(), cam.io.data(), r, nullptr, nullptr,
+                      J, nullptr))
+        return core::Status::out_of_domain("forward intersection: point behind image '" + im.id + "'");
+      const double w = 1.0 / (m.sigma_mm * m.sigma_mm);
+      Eigen::Map<const Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> Jm(J);
+      N += w * Jm.transpose() * Jm;
+      g += w * Jm.transpose() * Eigen::Vector2d(r[0], r[1]);
+      ss += r[0] * r[0] + r[1] * r[1];
+    }
+    const Eigen::Vector3d dx = -N.ldlt().solve(g);
+    res.x_in_m += dx;
+    res.rms_mm = std::sqrt(ss / (2.0 * static_cast<double>(meas.size())));
+    if (dx.norm() < 1e-10 * (1 + res.x_in_m.norm())) break;
+  }
+  return res;
+}
+
+}  // namespace iso::method

@@ -1,0 +1,490 @@
+#pragma once
+/// \file
+/// The orientation methods of the thesis (§2.6, ch. 4, §7.3-7.5) as configurations of one bundle
+/// adjustment of an `ImageBlock`, solved by any `solve` backend chosen at compile time:
+///   auto result = orient(block, OrientationConfig::iso_full_aerial_control(),
+///                        solve::LevenbergMarquardt<solve::linear::SchurDense>{});
+///
+/// | preset                        | image obs        | GCP | position control | attitude control |
+/// |-------------------------------|------------------|-----|------------------|------------------|
+/// | indirect_so                   | ties + GCP       | yes | -                | -                |
+/// | iso_absolute_position         | ties + GCP       | yes | absolute 4.5.1   | -                |
+/// | iso_relative_position         | ties + GCP       | yes | relative 4.6.1   | -                |
+/// | iso_full_aerial_control       | ties + GCP       | yes | absolute         | absolute 4.5.2   |
+/// | iso_relative_attitude         | ties + GCP       | yes | absolute         | relative 4.6.2   |
+/// | fast_at                       | GCP only         | yes | absolute         | absolute         |
+/// | spatio_temporal               | ties + GCP       | yes | abs. + V, dt 4.7.1 | abs. + rates 4.7.2-4 |
+/// Direct georeferencing (DiSO, no adjustment) is `direct_georeferencing` in `direct.hpp`.
+///
+/// Unknowns: EO per image (X0, w), tie and control points, and, as configured, the camera IO subset,
+/// lever-arm, boresight misalignment delta (R_b^c = exp(delta) M), a GNSS shift per strip, velocities
+/// and body rates per event (spatio-temporal) and the delay dt. Check points never enter the
+/// adjustment: they are intersected afterwards from the adjusted orientation and compared with their
+/// surveyed coordinates (thesis tables 7.2-7.19).
+///
+/// Stochastic model: image sigma per measurement, GCP sigmas, GNSS/IMU sigmas per event (attitude
+/// residuals in the camera-aligned body axes), eq 4.9.1 for relative positions, eq 4.9.2 for relative
+/// attitude when a gyro model is given (otherwise the root sum square of the two absolute sigmas).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "iso/core/status.hpp"
+#include "iso/lie/so3.hpp"
+#include "iso/method/image_block.hpp"
+#include "iso/method/intersection.hpp"
+#include "iso/observation/absolute_attitude.hpp"
+#include "iso/observation/absolute_position.hpp"
+#include "iso/observation/image_point.hpp"
+#include "iso/observation/prior.hpp"
+#include "iso/observation/relative_position.hpp"
+#include "iso/observation/spatio_temporal.hpp"
+#include "iso/observation/stochastic.hpp"
+#include "iso/solve/problem.hpp"
+#include "iso/solve/solve.hpp"
+#include "iso/solve/whitened.hpp"
+
+namespace iso::method {
+
+enum class ControlMode { kNone, kAbsolute, kRelative };
+
+struct OrientationConfig {
+  std::string name = "custom";
+  bool use_tie_points = true;
+  bool use_control_points = true;
+  ControlMode position = ControlMode::kNone;
+  ControlMode attitude = ControlMode::kNone;
+  bool gnss_shift_per_strip = false;  ///< S^m per strip (eq 4.5.1)
+  bool estimate_delay = false;        ///< spatio-temporal models with dt (eqs 4.7.1-4.7.4)
+  bool use_velocity = true;           ///< with estimate_delay: position model with V (methods II, IV)
+  bool use_angular_rate = true;       ///< with estimate_delay: attitude model with rates (III, IV)
+  bool free_lever_arm = false;
+  double lever_arm_prior_sigma_m = 0.0;  ///< > 0: weighted prior at the block's value
+  bool free_boresight = false;
+  double max_pair_separation_s = 10.0;  ///< relative control pairs: same strip, |t_j - t_i| <= this
+  observation::GyroRelativeModel gyro{};  ///< eq 4.9.2; zero ARW and drift: RSS of absolute sigmas
+
+  static OrientationConfig indirect_so() {
+    OrientationConfig c;
+    c.name = "indirect_so";
+    return c;
+  }
+  static OrientationConfig iso_absolute_position() {
+    OrientationConfig c;
+    c.name = "iso_absolute_position";
+    c.position = ControlMode::kAbsolute;
+    return c;
+  }
+  static OrientationConfig iso_relative_position() {
+    OrientationConfig c;
+    c.name = "iso_relative_position";
+    c.position = ControlMode::kRelative;
+    return c;
+  }
+  static OrientationConfig iso_full_aerial_control() {
+    OrientationConfig c;
+    c.name = "iso_full_aerial_control";
+    c.position = ControlMode::kAbsolute;
+    c.attitude = ControlMode::kAbsolute;
+    c.free_boresight = true;
+    return c;
+  }
+  static OrientationConfig iso_relative_attitude() {
+    OrientationConfig c;
+    c.name = "iso_relative_attitude";
+    c.position = ControlMode::kAbsolute;
+    c.attitude = ControlMode::kRelative;
+    return c;
+  }
+  static OrientationConfig fast_at() {
+    OrientationConfig c;
+    c.name = "fast_at";
+    c.use_tie_points = false;
+    c.position = ControlMode::kAbsolute;
+    c.attitude = ControlMode::kAbsolute;
+    c.free_boresight = true;
+    return c;
+  }
+  static OrientationConfig spatio_temporal() {
+    OrientationConfig c;
+    c.name = "spatio_temporal";
+    c.position = ControlMode::kAbsolute;
+    c.attitude = ControlMode::kAbsolute;
+    c.free_boresight = true;
+    c.estimate_delay = true;
+    return c;
+  }
+};
+
+/// Check-point differences (intersected - surveyed), per axis X, Y, Z in m.
+struct CheckPointStats {
+  int count = 0;
+  Eigen::Vector3d mean_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rms_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_abs_m = Eigen::Vector3d::Zero();
+};
+
+struct OrientationResult {
+  std::string method;
+  solve::Summary summary;
+  double sigma0 = 0.0;  ///< a-posteriori, eq 4.10.8 (unitless: observations are whitened)
+  int redundancy = 0;
+  CheckPointStats checkpoints;
+  ImageBlock adjusted;  ///< the block with adjusted EO, points, IO and system calibration
+  std::vector<std::string> notes;  ///< what was excluded and why (data checks, §4.11.1)
+};
+
+/// Check-point statistics of a block whose EO/IO are final: each check point measured in >= 2 images
+/// is intersected and compared with its reference coordinates. Points that fail to intersect are
+/// listed in `notes` (when given).
+inline CheckPointStats check_point_stats(const ImageBlock& block, std::vector<std::string>* notes = nullptr) {
+  std::vector<std::vector<int>> rays(block.points.size());
+  for (std::size_t k = 0; k < block.measurements.size(); ++k)
+    rays[static_cast<std::size_t>(block.measurements[k].point)].push_back(static_cast<int>(k));
+  CheckPointStats s;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
+  for (std::size_t p = 0; p < block.points.size(); ++p) {
+    if (block.points[p].role != PointRole::kCheck) continue;
+    auto r = intersect_point(block, rays[p]);
+    if (!r.ok()) {
+      if (notes != nullptr) notes->push_back("check point '" + block.points[p].id + "' not intersected: " + r.status().message());
+      continue;
+    }
+    const Eigen::Vector3d d = r->x_in_m - block.points[p].reference_in_m;
+    sum += d;
+    sum2 += d.cwiseProduct(d);
+    s.max_abs_m = s.max_abs_m.cwiseMax(d.cwiseAbs());
+    ++s.count;
+  }
+  if (s.count > 0) {
+    s.mean_m = sum / s.count;
+    s.rms_m = (sum2 / s.count).cwiseSqrt();
+  }
+  return s;
+}
+
+namespace detail {
+using V3 = std::array<double, 3>;
+inline V3 to_arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+inline Eigen::Vector3d to_vec(const V3& a) { return {a[0], a[1], a[2]}; }
+inline std::array<double, 9> row_major(const Eigen::Matrix3d& m) {
+  return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
+}
+template <class O>
+core::Status add_whitened(solve::Problem& problem, O obs, const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma,
+                          double* b0, double* b1 = nullptr, double* b2 = nullptr, double* b3 = nullptr,
+                          double* b4 = nullptr, double* b5 = nullptr, double* b6 = nullptr, double* b7 = nullptr) {
+  auto w = solve::Whitened<O>::from_sigmas(std::move(obs), sigma);
+  if (!w.ok()) return w.status();
+  constexpr int kNb = solve::kNumBlocks<O>;
+  core::Result<solve::ResidualId> id = core::Status::invalid_argument("unsupported block count");
+  if constexpr (kNb == 1) id = problem.add_residual_block(std::move(*w), b0);
+  if constexpr (kNb == 2) id = problem.add_residual_block(std::move(*w), b0, b1);
+  if constexpr (kNb == 3) id = problem.add_residual_block(std::move(*w), b0, b1, b2);
+  if constexpr (kNb == 4) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3);
+  if constexpr (kNb == 5) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4);
+  if constexpr (kNb == 6) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4, b5);
+  if constexpr (kNb == 8) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4, b5, b6, b7);
+  (void)b1; (void)b2; (void)b3; (void)b4; (void)b5; (void)b6; (void)b7;
+  return id.status();
+}
+}  // namespace detail
+
+/// Runs the configured adjustment. Errors (never a silent result): invalid block, no datum (no GCP
+/// with >= 2 rays and no absolute position control), images without approximate EO, solver failure.
+template <class Backend>
+core::Result<OrientationResult> orient(const ImageBlock& input, const OrientationConfig& config, const Backend& backend) {
+  using detail::V3;
+  if (core::Status s = input.validate(); !s.ok()) return s.with_context("orient(" + config.name + ")");
+  OrientationResult res;
+  res.method = config.name;
+  ImageBlock block = input;
+  const std::size_t ni = block.images.size(), np = block.points.size();
+  for (const auto& im : block.images)
+    if (!im.has_eo)
+      return core::Status::invalid_argument("orient(" + config.name + "): image '" + im.id +
+                                            "' has no approximate EO (run a resection or give GNSS/IMU)");
+
+  // Which measurements enter: ties (optional) and control points; never check points.
+  auto used_point = [&](const ObjectPoint& p) {
+    if (p.role == PointRole::kCheck) return false;
+    if (p.role == PointRole::kTie) return config.use_tie_points;
+    return config.use_control_points;
+  };
+  // Data checks (§4.11.1): a point needs >= 2 rays; iterate with images needing >= 3 points.
+  std::vector<int> rays(np, 0), per_image(ni, 0);
+  std::vector<bool> meas_on(block.measurements.size(), false);
+  for (std::size_t k = 0; k < block.measurements.size(); ++k)
+    meas_on[k] = used_point(block.points[static_cast<std::size_t>(block.measurements[k].point)]);
+  for (int pass = 0; pass < 5; ++pass) {
+    std::fill(rays.begin(), rays.end(), 0);
+    std::fill(per_image.begin(), per_image.end(), 0);
+    for (std::size_t k = 0; k < block.measurements.size(); ++k)
+      if (meas_on[k]) {
+        ++rays[static_cast<std::size_t>(block.measurements[k].point)];
+        ++per_image[static_cast<std::size_t>(block.measurements[k].image)];
+      }
+    bool changed = false;
+    for (std::size_t k = 0; k < block.measurements.size(); ++k) {
+      if (!meas_on[k]) continue;
+      const auto& m = block.measurements[k];
+      const bool weak_point = rays[static_cast<std::size_t>(m.point)] < 2 &&
+                              block.points[static_cast<std::size_t>(m.point)].role == PointRole::kTie;
+      const bool weak_image = per_image[static_cast<std::size_t>(m.image)] < 3 && config.use_tie_points;
+      if (weak_point || weak_image) {
+        meas_on[k] = false;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  int removed_points = 0, weak_images = 0;
+  for (std::size_t p = 0; p < np; ++p)
+    if (used_point(block.points[p]) && block.points[p].role == PointRole::kTie && rays[p] < 2) ++removed_points;
+  for (std::size_t i = 0; i < ni; ++i)
+    if (per_image[i] < 3 && config.use_tie_points) ++weak_images;
+  if (removed_points > 0)
+    res.notes.push_back(std::to_string(removed_points) + " tie points with fewer than 2 rays excluded (§4.11.1)");
+  if (weak_images > 0)
+    res.notes.push_back(std::to_string(weak_images) + " images with fewer than 3 points: their image observations excluded");
+
+  // Datum.
+  int gcp_usable = 0;
+  for (std::size_t p = 0; p < np; ++p)
+    if (block.points[p].role == PointRole::kControl && config.use_control_points) ++gcp_usable;
+  int abs_pos = 0;
+  for (const auto& a : block.aerial) abs_pos += a.has_position ? 1 : 0;
+  const bool abs_control = config.position == ControlMode::kAbsolute && abs_pos >= 3;
+  if (gcp_usable < 3 && !abs_control)
+    return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + std::to_string(gcp_usable) +
+                                        " control points and no absolute position control; add >= 3 GCPs or "
+                                        "absolute GNSS positions (datum: 3 translations, 3 rotations, scale)");
+
+  // Parameter storage (stable addresses).
+  std::vector<V3> x0(ni), w(ni), X(np);
+  std::vector<std::array<double, 8>> io(block.cameras.size());
+  for (std::size_t i = 0; i < ni; ++i) {
+    x0[i] = detail::to_arr(block.images[i].x0_in_m);
+    w[i] = detail::to_arr(block.images[i].w_m_from_c);
+  }
+  for (std::size_t k = 0; k < block.cameras.size(); ++k) io[k] = block.cameras[k].io;
+  // Approximate points: control from reference, ties by forward intersection with the approximate EO.
+  std::vector<std::vector<int>> point_meas(np);
+  for (std::size_t k = 0; k < block.measurements.size(); ++k)
+    if (meas_on[k]) point_meas[static_cast<std::size_t>(block.measurements[k].point)].push_back(static_cast<int>(k));
+  std::vector<bool> point_on(np, false);
+  for (std::size_t p = 0; p < np; ++p) {
+    const ObjectPoint& pt = block.points[p];
+    if (!used_point(pt)) continue;
+    if (pt.role == PointRole::kControl) {
+      X[p] = detail::to_arr(pt.has_estimate ? pt.x_in_m : pt.reference_in_m);
+      point_on[p] = true;
+      continue;
+    }
+    if (point_meas[p].size() < 2) continue;
+    if (pt.has_estimate) {
+      X[p] = detail::to_arr(pt.x_in_m);
+    } else {
+      auto r = intersect_point(block, point_meas[p]);
+      if (!r.ok()) {
+        for (int k : point_meas[p]) meas_on[static_cast<std::size_t>(k)] = false;
+        res.notes.push_back("tie point '" + pt.id + "' excluded: " + r.status().message());
+        continue;
+      }
+      X[p] = detail::to_arr(r->x_in_m);
+    }
+    point_on[p] = true;
+  }
+  V3 lever = detail::to_arr(block.system.lever_arm_in_c);
+  V3 bore = detail::to_arr(block.system.boresight_delta);
+  std::array<double, 1> dt{block.system.delay_s};
+  int num_strips = 0;
+  for (const auto& im : block.images) num_strips = std::max(num_strips, im.strip + 1);
+  std::vector<V3> shift(static_cast<std::size_t>(std::max(1, num_strips)), V3{0, 0, 0});
+  std::vector<V3> vel(block.aerial.size()), rate(block.aerial.size());
+  const Eigen::Matrix3d M = block.system.nominal_c_from_b;
+
+  solve::Problem problem;
+  using Sig2 = Eigen::Matrix<double, 2, 1>;
+  using Sig3 = Eigen::Matrix<double, 3, 1>;
+  for (std::size_t k = 0; k < block.measurements.size(); ++k) {
+    if (!meas_on[k]) continue;
+    const auto& m = block.measurements[k];
+    if (!point_on[static_cast<std::size_t>(m.point)]) continue;
+    observation::ImagePointBrown o;
+    o.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
+    const auto i = static_cast<std::size_t>(m.image);
+    const auto cam = static_cast<std::size_t>(block.images[i].camera);
+    if (auto s = detail::add_whitened(problem, o, Sig2::Constant(m.sigma_mm), x0[i].data(), w[i].data(),
+                                      X[static_cast<std::size_t>(m.point)].data(), io[cam].data());
+        !s.ok())
+      return s;
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    if (!point_on[p] || block.points[p].role != PointRole::kControl) continue;
+    observation::GroundControlPoint g;
+    g.observed = detail::to_arr(block.points[p].reference_in_m);
+    if (auto s = detail::add_whitened(problem, g, Sig3(block.points[p].sigma_m), X[p].data()); !s.ok()) return s;
+  }
+  // Aerial control.
+  const bool use_shift = config.gnss_shift_per_strip;
+  for (std::size_t k = 0; k < block.aerial.size(); ++k) {
+    const AerialObservation& a = block.aerial[k];
+    const auto i = static_cast<std::size_t>(a.image);
+    const std::size_t strip = static_cast<std::size_t>(std::max(0, block.images[i].strip));
+    if (config.position == ControlMode::kAbsolute && a.has_position) {
+      if (config.estimate_delay && config.use_velocity && a.has_velocity) {
+        observation::SpatioTemporalPosition o;
+        o.observed_in_m = detail::to_arr(a.position_in_m);
+        vel[k] = detail::to_arr(a.velocity_in_m);
+        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
+                                          shift[strip].data(), vel[k].data(), dt.data());
+            !s.ok())
+          return s;
+        observation::VelocityObservation v;
+        v.observed = vel[k];
+        if (auto s = detail::add_whitened(problem, v, Sig3(a.sigma_velocity_mps), vel[k].data()); !s.ok()) return s;
+      } else if (use_shift) {
+        observation::AbsolutePosition<observation::GnssBias::kShift> o;
+        o.observed_in_m = detail::to_arr(a.position_in_m);
+        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
+                                          shift[strip].data());
+            !s.ok())
+          return s;
+      } else {
+        observation::AbsolutePosition<> o;
+        o.observed_in_m = detail::to_arr(a.position_in_m);
+        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data());
+            !s.ok())
+          return s;
+      }
+    }
+    if (config.attitude == ControlMode::kAbsolute && a.has_attitude) {
+      const Eigen::Matrix3d obs_aligned = a.m_from_b * M.transpose();  // R_b^m M^T = R_c^m exp(delta)
+      if (config.estimate_delay && config.use_angular_rate && a.has_angular_rate) {
+        observation::SpatioTemporalAttitude o;
+        o.observed_m_from_b = detail::row_major(obs_aligned);
+        rate[k] = detail::to_arr(M * a.angular_rate_in_b);  // rates in the camera-aligned axes
+        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_attitude_rad), w[i].data(), bore.data(),
+                                          rate[k].data(), dt.data());
+            !s.ok())
+          return s;
+        observation::AngularRateObservation r;
+        r.observed = rate[k];
+        if (auto s = detail::add_whitened(problem, r, Sig3(a.sigma_angular_rate_radps), rate[k].data()); !s.ok())
+          return s;
+      } else {
+        observation::AbsoluteAttitude o;
+        o.observed_m_from_b = detail::row_major(obs_aligned);
+        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_attitude_rad), w[i].data(), bore.data()); !s.ok())
+          return s;
+      }
+    }
+  }
+  // Relative control between consecutive events of a strip.
+  if (config.position == ControlMode::kRelative || config.attitude == ControlMode::kRelative) {
+    std::vector<std::size_t> order(block.aerial.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    auto time_of = [&](std::size_t k) { return block.images[static_cast<std::size_t>(block.aerial[k].image)].time_s; };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto& ia = block.images[static_cast<std::size_t>(block.aerial[a].image)];
+      const auto& ib = block.images[static_cast<std::size_t>(block.aerial[b].image)];
+      if (block.aerial[a].set != block.aerial[b].set) return block.aerial[a].set < block.aerial[b].set;
+      if (ia.strip != ib.strip) return ia.strip < ib.strip;
+      return ia.time_s < ib.time_s;
+    });
+    int pairs = 0;
+    for (std::size_t q = 1; q < order.size(); ++q) {
+      const auto& a = block.aerial[order[q - 1]];
+      const auto& b = block.aerial[order[q]];
+      const auto ia = static_cast<std::size_t>(a.image), ib = static_cast<std::size_t>(b.image);
+      if (a.set != b.set || block.images[ia].strip < 0 || block.images[ia].strip != block.images[ib].strip) continue;
+      const double sep = time_of(order[q]) - time_of(order[q - 1]);
+      if (!(sep > 0) || sep > config.max_pair_separation_s) continue;
+      if (config.position == ControlMode::kRelative && a.has_position && b.has_position) {
+        observation::RelativePosition o;
+        o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
+        const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
+                                                             detail::to_arr(b.sigma_position_m));
+        if (auto s = detail::add_whitened(problem, o, Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(),
+                                          x0[ib].data(), w[ib].data(), lever.data());
+            !s.ok())
+          return s;
+        ++pairs;
+      }
+      if (config.attitude == ControlMode::kRelative && a.has_attitude && b.has_attitude) {
+        const auto o = observation::RelativeAttitude::from_imu(detail::row_major(a.m_from_b), detail::row_major(b.m_from_b));
+        Sig3 sg;
+        if (config.gyro.angle_random_walk_rad_per_sqrt_s > 0 || config.gyro.residual_drift_rad_per_s > 0) {
+          auto g = observation::relative_attitude_sigma(config.gyro, sep);
+          if (!g.ok()) return g.status();
+          sg = Sig3((*g)[0], (*g)[1], (*g)[2]);
+        } else {
+          sg = (a.sigma_attitude_rad.cwiseProduct(a.sigma_attitude_rad) + b.sigma_attitude_rad.cwiseProduct(b.sigma_attitude_rad)).cwiseSqrt();
+        }
+        if (auto s = detail::add_whitened(problem, o, sg, w[ia].data(), w[ib].data()); !s.ok()) return s;
+        ++pairs;
+      }
+    }
+    res.notes.push_back(std::to_string(pairs) + " relative control observations (pairs within " +
+                        std::to_string(config.max_pair_separation_s) + " s of one strip)");
+  }
+  if (config.free_lever_arm && config.lever_arm_prior_sigma_m > 0) {
+    observation::EuclideanPrior<3> pr;
+    pr.observed = lever;
+    if (auto s = detail::add_whitened(problem, pr, Sig3::Constant(config.lever_arm_prior_sigma_m), lever.data()); !s.ok())
+      return s;
+  }
+  // Fixed parameters.
+  for (std::size_t c = 0; c < block.cameras.size(); ++c) {
+    if (problem.block_id(io[c].data()) < 0) continue;
+    std::vector<int> fixed;
+    for (int k = 0; k < 8; ++k)
+      if (!block.cameras[c].free[static_cast<std::size_t>(k)]) fixed.push_back(k);
+    if (fixed.size() == 8) {
+      (void)problem.set_constant(io[c].data());
+    } else {
+      (void)problem.set_fixed_subset(io[c].data(), fixed);
+    }
+  }
+  if (problem.block_id(lever.data()) >= 0 && !config.free_lever_arm) (void)problem.set_constant(lever.data());
+  if (problem.block_id(bore.data()) >= 0 && !config.free_boresight) (void)problem.set_constant(bore.data());
+  if (problem.block_id(dt.data()) >= 0 && !config.estimate_delay) (void)problem.set_constant(dt.data());
+  for (auto& s : shift)
+    if (problem.block_id(s.data()) >= 0 && !use_shift) (void)problem.set_constant(s.data());
+  for (std::size_t p = 0; p < np; ++p)
+    if (problem.block_id(X[p].data()) >= 0) (void)problem.set_elimination(X[p].data(), solve::Elimination::kEliminate);
+
+  res.summary = solve::solve(problem, backend);
+  if (!res.summary.usable()) {
+    auto st = res.summary.status.ok() ? core::Status::numerical_failure(res.summary.message) : res.summary.status;
+    return st.with_context("orient(" + config.name + ")");
+  }
+  res.redundancy = res.summary.num_residuals - res.summary.num_parameters;
+  res.sigma0 = res.redundancy > 0 ? std::sqrt(2.0 * res.summary.final_cost / res.redundancy) : 0.0;
+
+  // Write back.
+  for (std::size_t i = 0; i < ni; ++i) {
+    block.images[i].x0_in_m = detail::to_vec(x0[i]);
+    block.images[i].w_m_from_c = detail::to_vec(w[i]);
+  }
+  for (std::size_t p = 0; p < np; ++p)
+    if (point_on[p]) {
+      block.points[p].x_in_m = detail::to_vec(X[p]);
+      block.points[p].has_estimate = true;
+    }
+  for (std::size_t c = 0; c < block.cameras.size(); ++c) block.cameras[c].io = io[c];
+  block.system.lever_arm_in_c = detail::to_vec(lever);
+  block.system.boresight_delta = detail::to_vec(bore);
+  block.system.delay_s = dt[0];
+  res.checkpoints = check_point_stats(block, &res.notes);
+  res.adjusted = std::move(block);
+  return res;
+}
+
+}  // namespace iso::method

@@ -1,0 +1,381 @@
+#pragma once
+/// \file
+/// Synthetic photogrammetric blocks with known truth (thesis ch. 6-7 data sets in miniature):
+/// terrain, flight lines at one or two heights with optional cross strips or a corridor, a nadir
+/// camera, tie/control/check points, image noise, GNSS noise with an optional bias segment, IMU
+/// attitude noise, lever-arm, boresight and a synchronisation delay with the velocity and angular-rate
+/// signals it needs. Everything is in a local ENU mapping frame (metres).
+///
+/// Motion model per strip: position p(t) = start + d s(t) with s(t) = v t + a t^2 / 2 (the speed
+/// varies with "wind", §7.5.1), heading along d, small sinusoidal roll/pitch oscillations (body
+/// rates for spatio-temporal control). The camera exposes at t_exp; the time mark is
+/// t_mark = t_exp - dt and every GNSS/IMU observation is taken at t_mark (delay convention of
+/// module trajectory). The approximate EO given to the adjustment comes from the (noisy) GNSS/IMU.
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "iso/camera/collinearity_brown.hpp"
+#include "iso/core/status.hpp"
+#include "iso/lie/so3.hpp"
+#include "iso/method/image_block.hpp"
+
+namespace iso::simulation {
+
+enum class Terrain { kPlane, kHills };
+enum class Pattern { kBlock, kBlockWithCrossStrips, kCorridorSingle, kCorridorDouble };
+
+struct ScenarioOptions {
+  std::string name = "custom";
+  unsigned seed = 1;
+  // camera (thesis Tab. 7.9, Sony NEX-5R + 16 mm, sensor 23.5 x 15.6 mm, pixel 4.78 um)
+  std::array<double, 8> io{15.8352, -0.0645, 0.0609, -2.62e-4, 1.42e-6, 0.0, 0.0, 0.0};
+  double width_mm = 23.5, height_mm = 15.6, pixel_mm = 0.00478;
+  // flight
+  Pattern pattern = Pattern::kBlock;
+  Terrain terrain = Terrain::kHills;
+  double terrain_amplitude_m = 8.0, terrain_wavelength_m = 150.0;
+  double area_length_m = 400.0;  ///< along the flight lines
+  double area_width_m = 250.0;   ///< across (ignored for corridors)
+  double height_m = 120.0;       ///< above the mean terrain
+  double second_height_m = 0.0;  ///< > 0: repeat the strips at this height (Fig. 3.6 B)
+  double forward_overlap = 0.8, side_overlap = 0.6;
+  double speed_mps = 15.0;
+  double speed_variation_mps = 3.0;  ///< wind: speed differs per strip by up to this
+  double acceleration_mps2 = 0.15;   ///< along-track acceleration within a strip
+  double roll_pitch_amplitude_rad = 0.03, roll_pitch_period_s = 6.0;
+  // points
+  double tie_spacing_m = 25.0;
+  int num_control = 6;
+  int num_check = 10;
+  double control_sigma_m = 0.01;
+  // errors
+  double image_sigma_px = 1.0;
+  Eigen::Vector3d gnss_sigma_m{0.02, 0.02, 0.04};
+  Eigen::Vector3d gnss_bias_m = Eigen::Vector3d::Zero();  ///< added on the bias strips
+  std::vector<int> gnss_bias_strips;                     ///< empty + nonzero bias: all strips
+  double imu_attitude_sigma_rad = 2.5e-4;                ///< about 0.014 deg
+  Eigen::Vector3d lever_arm_in_c{-0.433, -0.031, 0.147};  ///< thesis §7.3.2
+  Eigen::Vector3d boresight_delta_rad{-0.021 * 0.017453292519943295, 0.635 * 0.017453292519943295,
+                                      0.942 * 0.017453292519943295};  ///< Tab. 7.9
+  double delay_s = 0.0;
+  double velocity_sigma_mps = 0.02;
+  double angular_rate_sigma_radps = 5e-4;
+};
+
+struct SimulatedBlock {
+  method::ImageBlock block;  ///< what an adjustment sees: noisy observations, approximate EO
+  method::ImageBlock truth;  ///< true EO, points and system calibration (same indexing)
+};
+
+/// Presets mirroring the thesis data sets at reduced size (documented per preset): "cr1" (small
+/// multicopter block, 4 strips), "fw1" (fixed-wing block with cross strips, two heights),
+/// "fw2" (fixed-wing block), "fw1-corridor" (single-strip corridor). Unknown names: not_found.
+inline core::Result<ScenarioOptions> preset(std::string_view name) {
+  ScenarioOptions o;
+  o.name = std::string(name);
+  if (name == "cr1") {
+    o.height_m = 60;
+    o.area_length_m = 160;
+    o.area_width_m = 120;
+    o.speed_mps = 5;
+    o.speed_variation_mps = 1;
+    o.tie_spacing_m = 20;
+    o.num_control = 5;
+    o.num_check = 12;
+    o.terrain_amplitude_m = 3;
+  } else if (name == "fw1") {
+    o.pattern = Pattern::kBlockWithCrossStrips;
+    o.height_m = 120;
+    o.second_height_m = 150;
+    o.area_length_m = 600;
+    o.area_width_m = 350;
+    o.tie_spacing_m = 30;
+  } else if (name == "fw2") {
+    o.height_m = 140;
+    o.area_length_m = 500;
+    o.area_width_m = 300;
+    o.tie_spacing_m = 30;
+    o.num_control = 8;
+    o.num_check = 15;
+  } else if (name == "fw1-corridor") {
+    o.pattern = Pattern::kCorridorSingle;
+    o.height_m = 120;
+    o.area_length_m = 900;
+    o.tie_spacing_m = 20;
+    o.num_control = 4;
+    o.num_check = 9;
+  } else {
+    return core::Status::not_found("unknown scenario '" + std::string(name) + "' (known: cr1, fw1, fw2, fw1-corridor)");
+  }
+  return o;
+}
+
+namespace detail {
+inline double terrain_height(const ScenarioOptions& o, double x, double y) {
+  if (o.terrain == Terrain::kPlane) return 0.0;
+  const double k = 2 * 3.141592653589793 / o.terrain_wavelength_m;
+  return o.terrain_amplitude_m * std::sin(k * x) * std::cos(0.7 * k * y);
+}
+struct Strip {
+  Eigen::Vector3d start;
+  Eigen::Vector3d dir;  ///< unit, horizontal
+  double length, speed, accel;
+  int id;
+};
+inline Eigen::Matrix3d rot(const Eigen::Vector3d& w) { return lie::rotation_from_angle_axis<double>(w); }
+}  // namespace detail
+
+/// Generates the block. Errors: non-positive sizes/overlaps out of (0, 1), a camera that sees nothing.
+inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
+  if (!(o.height_m > 0) || !(o.area_length_m > 0) || !(o.forward_overlap > 0 && o.forward_overlap < 1) ||
+      !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0))
+    return core::Status::invalid_argument("scenario '" + o.name + "': heights, sizes, speed and spacing must be > 0, "
+                                          "overlaps in (0, 1)");
+  if (o.speed_variation_mps >= o.speed_mps)
+    return core::Status::invalid_argument("scenario '" + o.name + "': speed variation " +
+                                          std::to_string(o.speed_variation_mps) + " m/s >= speed");
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const double c = o.io[0];
+  SimulatedBlock sim;
+  method::CameraIo cam;
+  cam.id = "cam0";
+  cam.io = o.io;
+  cam.width_mm = o.width_mm;
+  cam.height_mm = o.height_mm;
+  sim.truth.cameras.push_back(cam);
+  sim.block.cameras.push_back(cam);
+  method::SystemCalibration sys;
+  sys.lever_arm_in_c = o.lever_arm_in_c;
+  sys.boresight_delta = o.boresight_delta_rad;
+  sys.delay_s = o.delay_s;
+  sim.truth.system = sys;
+  sim.block.system.nominal_c_from_b = sys.nominal_c_from_b;  // known mounting; delta, lever-arm, dt unknown
+  const Eigen::Matrix3d c_from_b = detail::rot(sys.boresight_delta) * sys.nominal_c_from_b;
+
+  // Flight lines.
+  std::vector<detail::Strip> strips;
+  std::vector<double> heights{o.height_m};
+  if (o.second_height_m > 0) heights.push_back(o.second_height_m);
+  int sid = 0;
+  for (double h : heights) {
+    const double footprint_across = o.height_mm / c * h;  // camera y across track
+    const double spacing = footprint_across * (1 - o.side_overlap);
+    int n_lines = 1;
+    if (o.pattern == Pattern::kCorridorDouble) n_lines = 2;
+    if (o.pattern == Pattern::kBlock || o.pattern == Pattern::kBlockWithCrossStrips)
+      n_lines = std::max(2, static_cast<int>(std::ceil(o.area_width_m / spacing)) + 1);
+    const double y0 = -0.5 * spacing * (n_lines - 1);
+    for (int l = 0; l < n_lines; ++l) {
+      const bool reverse = l % 2 == 1;
+      detail::Strip s;
+      s.dir = Eigen::Vector3d(reverse ? -1 : 1, 0, 0);
+      s.start = Eigen::Vector3d(reverse ? 0.5 * o.area_length_m : -0.5 * o.area_length_m, y0 + l * spacing, h);
+      s.length = o.area_length_m;
+      s.speed = o.speed_mps + o.speed_variation_mps * uni(rng);
+      // along-track acceleration, alternating in sign, bounded so the speed changes by <= 30 %
+      s.accel = std::min(o.acceleration_mps2, 0.3 * s.speed * s.speed / s.length) * (l % 2 == 0 ? 1 : -1);
+      s.id = sid++;
+      strips.push_back(s);
+    }
+    if (o.pattern == Pattern::kBlockWithCrossStrips) {
+      for (int l = 0; l < 2; ++l) {
+        detail::Strip s;
+        s.dir = Eigen::Vector3d(0, l == 0 ? 1 : -1, 0);
+        const double x = (l == 0 ? -0.3 : 0.3) * o.area_length_m;
+        s.start = Eigen::Vector3d(x, l == 0 ? -0.5 * o.area_width_m : 0.5 * o.area_width_m, h);
+        s.length = o.area_width_m;
+        s.speed = o.speed_mps + o.speed_variation_mps * uni(rng);
+        s.accel = std::min(o.acceleration_mps2, 0.3 * s.speed * s.speed / s.length);
+        s.id = sid++;
+        strips.push_back(s);
+      }
+    }
+  }
+
+  // Images along the strips: motion model, exposure at t_exp, marks at t_exp - dt.
+  double t_start = 1000.0;
+  const double omega_rp = 2 * 3.141592653589793 / o.roll_pitch_period_s;
+  auto pose_at = [&](const detail::Strip& s, double tau, Eigen::Vector3d& x0, Eigen::Matrix3d& m_from_b) {
+    const double along = s.speed * tau + 0.5 * s.accel * tau * tau;
+    x0 = s.start + s.dir * along;
+    const double heading = std::atan2(s.dir.y(), s.dir.x());  // ENU, from East
+    const double roll = o.roll_pitch_amplitude_rad * std::sin(omega_rp * tau + s.id);
+    const double pitch = o.roll_pitch_amplitude_rad * std::cos(0.8 * omega_rp * tau + 2 * s.id);
+    // camera attitude: kappa = heading about up, then small roll/pitch about camera x/y
+    const Eigen::Matrix3d m_from_c = detail::rot(Eigen::Vector3d(0, 0, heading)) *
+                                     detail::rot(Eigen::Vector3d(roll, 0, 0)) * detail::rot(Eigen::Vector3d(0, pitch, 0));
+    m_from_b = m_from_c * c_from_b;
+  };
+  for (const auto& s : strips) {
+    const double h = s.start.z();
+    const double base = o.width_mm / c * h * (1 - o.forward_overlap);
+    const int n = static_cast<int>(std::floor(s.length / base)) + 1;
+    // time of the k-th exposure: solve along(tau) = k * base
+    for (int k = 0; k < n; ++k) {
+      const double along = k * base;
+      double tau = along / s.speed;
+      if (std::abs(s.accel) > 1e-12) {
+        const double disc = s.speed * s.speed + 2 * s.accel * along;
+        if (disc <= 0) break;
+        tau = (-s.speed + std::sqrt(disc)) / s.accel;
+      }
+      Eigen::Vector3d x0;
+      Eigen::Matrix3d m_from_b;
+      pose_at(s, tau, x0, m_from_b);
+      method::Image im;
+      im.id = "img" + std::to_string(sim.truth.images.size());
+      im.camera = 0;
+      im.strip = s.id;
+      const double t_exp = t_start + tau;
+      im.time_s = t_exp - o.delay_s;  // registered mark
+      im.x0_in_m = x0;
+      im.w_m_from_c = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(m_from_b * c_from_b.transpose()));
+      im.has_eo = true;
+      sim.truth.images.push_back(im);
+      // GNSS/IMU at the mark (tau - dt): antenna position, attitude, velocity, body rate.
+      const double tm = tau - o.delay_s;
+      Eigen::Vector3d xm, xp, xq;
+      Eigen::Matrix3d bm, bp, bq;
+      pose_at(s, tm, xm, bm);
+      const double hdt = 1e-3;
+      pose_at(s, tm + hdt, xp, bp);
+      pose_at(s, tm - hdt, xq, bq);
+      const Eigen::Matrix3d cm = bm * c_from_b.transpose();
+      const Eigen::Matrix3d cp = bp * c_from_b.transpose(), cq = bq * c_from_b.transpose();
+      method::AerialObservation a;
+      a.image = static_cast<int>(sim.truth.images.size()) - 1;
+      a.has_position = a.has_attitude = a.has_velocity = a.has_angular_rate = true;
+      const Eigen::Vector3d ant = xm + cm * sys.lever_arm_in_c;
+      const Eigen::Vector3d antp = xp + cp * sys.lever_arm_in_c, antq = xq + cq * sys.lever_arm_in_c;
+      a.position_in_m = ant;
+      a.velocity_in_m = (antp - antq) / (2 * hdt);
+      a.m_from_b = bm;
+      a.angular_rate_in_b = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(bq.transpose() * bp)) / (2 * hdt);
+      a.sigma_position_m = o.gnss_sigma_m;
+      a.sigma_attitude_rad = Eigen::Vector3d::Constant(o.imu_attitude_sigma_rad);
+      a.sigma_velocity_mps = Eigen::Vector3d::Constant(o.velocity_sigma_mps);
+      a.sigma_angular_rate_radps = Eigen::Vector3d::Constant(o.angular_rate_sigma_radps);
+      sim.truth.aerial.push_back(a);
+    }
+    t_start += s.length / o.speed_mps + 60.0;  // turn
+  }
+  if (sim.truth.images.empty()) return core::Status::invalid_argument("scenario '" + o.name + "': no images generated");
+
+  // Object points: ties on a grid over the covered area, control and check points at random.
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const auto& im : sim.truth.images) {
+    xmin = std::min(xmin, im.x0_in_m.x());
+    xmax = std::max(xmax, im.x0_in_m.x());
+    ymin = std::min(ymin, im.x0_in_m.y());
+    ymax = std::max(ymax, im.x0_in_m.y());
+  }
+  const double margin = 0.25 * o.height_mm / c * o.height_m;
+  xmin -= margin;
+  xmax += margin;
+  ymin -= margin;
+  ymax += margin;
+  auto add_point = [&](method::PointRole role, double x, double y) {
+    method::ObjectPoint p;
+    p.role = role;
+    p.x_in_m = Eigen::Vector3d(x, y, detail::terrain_height(o, x, y));
+    p.has_estimate = true;
+    p.reference_in_m = p.x_in_m;
+    p.sigma_m = Eigen::Vector3d::Constant(o.control_sigma_m);
+    const char* prefix = role == method::PointRole::kTie ? "t" : role == method::PointRole::kControl ? "gcp" : "chp";
+    p.id = prefix + std::to_string(sim.truth.points.size());
+    sim.truth.points.push_back(p);
+  };
+  for (double x = xmin + 0.5 * o.tie_spacing_m; x < xmax; x += o.tie_spacing_m)
+    for (double y = ymin + 0.5 * o.tie_spacing_m; y < ymax; y += o.tie_spacing_m)
+      add_point(method::PointRole::kTie, x + 0.3 * o.tie_spacing_m * uni(rng), y + 0.3 * o.tie_spacing_m * uni(rng));
+  const double ix0 = xmin + margin, ix1 = xmax - margin, iy0 = ymin + margin, iy1 = ymax - margin;
+  // control: corners first, then along the edges / centre
+  const double cx[] = {ix0, ix1, ix1, ix0, 0.5 * (ix0 + ix1), 0.5 * (ix0 + ix1), ix0, ix1};
+  const double cy[] = {iy0, iy0, iy1, iy1, iy0, iy1, 0.5 * (iy0 + iy1), 0.5 * (iy0 + iy1)};
+  for (int k = 0; k < o.num_control; ++k) {
+    if (k < 8)
+      add_point(method::PointRole::kControl, cx[k], cy[k]);
+    else
+      add_point(method::PointRole::kControl, ix0 + (ix1 - ix0) * 0.5 * (1 + uni(rng)), iy0 + (iy1 - iy0) * 0.5 * (1 + uni(rng)));
+  }
+  for (int k = 0; k < o.num_check; ++k)
+    add_point(method::PointRole::kCheck, ix0 + (ix1 - ix0) * 0.5 * (1 + 0.9 * uni(rng)),
+              iy0 + (iy1 - iy0) * 0.5 * (1 + 0.9 * uni(rng)));
+
+  // Image measurements: exact projection (solve the Brown correction for the measured coordinates by
+  // fixed-point iteration) + noise.
+  const double sigma_mm = o.image_sigma_px * o.pixel_mm;
+  for (std::size_t i = 0; i < sim.truth.images.size(); ++i) {
+    const auto& im = sim.truth.images[i];
+    const Eigen::Matrix3d R = detail::rot(im.w_m_from_c);
+    for (std::size_t p = 0; p < sim.truth.points.size(); ++p) {
+      const Eigen::Vector3d n = R.transpose() * (sim.truth.points[p].x_in_m - im.x0_in_m);
+      if (n.z() >= 0) continue;
+      const double xi = o.io[1] - c * n.x() / n.z(), yi = o.io[2] - c * n.y() / n.z();  // ideal
+      if (std::abs(xi) > 0.5 * o.width_mm - 0.2 || std::abs(yi) > 0.5 * o.height_mm - 0.2) continue;
+      // eq 4.2.1 with 4.3.1: the measurement is m = ideal + dx(m - x0): fixed-point iteration
+      double mx = xi, my = yi;
+      for (int it = 0; it < 20; ++it) {
+        const double xb = mx - o.io[1], yb = my - o.io[2], r2 = xb * xb + yb * yb;
+        const double radial = o.io[3] * r2 + o.io[4] * r2 * r2 + o.io[5] * r2 * r2 * r2;
+        const double dx = xb * radial + o.io[7] * (r2 + 2 * xb * xb) + 2 * o.io[6] * xb * yb;
+        const double dy = yb * radial + o.io[6] * (r2 + 2 * yb * yb) + 2 * o.io[7] * xb * yb;
+        mx = xi + dx;
+        my = yi + dy;
+      }
+      method::ImageMeasurement m;
+      m.image = static_cast<int>(i);
+      m.point = static_cast<int>(p);
+      m.xy_mm = Eigen::Vector2d(mx, my);
+      m.sigma_mm = sigma_mm;
+      sim.truth.measurements.push_back(m);
+    }
+  }
+
+  // The observed block: noise on measurements and aerial observations, approximate EO from GNSS/IMU.
+  sim.block.images = sim.truth.images;
+  sim.block.points = sim.truth.points;
+  sim.block.measurements = sim.truth.measurements;
+  sim.block.aerial = sim.truth.aerial;
+  for (auto& m : sim.block.measurements) m.xy_mm += sigma_mm * Eigen::Vector2d(gauss(rng), gauss(rng));
+  for (auto& p : sim.block.points) {
+    if (p.role == method::PointRole::kTie) {
+      p.has_estimate = false;
+      p.x_in_m.setZero();
+    } else {
+      p.reference_in_m += o.control_sigma_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+      p.x_in_m = p.reference_in_m;
+      if (p.role == method::PointRole::kCheck) p.has_estimate = false;
+    }
+  }
+  for (auto& a : sim.block.aerial) {
+    const bool biased = o.gnss_bias_m.norm() > 0 &&
+                        (o.gnss_bias_strips.empty() ||
+                         std::find(o.gnss_bias_strips.begin(), o.gnss_bias_strips.end(),
+                                   sim.block.images[static_cast<std::size_t>(a.image)].strip) != o.gnss_bias_strips.end());
+    a.position_in_m += o.gnss_sigma_m.cwiseProduct(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
+    if (biased) a.position_in_m += o.gnss_bias_m;
+    a.m_from_b = a.m_from_b * detail::rot(o.imu_attitude_sigma_rad * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
+    a.velocity_in_m += o.velocity_sigma_mps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+    a.angular_rate_in_b += o.angular_rate_sigma_radps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  }
+  // approximate EO: direct georeferencing with the nominal mounting and no lever-arm knowledge
+  for (const auto& a : sim.block.aerial) {
+    auto& im = sim.block.images[static_cast<std::size_t>(a.image)];
+    const Eigen::Matrix3d m_from_c = a.m_from_b * sys.nominal_c_from_b.transpose();
+    im.w_m_from_c = lie::angle_axis_from_rotation<double>(m_from_c);
+    im.x0_in_m = a.position_in_m;
+  }
+  return sim;
+}
+
+}  // namespace iso::simulation
