@@ -38,7 +38,7 @@ endif()
 message(STATUS "iso: Ceres backend module iso::ceres: ${ISO_HAVE_CERES}")
 
 # ---- The module DAG (DESIGN.md section 2): the single place where it is declared. ---------------
-iso_add_module(core)
+iso_add_module(core LINK Eigen3::Eigen)
 iso_add_module(lie         DEPENDS core)
 iso_add_module(camera      DEPENDS core)
 iso_add_module(geodesy     DEPENDS core lie THIRD_PARTY GeographicLib LINK GeographicLib::GeographicLib)

@@ -46,6 +46,7 @@ TEST_CASE("scalar traits: float, double and structural Jet detection") {
 TEST_CASE("jacobian: NoJac costs nothing, pointers are filled, nullptr is skipped") {
   static_assert(!core::kWantsJacobian<core::NoJac>);
   static_assert(core::kWantsJacobian<double*>);
+  static_assert(!core::kWantsJacobian<std::nullptr_t>);
   CHECK(square(3.0) == 9.0);
   double j = 0;
   CHECK(square(3.0, &j) == 9.0);

@@ -17,9 +17,10 @@ struct NoJac {
   constexpr NoJac(std::nullptr_t) noexcept {}  // NOLINT: allows passing nullptr for "not requested"
 };
 
-/// True when J is a real output (a pointer), false for NoJac.
+/// True when J is a real output (a pointer), false for NoJac and for a bare `nullptr` argument.
 template <class J>
-inline constexpr bool kWantsJacobian = !std::is_same_v<std::decay_t<J>, NoJac>;
+inline constexpr bool kWantsJacobian =
+    !std::is_same_v<std::decay_t<J>, NoJac> && !std::is_same_v<std::decay_t<J>, std::nullptr_t>;
 
 /// True when the Jacobian is requested and non-null at run time.
 template <class J>
