@@ -16,7 +16,7 @@
 ///   S^m and drift D^m (3), velocity V^m (3, m/s), body rates omega (3, rad/s), delay dt (1, s) with
 ///   dt = t_exposure - t_mark.
 ///
-/// Headers: `prior.hpp` (GCP, velocity, rate, delay, rotation priors), `absolute_position.hpp`
+/// Headers: `image_point.hpp` (eq 4.2.1 with 4.3.1; any camera model), `prior.hpp` (GCP, velocity, rate, delay, rotation priors), `absolute_position.hpp`
 /// (eq 4.5.1), `absolute_attitude.hpp` (eqs 4.5.2 and 4.6.2), `relative_position.hpp` (eq 4.6.1),
 /// `spatio_temporal.hpp` (eqs 4.7.1-4.8.2), `stochastic.hpp` (eqs 4.9.1-4.9.3).
 ///
@@ -30,6 +30,7 @@
 
 #include "iso/observation/absolute_attitude.hpp"
 #include "iso/observation/absolute_position.hpp"
+#include "iso/observation/image_point.hpp"
 #include "iso/observation/prior.hpp"
 #include "iso/observation/relative_position.hpp"
 #include "iso/observation/spatio_temporal.hpp"

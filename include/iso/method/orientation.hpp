@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -128,6 +129,17 @@ struct CheckPointStats {
   Eigen::Vector3d rms_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d max_abs_m = Eigen::Vector3d::Zero();
 };
+
+/// "n=12 mean X/Y/Z 5/-3/2 mm, RMS 14/16/17 mm, max 31/29/40 mm" (millimetres, as the thesis tables).
+inline std::string to_string(const CheckPointStats& s) {
+  auto mm = [](const Eigen::Vector3d& v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f/%.0f/%.0f", 1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z());
+    return std::string(buf);
+  };
+  return "n=" + std::to_string(s.count) + " mean X/Y/Z " + mm(s.mean_m) + " mm, RMS " + mm(s.rms_m) + " mm, max " +
+         mm(s.max_abs_m) + " mm";
+}
 
 struct OrientationResult {
   std::string method;
