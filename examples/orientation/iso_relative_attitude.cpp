@@ -1,41 +1,14 @@
-// iso_relative_attitude: ISO with absolute position and relative attitude control (eq 4.6.2: boresight cancels)
-//
-// Estimated: EO, tie and control points
-// Fixed:     camera IO, lever-arm; the boresight is not needed
-// Observations: image points, GCPs, absolute GNSS positions, relative IMU attitudes of consecutive images (sigma eq 4.9.2)
-// Backend:   iso Levenberg-Marquardt with the dense Schur complement on the object points.
-// Data:      simulated 'fw2' block (module simulation) with known truth; prints the check-point
-//            differences like the thesis tables (Tabs. 7.2-7.19).
-#include <cstdio>
-
-#include <iso/method.hpp>
-#include <iso/simulation.hpp>
-#include <iso/solve.hpp>
+// iso_relative_attitude: ISO with absolute position and relative attitude control (eq 4.6.2: the
+// boresight cancels; sigmas from the gyro model of eq 4.9.2). Estimated: EO, tie and control points.
+// Fixed: camera IO, lever-arm; no boresight needed. Observations: image points, GCPs, GNSS positions,
+// relative IMU attitudes of consecutive images. Backend: iso LM + dense Schur. Data: simulated 'fw2'.
+#include "example_runner.hpp"
 
 int main() {
-  namespace m = iso::method;
-  auto options = iso::simulation::preset("fw2");
-  if (!options.ok()) return 1;
-
-  auto sim = iso::simulation::simulate(*options);
-  if (!sim.ok()) {
-    std::fprintf(stderr, "%s\n", sim.status().to_string().c_str());
-    return 1;
-  }
-  sim->block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;
-  auto config = m::OrientationConfig::iso_relative_attitude();
-  config.gyro.angle_random_walk_rad_per_sqrt_s = 1e-4;
-  config.gyro.residual_drift_rad_per_s = 5e-5;
-  auto result = m::orient(sim->block, config, iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{});
-  if (!result.ok()) {
-    std::fprintf(stderr, "%s\n", result.status().to_string().c_str());
-    return 2;
-  }
-  std::printf("%s on '%s': %zu images, %zu image observations\n", config.name.c_str(), options->name.c_str(),
-              sim->block.images.size(), sim->block.measurements.size());
-  std::printf("  iterations %d, sigma0 %.3f, redundancy %d\n", result->summary.iterations, result->sigma0,
-              result->redundancy);
-  std::printf("  check points: %s\n", m::to_string(result->checkpoints).c_str());
-
-  return 0;
+  iso_examples::OrientationExample e;
+  e.preset = "fw2";
+  e.config = iso::method::OrientationConfig::iso_relative_attitude();
+  e.config.gyro.angle_random_walk_rad_per_sqrt_s = 1e-4;
+  e.config.gyro.residual_drift_rad_per_s = 5e-5;
+  return iso_examples::run(e);
 }

@@ -5,3 +5,13 @@
 /// in code that cares about compile time.
 
 #include "iso/core.hpp"
+#include "iso/geodesy.hpp"
+#include "iso/camera.hpp"
+#include "iso/lie.hpp"
+#include "iso/solve.hpp"
+#include "iso/frames.hpp"
+#include "iso/trajectory.hpp"
+#include "iso/observation.hpp"
+#include "iso/method.hpp"
+#include "iso/imu.hpp"
+#include "iso/simulation.hpp"

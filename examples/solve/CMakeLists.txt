@@ -1,0 +1,16 @@
+# Examples of module solve: BAL adjustment with each backend, a resection with its covariance, and
+# the iso_bal command-line tool (benchmark driver for bench/bal_table.sh).
+set(_solve_libs iso::iso)
+set(_solve_defs "")
+if(TARGET iso::ceres)
+  list(APPEND _solve_libs iso::ceres)
+  set(_solve_defs ISO_EXAMPLE_HAVE_CERES=1)
+endif()
+iso_add_example(iso_solve_bal_backends bal_backends.cpp LIBS ${_solve_libs})
+iso_add_example(iso_solve_resection resection.cpp LIBS iso::iso)
+iso_add_example(iso_bal iso_bal.cpp LIBS ${_solve_libs} ARGS --max-iterations 5 --json)
+foreach(t iso_solve_bal_backends iso_bal)
+  if(_solve_defs)
+    target_compile_definitions(${t} PRIVATE ${_solve_defs})
+  endif()
+endforeach()

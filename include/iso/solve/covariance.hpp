@@ -1,0 +1,209 @@
+#pragma once
+/// \file
+/// Cofactor matrix Q_xx = N⁻¹ (eq 4.10.11) of requested parameter blocks, in their tangent spaces,
+/// computed through the Schur complement without forming N⁻¹: with the eliminated blocks e and the
+/// kept blocks f, S = N_ff - N_fe N_ee⁻¹ N_ef and T_j = N_fe_j N_ee_j⁻¹,
+///   Q_ff = S⁻¹ (only the columns of the requested / needed f blocks are solved for),
+///   Q_e_j f = -T_jᵀ Q_ff,   Q_e_j e_k = δ_jk N_ee_j⁻¹ + T_jᵀ Q_ff T_k.
+/// The covariance is C_xx = s0² Q_xx (a-priori s0 = 1 for whitened residuals, or the a-posteriori
+/// ŝ0 of eq 4.10.8, see statistics.hpp); standard deviations σ_x = s0 sqrt(diag Q_xx) (eq 4.10.10).
+/// Fixed coordinates and constant blocks have zero rows and columns. The normal equations are
+/// linearised at the current parameter values (call after solve). A rank defect is reported as
+/// kRankDeficient naming the missing datum.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "iso/core/status.hpp"
+#include "iso/solve/detail/minimizer.hpp"
+#include "iso/solve/detail/normal_equations.hpp"
+#include "iso/solve/detail/reduced_system.hpp"
+#include "iso/solve/problem.hpp"
+
+namespace iso::solve {
+
+struct CovarianceOptions {
+  int num_threads = 1;
+  /// Reduced system solved sparse above this size (dense below).
+  int dense_limit = 2000;
+};
+
+/// Joint cofactor matrix of the requested blocks, in request order.
+struct Covariance {
+  std::vector<BlockId> blocks;
+  std::vector<int> offsets;  ///< row/column offset of each block in `q`
+  std::vector<int> sizes;    ///< tangent size of each block
+  Eigen::MatrixXd q;         ///< Q_xx (tangent space), unitless cofactors of the whitened problem
+
+  /// Q block of requested blocks i and j (request indices).
+  Eigen::MatrixXd block(int i, int j) const {
+    return q.block(offsets[static_cast<std::size_t>(i)], offsets[static_cast<std::size_t>(j)],
+                   sizes[static_cast<std::size_t>(i)], sizes[static_cast<std::size_t>(j)]);
+  }
+  /// Standard deviations s0 sqrt(diag Q) (eq 4.10.10).
+  Eigen::VectorXd sigmas(double s0 = 1.0) const { return s0 * q.diagonal().cwiseMax(0.0).cwiseSqrt(); }
+  /// Correlation matrix ρ_ij = Q_ij / sqrt(Q_ii Q_jj) (0 for fixed coordinates).
+  Eigen::MatrixXd correlation() const {
+    Eigen::VectorXd d = q.diagonal();
+    for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
+    return d.asDiagonal() * q * d.asDiagonal();
+  }
+};
+
+namespace detail {
+
+/// Undamped normal equations at the current values, Schur-reduced and factorised.
+struct NormalSystem {
+  Structure st;
+  std::unique_ptr<Linearization> lin;
+  std::unique_ptr<ReducedSystem> rs;
+  double cost = 0;
+
+  core::Status setup(const Problem& problem, int threads, int dense_limit) {
+    core::Status s = build_structure(problem, true, true, st);
+    if (!s.ok()) return s;
+    if (st.nf_dim > dense_limit) {
+      s = build_structure(problem, true, false, st);
+      if (!s.ok()) return s;
+    }
+    lin = std::make_unique<Linearization>(problem, st);
+    if (!lin->evaluate(true, threads, cost))
+      return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
+    rs = std::make_unique<ReducedSystem>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
+    rs->build(*lin, fixed_diagonal(st), threads);
+    if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
+    s = rs->factorize();
+    if (!s.ok()) {
+      core::Status d = st.nf_dim <= dense_limit ? datum_status(problem, st, *rs) : s;
+      return d.ok() ? s : d;
+    }
+    if (st.nf_dim <= dense_limit) {
+      core::Status d = datum_status(problem, st, *rs);
+      if (!d.ok()) return d;
+    }
+    return {};
+  }
+
+  /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize).
+  Eigen::MatrixXd inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off) const {
+    int n = 0;
+    col_off.assign(static_cast<std::size_t>(st.num_f), -1);
+    for (int a : cols) {
+      col_off[static_cast<std::size_t>(a)] = n;
+      n += st.tsize[static_cast<std::size_t>(a)];
+    }
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(st.nf_dim, n);
+    for (int a : cols)
+      for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
+        B(st.offset[static_cast<std::size_t>(a)] + i, col_off[static_cast<std::size_t>(a)] + i) = 1.0;
+    Eigen::MatrixXd X = rs->solve_reduced(B);
+    // fixed coordinates: zero
+    for (Eigen::Index i = 0; i < st.nf_dim; ++i)
+      if (st.fixed[static_cast<std::size_t>(i)]) X.row(i).setZero();
+    for (int a : cols)
+      for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
+        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(a)] + i)])
+          X.col(col_off[static_cast<std::size_t>(a)] + i).setZero();
+    return X;
+  }
+
+  /// G_j = Σ_p X[rows, cols of nb_p] ... helper: U_j = Σ_p X_{(:), nb_p}ᵀ ... (see covariance()).
+  /// Returns -T_jᵀ X (te x X.cols()), i.e. Q(e_j, cols), for an e block j whose nbs are in X's rows.
+  Eigen::MatrixXd e_times(int j, const Eigen::MatrixXd& X) const {
+    const int te = st.tsize[static_cast<std::size_t>(st.num_f + j)];
+    Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(te, X.cols());
+    for (int p = st.e_nb_begin[static_cast<std::size_t>(j)]; p < st.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p) {
+      const int a = st.e_nb[static_cast<std::size_t>(p)];
+      acc.noalias() += rs->w_block(p).transpose() * X.middleRows(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]);
+    }
+    return -(rs->vinv(j) * acc);
+  }
+};
+
+}  // namespace detail
+
+/// Q_xx of the requested blocks (joint, request order). Cost: one reduced solve per column of the
+/// requested kept blocks and of the kept blocks observing the requested eliminated blocks.
+inline core::Result<Covariance> covariance(const Problem& problem, const std::vector<const double*>& blocks,
+                                           const CovarianceOptions& options = {}) {
+  detail::NormalSystem ns;
+  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
+  if (!s.ok()) return s.with_context("covariance");
+  const auto& st = ns.st;
+  Covariance out;
+  int n = 0;
+  std::vector<int> vars;
+  for (const double* b : blocks) {
+    const int id = problem.block_id(b);
+    if (id < 0) return core::Status::not_found("covariance: unknown parameter block");
+    out.blocks.push_back(id);
+    out.offsets.push_back(n);
+    const int t = problem.parameter_block(id).info.tangent_size;
+    out.sizes.push_back(t);
+    n += t;
+    vars.push_back(st.var_of_block[static_cast<std::size_t>(id)]);
+  }
+  // needed f columns
+  std::vector<char> need(static_cast<std::size_t>(st.num_f), 0);
+  for (int v : vars) {
+    if (v < 0) continue;
+    if (v < st.num_f) {
+      need[static_cast<std::size_t>(v)] = 1;
+    } else {
+      const int j = v - st.num_f;
+      for (int p = st.e_nb_begin[static_cast<std::size_t>(j)]; p < st.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p)
+        need[static_cast<std::size_t>(st.e_nb[static_cast<std::size_t>(p)])] = 1;
+    }
+  }
+  std::vector<int> cols;
+  for (int a = 0; a < st.num_f; ++a)
+    if (need[static_cast<std::size_t>(a)]) cols.push_back(a);
+  std::vector<int> col_off;
+  const Eigen::MatrixXd X = ns.inverse_columns(cols, col_off);  // S⁻¹(:, cols)
+  // Q(e_j, cols) for requested e blocks
+  std::vector<Eigen::MatrixXd> qe(vars.size());
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X);
+  out.q = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const int vi = vars[i];
+    if (vi < 0) continue;
+    for (std::size_t k = i; k < vars.size(); ++k) {
+      const int vk = vars[k];
+      if (vk < 0) continue;
+      Eigen::MatrixXd B;
+      if (vi < st.num_f && vk < st.num_f) {
+        B = X.block(st.offset[static_cast<std::size_t>(vi)], col_off[static_cast<std::size_t>(vk)], st.tsize[static_cast<std::size_t>(vi)],
+                    st.tsize[static_cast<std::size_t>(vk)]);
+      } else if (vi >= st.num_f && vk < st.num_f) {
+        B = qe[i].middleCols(col_off[static_cast<std::size_t>(vk)], st.tsize[static_cast<std::size_t>(vk)]);
+      } else if (vi < st.num_f && vk >= st.num_f) {
+        B = qe[k].middleCols(col_off[static_cast<std::size_t>(vi)], st.tsize[static_cast<std::size_t>(vi)]).transpose();
+      } else {
+        // δ V_j⁻¹ + T_jᵀ S⁻¹ T_k = δ V_j⁻¹ - Q(e_j, f) T_k   with Q(e_j, f_a) from qe[i]
+        const int j = vi - st.num_f, kk = vk - st.num_f;
+        B = Eigen::MatrixXd::Zero(st.tsize[static_cast<std::size_t>(vi)], st.tsize[static_cast<std::size_t>(vk)]);
+        for (int p = st.e_nb_begin[static_cast<std::size_t>(kk)]; p < st.e_nb_begin[static_cast<std::size_t>(kk) + 1]; ++p) {
+          const int a = st.e_nb[static_cast<std::size_t>(p)];
+          B.noalias() -= qe[i].middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) *
+                         ns.rs->w_block(p) * ns.rs->vinv(kk);
+        }
+        if (j == kk) B += ns.rs->vinv(j);
+      }
+      // fixed coordinates
+      for (int r = 0; r < B.rows(); ++r)
+        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vi)] + r)]) B.row(r).setZero();
+      for (int c = 0; c < B.cols(); ++c)
+        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vk)] + c)]) B.col(c).setZero();
+      out.q.block(out.offsets[i], out.offsets[k], B.rows(), B.cols()) = B;
+      if (k != i) out.q.block(out.offsets[k], out.offsets[i], B.cols(), B.rows()) = B.transpose();
+    }
+  }
+  return out;
+}
+
+}  // namespace iso::solve

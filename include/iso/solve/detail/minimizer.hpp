@@ -1,0 +1,337 @@
+#pragma once
+// Gauss-Newton and Levenberg-Marquardt iterations over the linearisation / reduced system.
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "iso/core/status.hpp"
+#include "iso/solve/detail/normal_equations.hpp"
+#include "iso/solve/detail/reduced_system.hpp"
+#include "iso/solve/options.hpp"
+#include "iso/solve/problem.hpp"
+
+namespace iso::solve::detail {
+
+using Clock = std::chrono::steady_clock;
+inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Saved values of the variable blocks; apply x <- x ⊞ dx.
+class State {
+ public:
+  State(const Problem& p, const Structure& st) : p_(p), st_(st) {
+    for (int v = 0; v < st.num_vars; ++v) {
+      off_.push_back(static_cast<int>(n_));
+      n_ += static_cast<std::size_t>(st.asize[static_cast<std::size_t>(v)]);
+    }
+    saved_.resize(n_);
+  }
+  void save() {
+    for (int v = 0; v < st_.num_vars; ++v) {
+      const auto& pb = p_.parameter_block(st_.block_of_var[static_cast<std::size_t>(v)]);
+      std::copy(pb.data, pb.data + pb.info.size, saved_.begin() + off_[static_cast<std::size_t>(v)]);
+    }
+  }
+  void restore() {
+    for (int v = 0; v < st_.num_vars; ++v) {
+      const auto& pb = p_.parameter_block(st_.block_of_var[static_cast<std::size_t>(v)]);
+      std::copy(saved_.begin() + off_[static_cast<std::size_t>(v)], saved_.begin() + off_[static_cast<std::size_t>(v)] + pb.info.size, pb.data);
+    }
+  }
+  /// From the saved values: x = saved ⊞ dx.
+  void plus_from_saved(const Vec& dx) {
+    for (int v = 0; v < st_.num_vars; ++v) {
+      const auto& pb = p_.parameter_block(st_.block_of_var[static_cast<std::size_t>(v)]);
+      manifold_plus(pb.info, saved_.data() + off_[static_cast<std::size_t>(v)], dx.data() + st_.offset[static_cast<std::size_t>(v)], pb.data);
+    }
+  }
+  double saved_norm() const {
+    double s = 0;
+    for (double x : saved_) s += x * x;
+    return std::sqrt(s);
+  }
+  double saved_max_abs() const {
+    double s = 0;
+    for (double x : saved_) s = std::max(s, std::abs(x));
+    return s;
+  }
+
+ private:
+  const Problem& p_;
+  const Structure& st_;
+  std::vector<int> off_;
+  std::size_t n_ = 0;
+  std::vector<double> saved_;
+};
+
+/// Rank analysis of the normal equations at the current linearisation (undamped). ok when regular.
+inline core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystem& rs) {
+  const int bad = rs.bad_e_block();
+  if (bad >= 0) {
+    const int b = st.block_of_var[static_cast<std::size_t>(st.num_f + bad)];
+    return core::Status::rank_deficient(
+        "parameter block #" + std::to_string(b) + " (size " + std::to_string(p.parameter_block(b).info.size) +
+        ") is not determined by its observations (singular normal-equation block, e.g. a point seen by a single ray)");
+  }
+  if (st.nf_dim == 0) return {};
+  Eigen::MatrixXd S = rs.dense_s();
+  Vec d = S.diagonal();
+  for (Idx i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
+  S = d.asDiagonal() * S * d.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
+  const Vec ev = es.eigenvalues();
+  const double tol = 1e-10 * std::max(ev.cwiseAbs().maxCoeff(), 1e-300);
+  int defect = 0;
+  for (Idx i = 0; i < ev.size(); ++i) defect += ev[i] <= tol ? 1 : 0;
+  for (Idx i = 0; i < d.size(); ++i) defect += d[i] == 0.0 && ev.size() == 0 ? 1 : 0;
+  if (defect == 0) return {};
+  // blocks carrying the null space
+  Vec weight = Vec::Zero(st.num_f);
+  for (int k = 0; k < defect; ++k) {
+    const Vec nv = es.eigenvectors().col(k);
+    for (int a = 0; a < st.num_f; ++a)
+      weight[a] += nv.segment(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]).squaredNorm();
+  }
+  std::vector<int> order(static_cast<std::size_t>(st.num_f));
+  for (int a = 0; a < st.num_f; ++a) order[static_cast<std::size_t>(a)] = a;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+  std::ostringstream os;
+  os << "rank defect " << defect << " of the normal equations (" << st.n_dim
+     << " unknowns): the datum is not defined. A free photogrammetric network lacks 7 datum parameters "
+        "(3 translations, 3 rotations, 1 scale) when there are no ground control points and no absolute "
+        "aerial control (GNSS positions / IMU attitudes); add control, fix blocks or coordinates "
+        "(minimal constraints) or use inner constraints. Null space mainly in parameter blocks";
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k)
+    os << (k ? ", #" : " #") << st.block_of_var[static_cast<std::size_t>(order[k])];
+  return core::Status::rank_deficient(os.str());
+}
+
+inline Vec fixed_diagonal(const Structure& st) {
+  Vec D = Vec::Zero(st.n_dim);
+  for (Idx i = 0; i < st.n_dim; ++i)
+    if (st.fixed[static_cast<std::size_t>(i)]) D[i] = 1.0;
+  return D;
+}
+
+struct Minimizer {
+  enum class Kind { kGaussNewton, kLevenbergMarquardt };
+
+  static Summary run(Problem& problem, const SolverOptions& o, Kind kind, bool schur, linear::ReducedSolver solver) {
+    Summary sum;
+    const auto t0 = Clock::now();
+    const int threads = std::max(1, o.num_threads);
+    Structure st;
+    core::Status s = build_structure(problem, schur, solver == linear::ReducedSolver::kDense, st);
+    if (!s.ok()) {
+      sum.status = s;
+      sum.message = s.message();
+      return sum;
+    }
+    sum.num_residuals = st.num_rows;
+    int nfixed = 0;
+    for (char c : st.fixed) nfixed += c ? 1 : 0;
+    sum.num_parameters = st.n_dim - nfixed;
+    Linearization lin(problem, st);
+    ReducedSystem rs(st, solver);
+    State state(problem, st);
+    double cost = 0;
+    auto tl = Clock::now();
+    if (!lin.evaluate(true, threads, cost)) {
+      sum.status = core::Status::numerical_failure("the residuals are not evaluable at the initial values");
+      sum.message = sum.status.message();
+      return sum;
+    }
+    sum.seconds_linearize += seconds_since(tl);
+    sum.initial_cost = sum.final_cost = cost;
+    IterationLog l0;
+    l0.cost = cost;
+    l0.seconds_total = seconds_since(t0);
+    sum.log.push_back(l0);
+    const Vec dfix = fixed_diagonal(st);
+    if (st.n_dim == 0) {
+      sum.termination = Termination::kConvergence;
+      sum.message = "no variable parameters";
+      sum.seconds_total = seconds_since(t0);
+      return sum;
+    }
+    if (kind == Kind::kGaussNewton && o.check_datum) {
+      const auto tb = Clock::now();
+      rs.build(lin, dfix, threads);
+      core::Status ds = datum_status(problem, st, rs);
+      sum.seconds_linear_solver += seconds_since(tb);
+      if (!ds.ok()) {
+        sum.status = ds;
+        sum.message = ds.message();
+        sum.seconds_total = seconds_since(t0);
+        return sum;
+      }
+    }
+    double radius = o.initial_trust_region_radius, decrease = 2.0;
+    bool relinearized = true;
+    Vec g;
+    for (int it = 1; it <= o.max_iterations; ++it) {
+      const auto ti = Clock::now();
+      IterationLog lg;
+      lg.iteration = it;
+      if (relinearized) {
+        if (o.jacobi_scaling && kind == Kind::kLevenbergMarquardt) lin.apply_jacobi_scaling(threads);
+        g = lin.gradient(threads);
+        relinearized = false;
+      }
+      const Vec& sc = lin.scale();
+      const double gmax = (g.array() / sc.array()).abs().maxCoeff();
+      lg.gradient_max_norm = gmax;
+      if (gmax <= o.gradient_tolerance) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "gradient tolerance reached: max |g| = " + std::to_string(gmax);
+        break;
+      }
+      Vec D = dfix;
+      if (kind == Kind::kLevenbergMarquardt) {
+        const Vec& cn = lin.column_norms2();
+        for (Idx i = 0; i < st.n_dim; ++i)
+          if (!st.fixed[static_cast<std::size_t>(i)]) D[i] = std::clamp(cn[i], o.min_lm_diagonal, o.max_lm_diagonal) / radius;
+        lg.damping = 1.0 / radius;
+      }
+      const auto tb = Clock::now();
+      rs.build(lin, D, threads);
+      core::Status fs = rs.bad_e_block() >= 0 ? datum_status(problem, st, rs) : rs.factorize();
+      Vec dx;
+      int lin_it = 0;
+      if (fs.ok()) dx = rs.solve_step(threads, lin_it, o.pcg_max_iterations, o.pcg_relative_tolerance);
+      sum.seconds_linear_solver += seconds_since(tb);
+      lg.linear_iterations = lin_it;
+      if (!fs.ok() || !dx.allFinite()) {
+        if (kind == Kind::kGaussNewton) {
+          sum.status = fs.ok() ? core::Status::numerical_failure("non-finite Gauss-Newton step") : datum_status(problem, st, rs);
+          if (sum.status.ok()) sum.status = fs;
+          sum.termination = Termination::kFailure;
+          sum.message = sum.status.message();
+          break;
+        }
+        radius /= decrease;
+        decrease *= 2;
+        lg.step_accepted = false;
+        lg.cost = cost;
+        lg.seconds = seconds_since(ti);
+        lg.seconds_total = seconds_since(t0);
+        sum.log.push_back(lg);
+        ++sum.iterations;
+        if (radius < o.min_trust_region_radius) {
+          sum.termination = Termination::kFailure;
+          sum.status = core::Status::numerical_failure("trust region radius below its minimum: " + fs.message());
+          sum.message = sum.status.message();
+          break;
+        }
+        continue;
+      }
+      const double model = cost - lin.model_cost(dx, threads);
+      const Vec step = dx.cwiseProduct(sc);
+      lg.step_norm = step.norm();
+      lg.max_correction = step.cwiseAbs().maxCoeff();
+      state.save();
+      if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "parameter tolerance reached: |dx| = " + std::to_string(lg.step_norm);
+        lg.cost = cost;
+        ++sum.iterations;
+        lg.seconds = seconds_since(ti);
+        lg.seconds_total = seconds_since(t0);
+        sum.log.push_back(lg);
+        break;
+      }
+      double factor = 1.0, new_cost = 0.0;
+      bool ok = false;
+      const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
+      for (int h = 0; h <= halvings; ++h) {
+        state.plus_from_saved(factor == 1.0 ? step : Vec(step * factor));
+        tl = Clock::now();
+        ok = lin.evaluate(false, threads, new_cost);
+        sum.seconds_linearize += seconds_since(tl);
+        if (kind == Kind::kLevenbergMarquardt || (ok && new_cost <= cost)) break;
+        factor *= 0.5;
+      }
+      const double change = ok ? cost - new_cost : -std::numeric_limits<double>::infinity();
+      lg.cost_change = change;
+      const double rho = model > 0 ? change / model : -1.0;
+      lg.relative_decrease = rho;
+      bool accept;
+      if (kind == Kind::kGaussNewton) {
+        accept = ok && new_cost <= cost;
+        lg.damping = factor;
+      } else {
+        accept = ok && rho > o.min_relative_decrease;
+      }
+      ++sum.iterations;
+      if (accept) {
+        ++sum.successful_iterations;
+        const double old = cost;
+        tl = Clock::now();
+        if (!lin.evaluate(true, threads, cost)) {
+          state.restore();
+          sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
+          sum.termination = Termination::kFailure;
+          break;
+        }
+        sum.seconds_linearize += seconds_since(tl);
+        relinearized = true;
+        if (kind == Kind::kLevenbergMarquardt) {
+          const double f = 1.0 - std::pow(2.0 * rho - 1.0, 3);
+          radius = std::min(o.max_trust_region_radius, radius / std::max(1.0 / 3.0, f));
+          decrease = 2.0;
+        }
+        lg.cost = cost;
+        lg.step_accepted = true;
+        lg.seconds = seconds_since(ti);
+        lg.seconds_total = seconds_since(t0);
+        sum.log.push_back(lg);
+        if (std::abs(old - cost) <= o.function_tolerance * old) {
+          sum.termination = Termination::kConvergence;
+          sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
+          break;
+        }
+        if (kind == Kind::kGaussNewton && lg.max_correction <= o.parameter_tolerance * (state.saved_max_abs() + o.parameter_tolerance)) {
+          sum.termination = Termination::kConvergence;
+          sum.message = "maximal correction below the tolerance: " + std::to_string(lg.max_correction);
+          break;
+        }
+      } else {
+        state.restore();
+        lg.cost = cost;
+        lg.step_accepted = false;
+        lg.seconds = seconds_since(ti);
+        lg.seconds_total = seconds_since(t0);
+        sum.log.push_back(lg);
+        if (kind == Kind::kGaussNewton) {
+          sum.termination = Termination::kConvergence;
+          sum.message = "no Gauss-Newton step (with halving) decreases the cost";
+          break;
+        }
+        radius /= decrease;
+        decrease *= 2.0;
+        if (radius < o.min_trust_region_radius) {
+          sum.termination = Termination::kConvergence;
+          sum.message = "trust region radius below its minimum";
+          break;
+        }
+      }
+    }
+    if (sum.message.empty()) {
+      sum.termination = Termination::kNoConvergence;
+      sum.message = "iteration limit " + std::to_string(o.max_iterations) + " reached";
+      sum.status = core::Status::not_converged(sum.message);
+    }
+    sum.final_cost = cost;
+    sum.seconds_total = seconds_since(t0);
+    return sum;
+  }
+};
+
+}  // namespace iso::solve::detail

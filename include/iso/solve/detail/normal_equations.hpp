@@ -1,0 +1,514 @@
+#pragma once
+// Linearisation (residuals, tangent-space Jacobians, robust correction, Jacobi scaling) and the
+// normal equations with optional Schur elimination. Private to module solve.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "iso/core/status.hpp"
+#include "iso/solve/detail/parallel.hpp"
+#include "iso/solve/linear.hpp"
+#include "iso/solve/manifold.hpp"
+#include "iso/solve/problem.hpp"
+
+namespace iso::solve::detail {
+
+using Vec = Eigen::VectorXd;
+using Idx = std::ptrdiff_t;
+
+/// Static structure of a problem: variable blocks (f first, then eliminated e blocks), active
+/// residuals, Jacobian storage and the block pattern of the reduced system.
+struct Structure {
+  // variables
+  std::vector<int> var_of_block;  // problem block -> var or -1
+  std::vector<int> block_of_var;
+  std::vector<int> offset;  // tangent offset of var (f block offsets are offsets into the reduced system)
+  std::vector<int> tsize;
+  std::vector<int> asize;  // ambient size
+  std::vector<core::ManifoldKind> kind;
+  int num_f = 0, num_vars = 0, nf_dim = 0, n_dim = 0;
+  std::vector<char> fixed;  // per tangent coordinate
+  // active residuals
+  std::vector<int> res_id, row, slot_begin;  // slot_begin has size num_res + 1
+  std::vector<int> slot_var, slot_block;
+  std::vector<Idx> slot_jac;
+  std::vector<int> res_e_slot;  // absolute slot index of the e block or -1
+  int num_rows = 0;
+  Idx jac_size = 0;
+  // e blocks: residual lists and neighbour f lists (CSR)
+  std::vector<int> e_res_begin, e_res, e_nb_begin, e_nb;
+  std::vector<int> e_slot_pos;   // per absolute slot: position of its f var in the nb list of its residual's e block (-1)
+  std::vector<Idx> e_pair_begin; // CSR into e_pair_off: for a <= b positions, upper-triangle order
+  std::vector<Idx> e_pair_off;
+  std::vector<Idx> w_offset;     // per nb entry (parallel to e_nb): offset into W storage
+  Idx w_size = 0;
+  std::vector<int> free_res;     // active residuals without e block
+  std::vector<Idx> ff_begin, ff_off;  // per active residual: offsets of its f-slot pairs (s1 <= s2 in slot order)
+  std::vector<char> ff_transposed;
+  // reduced system storage
+  bool dense = true;
+  Idx s_size = 0;
+  struct Pair { int a, b; Idx off; };
+  std::vector<Pair> pairs;      // block-sparse mode: every stored block
+  std::vector<Idx> diag_off;    // per f var: offset of its diagonal block
+  int uniform_e = -1, uniform_f = -1, uniform_rows = -1;  // -1: mixed
+
+  Idx stride(int b) const { return dense ? nf_dim : tsize[static_cast<std::size_t>(b)]; }
+};
+
+inline core::Status build_structure(const Problem& problem, bool schur, bool dense, Structure& st) {
+  const auto& blocks = problem.parameter_blocks();
+  const auto& res = problem.residual_blocks();
+  const auto& ids = problem.block_ids();
+  const int nb = static_cast<int>(blocks.size());
+  st = Structure{};
+  st.dense = dense;
+  // active residuals and block degrees
+  std::vector<int> degree(static_cast<std::size_t>(nb), 0);
+  for (int r = 0; r < static_cast<int>(res.size()); ++r) {
+    const auto& rb = res[static_cast<std::size_t>(r)];
+    if (!rb.active) continue;
+    for (int k = 0; k < rb.num_blocks; ++k) {
+      const int b = ids[static_cast<std::size_t>(rb.first_block + k)];
+      for (int k2 = 0; k2 < k; ++k2)
+        if (ids[static_cast<std::size_t>(rb.first_block + k2)] == b)
+          return core::Status::invalid_argument("residual block " + std::to_string(r) +
+                                                " uses parameter block #" + std::to_string(b) + " twice");
+      ++degree[static_cast<std::size_t>(b)];
+    }
+    st.res_id.push_back(r);
+  }
+  // choose eliminated blocks
+  std::vector<char> is_e(static_cast<std::size_t>(nb), 0);
+  if (schur) {
+    std::vector<int> order;
+    for (int b = 0; b < nb; ++b) {
+      const auto& pb = blocks[static_cast<std::size_t>(b)];
+      if (pb.constant || degree[static_cast<std::size_t>(b)] == 0 || pb.elimination == Elimination::kKeep) continue;
+      order.push_back(b);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const bool fa = blocks[static_cast<std::size_t>(a)].elimination == Elimination::kEliminate;
+      const bool fb = blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate;
+      if (fa != fb) return fa;
+      return degree[static_cast<std::size_t>(a)] < degree[static_cast<std::size_t>(b)];
+    });
+    // residuals of each block
+    std::vector<std::vector<int>> res_of(static_cast<std::size_t>(nb));
+    for (int r : st.res_id) {
+      const auto& rb = res[static_cast<std::size_t>(r)];
+      for (int k = 0; k < rb.num_blocks; ++k) res_of[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])].push_back(r);
+    }
+    std::vector<char> res_has_e(res.size(), 0);
+    for (int b : order) {
+      bool ok = true;
+      for (int r : res_of[static_cast<std::size_t>(b)]) ok = ok && !res_has_e[static_cast<std::size_t>(r)];
+      if (!ok) {
+        if (blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate)
+          return core::Status::invalid_argument("parameter block #" + std::to_string(b) +
+                                                " is marked for elimination but shares a residual with another eliminated block");
+        continue;
+      }
+      is_e[static_cast<std::size_t>(b)] = 1;
+      for (int r : res_of[static_cast<std::size_t>(b)]) res_has_e[static_cast<std::size_t>(r)] = 1;
+    }
+  }
+  // variables: f first, then e
+  st.var_of_block.assign(static_cast<std::size_t>(nb), -1);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int b = 0; b < nb; ++b) {
+      const auto& pb = blocks[static_cast<std::size_t>(b)];
+      if (pb.constant || degree[static_cast<std::size_t>(b)] == 0) continue;
+      if ((pass == 0) == static_cast<bool>(is_e[static_cast<std::size_t>(b)])) continue;
+      st.var_of_block[static_cast<std::size_t>(b)] = static_cast<int>(st.block_of_var.size());
+      st.block_of_var.push_back(b);
+      st.offset.push_back(st.n_dim);
+      st.tsize.push_back(pb.info.tangent_size);
+      st.asize.push_back(pb.info.size);
+      st.kind.push_back(pb.info.kind);
+      for (int i = 0; i < pb.info.tangent_size; ++i)
+        st.fixed.push_back(std::find(pb.fixed.begin(), pb.fixed.end(), i) != pb.fixed.end() ? 1 : 0);
+      st.n_dim += pb.info.tangent_size;
+    }
+    if (pass == 0) {
+      st.num_f = static_cast<int>(st.block_of_var.size());
+      st.nf_dim = st.n_dim;
+    }
+  }
+  st.num_vars = static_cast<int>(st.block_of_var.size());
+  const int ne = st.num_vars - st.num_f;
+  // residual slots and Jacobian storage
+  const int nr = static_cast<int>(st.res_id.size());
+  st.slot_begin.reserve(static_cast<std::size_t>(nr) + 1);
+  std::vector<std::vector<int>> e_res_lists(static_cast<std::size_t>(ne));
+  for (int i = 0; i < nr; ++i) {
+    const auto& rb = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])];
+    st.row.push_back(st.num_rows);
+    st.slot_begin.push_back(static_cast<int>(st.slot_var.size()));
+    int e_slot = -1;
+    for (int k = 0; k < rb.num_blocks; ++k) {
+      const int b = ids[static_cast<std::size_t>(rb.first_block + k)];
+      const int v = st.var_of_block[static_cast<std::size_t>(b)];
+      st.slot_block.push_back(b);
+      st.slot_var.push_back(v);
+      if (v >= 0) {
+        st.slot_jac.push_back(st.jac_size);
+        st.jac_size += static_cast<Idx>(rb.num_residuals) * st.tsize[static_cast<std::size_t>(v)];
+        if (v >= st.num_f) {
+          e_slot = static_cast<int>(st.slot_var.size()) - 1;
+          e_res_lists[static_cast<std::size_t>(v - st.num_f)].push_back(i);
+        }
+      } else {
+        st.slot_jac.push_back(-1);
+      }
+    }
+    st.res_e_slot.push_back(e_slot);
+    if (e_slot < 0) st.free_res.push_back(i);
+    st.num_rows += rb.num_residuals;
+  }
+  st.slot_begin.push_back(static_cast<int>(st.slot_var.size()));
+  // uniform sizes (for the fixed-size Schur kernels)
+  for (int v = 0; v < st.num_vars; ++v) {
+    int& u = v < st.num_f ? st.uniform_f : st.uniform_e;
+    const int t = st.tsize[static_cast<std::size_t>(v)];
+    u = (u == -1 || u == t) ? t : -2;
+  }
+  for (int i = 0; i < nr; ++i) {
+    if (st.res_e_slot[static_cast<std::size_t>(i)] < 0) continue;
+    const int m = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])].num_residuals;
+    st.uniform_rows = (st.uniform_rows == -1 || st.uniform_rows == m) ? m : -2;
+  }
+  // reduced-system block pattern
+  std::map<std::pair<int, int>, Idx> block_map;
+  auto block_of = [&](int a, int b) -> Idx {  // a <= b (var indices)
+    if (st.dense) return static_cast<Idx>(st.offset[static_cast<std::size_t>(a)]) * st.nf_dim + st.offset[static_cast<std::size_t>(b)];
+    auto it = block_map.find({a, b});
+    if (it != block_map.end()) return it->second;
+    const Idx off = st.s_size;
+    st.s_size += static_cast<Idx>(st.tsize[static_cast<std::size_t>(a)]) * st.tsize[static_cast<std::size_t>(b)];
+    block_map.emplace(std::make_pair(a, b), off);
+    st.pairs.push_back({a, b, off});
+    return off;
+  };
+  if (st.dense) st.s_size = static_cast<Idx>(st.nf_dim) * st.nf_dim;
+  for (int a = 0; a < st.num_f; ++a) st.diag_off.push_back(block_of(a, a));
+  // e blocks
+  st.e_slot_pos.assign(st.slot_var.size(), -1);
+  st.e_res_begin.push_back(0);
+  st.e_nb_begin.push_back(0);
+  st.e_pair_begin.push_back(0);
+  for (int j = 0; j < ne; ++j) {
+    const auto& lst = e_res_lists[static_cast<std::size_t>(j)];
+    std::vector<int> nbs;
+    for (int i : lst) {
+      st.e_res.push_back(i);
+      for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+        const int v = st.slot_var[static_cast<std::size_t>(s)];
+        if (v >= 0 && v < st.num_f) nbs.push_back(v);
+      }
+    }
+    std::sort(nbs.begin(), nbs.end());
+    nbs.erase(std::unique(nbs.begin(), nbs.end()), nbs.end());
+    for (int i : lst)
+      for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+        const int v = st.slot_var[static_cast<std::size_t>(s)];
+        if (v >= 0 && v < st.num_f)
+          st.e_slot_pos[static_cast<std::size_t>(s)] = static_cast<int>(std::lower_bound(nbs.begin(), nbs.end(), v) - nbs.begin());
+      }
+    const int te = st.tsize[static_cast<std::size_t>(st.num_f + j)];
+    for (std::size_t p = 0; p < nbs.size(); ++p) {
+      st.e_nb.push_back(nbs[p]);
+      st.w_offset.push_back(st.w_size);
+      st.w_size += static_cast<Idx>(st.tsize[static_cast<std::size_t>(nbs[p])]) * te;
+      for (std::size_t q = p; q < nbs.size(); ++q) st.e_pair_off.push_back(block_of(nbs[p], nbs[q]));
+    }
+    st.e_res_begin.push_back(static_cast<int>(st.e_res.size()));
+    st.e_nb_begin.push_back(static_cast<int>(st.e_nb.size()));
+    st.e_pair_begin.push_back(static_cast<Idx>(st.e_pair_off.size()));
+  }
+  // f-f pairs of every residual
+  st.ff_begin.push_back(0);
+  for (int i = 0; i < nr; ++i) {
+    const int s0 = st.slot_begin[static_cast<std::size_t>(i)], s1 = st.slot_begin[static_cast<std::size_t>(i) + 1];
+    for (int s = s0; s < s1; ++s) {
+      const int va = st.slot_var[static_cast<std::size_t>(s)];
+      if (va < 0 || va >= st.num_f) continue;
+      for (int t = s; t < s1; ++t) {
+        const int vb = st.slot_var[static_cast<std::size_t>(t)];
+        if (vb < 0 || vb >= st.num_f) continue;
+        st.ff_off.push_back(va <= vb ? block_of(va, vb) : block_of(vb, va));
+        st.ff_transposed.push_back(va <= vb ? 0 : 1);
+      }
+    }
+    st.ff_begin.push_back(static_cast<Idx>(st.ff_off.size()));
+  }
+  return {};
+}
+
+/// Per-linearisation numeric state.
+class Linearization {
+ public:
+  Linearization(const Problem& p, const Structure& st) : p_(p), st_(st) {
+    r_.resize(static_cast<std::size_t>(st.num_rows));
+    jac_.resize(static_cast<std::size_t>(st.jac_size));
+    scale_ = Vec::Ones(st.n_dim);
+    plus_jac_.resize(static_cast<std::size_t>(st.num_vars));
+  }
+
+  /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
+  /// Returns false when a residual is not evaluable or not finite.
+  bool evaluate(bool jacobians, int threads, double& cost) {
+    if (jacobians) {
+      for (int v = 0; v < st_.num_vars; ++v) {
+        if (st_.kind[static_cast<std::size_t>(v)] == core::ManifoldKind::kEuclidean) continue;
+        auto& pj = plus_jac_[static_cast<std::size_t>(v)];
+        const auto& pb = p_.parameter_block(st_.block_of_var[static_cast<std::size_t>(v)]);
+        pj.resize(static_cast<std::size_t>(pb.info.size * pb.info.tangent_size));
+        manifold_plus_jacobian(pb.info, pb.data, pj.data());
+      }
+    }
+    const int nr = static_cast<int>(st_.res_id.size());
+    std::vector<double> part(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
+    std::vector<char> okv(part.size(), 1);
+    parallel_for(threads, nr, [&](int t, int b, int e) {
+      std::vector<double> tmp, rr;
+      double* amb[16];
+      const double* par[16];
+      double c = 0;
+      for (int i = b; i < e; ++i) {
+        const auto& rb = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]);
+        const int m = rb.num_residuals;
+        const int s0 = st_.slot_begin[static_cast<std::size_t>(i)];
+        double* r;
+        if (jacobians) {
+          r = r_.data() + st_.row[static_cast<std::size_t>(i)];
+        } else {
+          rr.resize(static_cast<std::size_t>(m));
+          r = rr.data();
+        }
+        std::size_t need = 0;
+        for (int k = 0; k < rb.num_blocks; ++k) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s0 + k)];
+          par[k] = p_.parameter_block(st_.slot_block[static_cast<std::size_t>(s0 + k)]).data;
+          if (jacobians && v >= 0 && st_.kind[static_cast<std::size_t>(v)] != core::ManifoldKind::kEuclidean)
+            need += static_cast<std::size_t>(m * st_.asize[static_cast<std::size_t>(v)]);
+        }
+        tmp.resize(need);
+        std::size_t used = 0;
+        for (int k = 0; k < rb.num_blocks; ++k) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s0 + k)];
+          if (!jacobians || v < 0) {
+            amb[k] = nullptr;
+          } else if (st_.kind[static_cast<std::size_t>(v)] == core::ManifoldKind::kEuclidean) {
+            amb[k] = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s0 + k)];
+          } else {
+            amb[k] = tmp.data() + used;
+            used += static_cast<std::size_t>(m * st_.asize[static_cast<std::size_t>(v)]);
+          }
+        }
+        if (!p_.group(rb.group).evaluate(rb.index, par, r, jacobians ? amb : nullptr)) {
+          okv[static_cast<std::size_t>(t)] = 0;
+          return;
+        }
+        double s = 0;
+        for (int k = 0; k < m; ++k) s += r[k] * r[k];
+        if (!std::isfinite(s)) {
+          okv[static_cast<std::size_t>(t)] = 0;
+          return;
+        }
+        double rho[3];
+        rb.loss.evaluate(s, rho);
+        c += 0.5 * rho[0];
+        if (!jacobians) continue;
+        // tangent Jacobians, fixed columns
+        for (int k = 0; k < rb.num_blocks; ++k) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s0 + k)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], as = st_.asize[static_cast<std::size_t>(v)];
+          double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s0 + k)];
+          if (st_.kind[static_cast<std::size_t>(v)] != core::ManifoldKind::kEuclidean) {
+            const double* P = plus_jac_[static_cast<std::size_t>(v)].data();
+            for (int row = 0; row < m; ++row)
+              for (int col = 0; col < ts; ++col) {
+                double acc = 0;
+                for (int q = 0; q < as; ++q) acc += amb[k][row * as + q] * P[q * ts + col];
+                J[row * ts + col] = acc;
+              }
+          }
+          const int off = st_.offset[static_cast<std::size_t>(v)];
+          for (int col = 0; col < ts; ++col)
+            if (st_.fixed[static_cast<std::size_t>(off + col)])
+              for (int row = 0; row < m; ++row) J[row * ts + col] = 0.0;
+        }
+        // robust correction (Triggs et al.)
+        if (rb.loss.kind != LossKind::kNone) {
+          const double sq = std::sqrt(std::max(rho[1], 0.0));
+          double alpha = 0.0;
+          if (s > 0.0 && rho[2] > 0.0) {
+            alpha = 1.0 - std::sqrt(1.0 + 2.0 * s * rho[2] / rho[1]);
+          }
+          const double rscale = sq / (1.0 - alpha);
+          for (int k = 0; k < rb.num_blocks; ++k) {
+            const int v = st_.slot_var[static_cast<std::size_t>(s0 + k)];
+            if (v < 0) continue;
+            const int ts = st_.tsize[static_cast<std::size_t>(v)];
+            double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s0 + k)];
+            for (int col = 0; col < ts; ++col) {
+              double rj = 0;
+              for (int row = 0; row < m; ++row) rj += r[row] * J[row * ts + col];
+              for (int row = 0; row < m; ++row)
+                J[row * ts + col] = sq * (J[row * ts + col] - (s > 0 ? alpha / s : 0.0) * r[row] * rj);
+            }
+          }
+          for (int row = 0; row < m; ++row) r[row] *= rscale;
+        }
+      }
+      part[static_cast<std::size_t>(t)] = c;
+    });
+    cost = 0;
+    for (std::size_t t = 0; t < part.size(); ++t) {
+      if (!okv[t]) {
+        cost = std::numeric_limits<double>::infinity();
+        return false;
+      }
+      cost += part[t];
+    }
+    if (!std::isfinite(cost)) return false;
+    if (jacobians) {
+      jacobi_applied_ = false;
+      compute_column_norms(threads);
+    }
+    return true;
+  }
+
+  /// Scale every Jacobian column c by 1/(1 + |J_c|) (Ceres' Jacobi scaling).
+  void apply_jacobi_scaling(int threads) {
+    for (Idx c = 0; c < st_.n_dim; ++c) scale_[c] = 1.0 / (1.0 + std::sqrt(col_norm2_[c]));
+    const int nr = static_cast<int>(st_.res_id.size());
+    parallel_for(threads, nr, [&](int, int b, int e) {
+      for (int i = b; i < e; ++i) {
+        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
+        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+          double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
+          for (int row = 0; row < m; ++row)
+            for (int col = 0; col < ts; ++col) J[row * ts + col] *= scale_[off + col];
+        }
+      }
+    });
+    for (Idx c = 0; c < st_.n_dim; ++c) col_norm2_[c] *= scale_[c] * scale_[c];
+    jacobi_applied_ = true;
+  }
+
+  /// g = Jᵀ r (tangent, in the current scaling).
+  Vec gradient(int threads) const {
+    const int nr = static_cast<int>(st_.res_id.size());
+    const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
+    std::vector<Vec> part(static_cast<std::size_t>(nt), Vec::Zero(st_.n_dim));
+    parallel_for(nt, nr, [&](int t, int b, int e) {
+      Vec& g = part[static_cast<std::size_t>(t)];
+      for (int i = b; i < e; ++i) {
+        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
+        const double* r = r_.data() + st_.row[static_cast<std::size_t>(i)];
+        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+          const double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
+          for (int row = 0; row < m; ++row)
+            for (int col = 0; col < ts; ++col) g[off + col] += J[row * ts + col] * r[row];
+        }
+      }
+    });
+    Vec g = Vec::Zero(st_.n_dim);
+    for (const auto& p : part) g += p;
+    return g;
+  }
+
+  /// ½|r + J dx|² (model cost, current scaling).
+  double model_cost(const Vec& dx, int threads) const {
+    const int nr = static_cast<int>(st_.res_id.size());
+    std::vector<double> part(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
+    parallel_for(threads, nr, [&](int t, int b, int e) {
+      double c = 0;
+      double y[64];
+      for (int i = b; i < e; ++i) {
+        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
+        const double* r = r_.data() + st_.row[static_cast<std::size_t>(i)];
+        std::vector<double> big;
+        double* yy = y;
+        if (m > 64) {
+          big.resize(static_cast<std::size_t>(m));
+          yy = big.data();
+        }
+        for (int row = 0; row < m; ++row) yy[row] = r[row];
+        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+          const double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
+          for (int row = 0; row < m; ++row)
+            for (int col = 0; col < ts; ++col) yy[row] += J[row * ts + col] * dx[off + col];
+        }
+        for (int row = 0; row < m; ++row) c += yy[row] * yy[row];
+      }
+      part[static_cast<std::size_t>(t)] = 0.5 * c;
+    });
+    double c = 0;
+    for (double v : part) c += v;
+    return c;
+  }
+
+  const std::vector<double>& residuals() const noexcept { return r_; }
+  const std::vector<double>& jacobian_values() const noexcept { return jac_; }
+  const Vec& column_norms2() const noexcept { return col_norm2_; }
+  const Vec& scale() const noexcept { return scale_; }
+  bool jacobi_applied() const noexcept { return jacobi_applied_; }
+  const Structure& structure() const noexcept { return st_; }
+
+ private:
+  void compute_column_norms(int threads) {
+    const int nr = static_cast<int>(st_.res_id.size());
+    const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
+    std::vector<Vec> part(static_cast<std::size_t>(nt), Vec::Zero(st_.n_dim));
+    parallel_for(nt, nr, [&](int t, int b, int e) {
+      Vec& g = part[static_cast<std::size_t>(t)];
+      for (int i = b; i < e; ++i) {
+        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
+        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+          const double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
+          for (int row = 0; row < m; ++row)
+            for (int col = 0; col < ts; ++col) g[off + col] += J[row * ts + col] * J[row * ts + col];
+        }
+      }
+    });
+    col_norm2_ = Vec::Zero(st_.n_dim);
+    for (const auto& p : part) col_norm2_ += p;
+    scale_.setOnes(st_.n_dim);
+  }
+
+  const Problem& p_;
+  const Structure& st_;
+  std::vector<double> r_, jac_;
+  std::vector<std::vector<double>> plus_jac_;
+  Vec col_norm2_, scale_;
+  bool jacobi_applied_ = false;
+};
+
+}  // namespace iso::solve::detail

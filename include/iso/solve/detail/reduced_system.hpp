@@ -1,0 +1,401 @@
+#pragma once
+// The normal equations N δx = -g with Schur elimination of the e blocks (when there are any) and the
+// reduced system S solved dense, sparse or by PCG. Private to module solve.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "iso/core/status.hpp"
+#include "iso/solve/detail/normal_equations.hpp"
+#include "iso/solve/detail/parallel.hpp"
+#include "iso/solve/linear.hpp"
+
+namespace iso::solve::detail {
+
+class ReducedSystem {
+ public:
+  ReducedSystem(const Structure& st, linear::ReducedSolver solver) : st_(st), solver_(solver) {
+    s_.assign(static_cast<std::size_t>(st.s_size), 0.0);
+    w_.assign(static_cast<std::size_t>(st.w_size), 0.0);
+    const int ne = st.num_vars - st.num_f;
+    e_bad_.assign(static_cast<std::size_t>(ne), 0);
+    vinv_off_.resize(static_cast<std::size_t>(ne));
+    Idx o = 0;
+    for (int j = 0; j < ne; ++j) {
+      vinv_off_[static_cast<std::size_t>(j)] = o;
+      const int t = st.tsize[static_cast<std::size_t>(st.num_f + j)];
+      o += static_cast<Idx>(t) * t;
+    }
+    vinv_.assign(static_cast<std::size_t>(o), 0.0);
+    ge_.assign(static_cast<std::size_t>(st.n_dim - st.nf_dim), 0.0);
+  }
+
+  /// Build S and the reduced gradient for N + diag(D) from the linearisation.
+  void build(const Linearization& lin, const Vec& D, int threads) {
+    const int ne = st_.num_vars - st_.num_f;
+    const int nt = std::max(1, threads);
+    bufs_.resize(static_cast<std::size_t>(nt - 1));
+    for (auto& b : bufs_) b.assign(s_.size(), 0.0);
+    std::fill(s_.begin(), s_.end(), 0.0);
+    std::vector<Vec> gf(static_cast<std::size_t>(nt), Vec::Zero(st_.nf_dim));
+    std::vector<Vec> gred(static_cast<std::size_t>(nt), Vec::Zero(st_.nf_dim));
+    auto buf = [&](int t) { return t == 0 ? s_.data() : bufs_[static_cast<std::size_t>(t - 1)].data(); };
+    std::fill(e_bad_.begin(), e_bad_.end(), 0);
+    const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
+    const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
+    parallel_for(nt, ne, [&](int t, int b, int e) {
+      if (fixed239)
+        eliminate<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (fixed236)
+        eliminate<2, 3, 6>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else
+        eliminate<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
+                                                                  gred[static_cast<std::size_t>(t)]);
+    });
+    const int nfree = static_cast<int>(st_.free_res.size());
+    if (nfree > 0) {
+      parallel_for(nt, nfree, [&](int t, int b, int e) {
+        for (int k = b; k < e; ++k)
+          add_ff<Eigen::Dynamic, Eigen::Dynamic>(lin, st_.free_res[static_cast<std::size_t>(k)], buf(t), gf[static_cast<std::size_t>(t)]);
+      });
+    }
+    for (auto& bb : bufs_) {
+      const std::size_t n = s_.size();
+      for (std::size_t i = 0; i < n; ++i) s_[i] += bb[i];
+    }
+    g_f_ = Vec::Zero(st_.nf_dim);
+    rhs_ = Vec::Zero(st_.nf_dim);
+    for (int t = 0; t < nt; ++t) {
+      g_f_ += gf[static_cast<std::size_t>(t)];
+      rhs_ += gred[static_cast<std::size_t>(t)];
+    }
+    rhs_ += g_f_;  // reduced gradient g_f - W V⁻¹ g_e
+    // diagonal of the f blocks
+    for (int a = 0; a < st_.num_f; ++a) {
+      const int ta = st_.tsize[static_cast<std::size_t>(a)], off = st_.offset[static_cast<std::size_t>(a)];
+      double* B = s_.data() + st_.diag_off[static_cast<std::size_t>(a)];
+      const Idx stride = st_.stride(a);
+      for (int i = 0; i < ta; ++i) B[i * stride + i] += D[off + i];
+    }
+  }
+
+  /// Index of an e block whose N_ee is singular, or -1.
+  int bad_e_block() const {
+    for (std::size_t j = 0; j < e_bad_.size(); ++j)
+      if (e_bad_[j]) return static_cast<int>(j);
+    return -1;
+  }
+
+  /// Factorise S (dense LLT or sparse LDLT). PCG: no-op.
+  core::Status factorize() {
+    if (st_.nf_dim == 0 || solver_ == linear::ReducedSolver::kPcg) return {};
+    if (solver_ == linear::ReducedSolver::kDense) {
+      dense_ = Eigen::Map<Eigen::MatrixXd>(s_.data(), st_.nf_dim, st_.nf_dim);
+      llt_.compute(dense_);  // reads the lower triangle (= the stored upper blocks, transposed)
+      if (llt_.info() != Eigen::Success) return core::Status::rank_deficient("reduced normal equations are not positive definite");
+      return {};
+    }
+    if (!sparse_ready_) {
+      std::vector<Eigen::Triplet<double>> trip;
+      for (const auto& pr : st_.pairs) {
+        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+        const int oa = st_.offset[static_cast<std::size_t>(pr.a)], ob = st_.offset[static_cast<std::size_t>(pr.b)];
+        for (int i = 0; i < ta; ++i)
+          for (int j = 0; j < tb; ++j) {
+            const int row = ob + j, col = oa + i;  // transposed: lower triangle
+            if (row < col) continue;
+            trip.emplace_back(row, col, static_cast<double>(pr.off + static_cast<Idx>(i) * tb + j) + 0.25);
+          }
+      }
+      sp_.resize(st_.nf_dim, st_.nf_dim);
+      sp_.setFromTriplets(trip.begin(), trip.end());
+      sp_.makeCompressed();
+      sp_map_.resize(static_cast<std::size_t>(sp_.nonZeros()));
+      for (Idx k = 0; k < sp_.nonZeros(); ++k) sp_map_[static_cast<std::size_t>(k)] = static_cast<Idx>(sp_.valuePtr()[k]);
+      fill_sparse();
+      ldlt_.analyzePattern(sp_);
+      sparse_ready_ = true;
+    } else {
+      fill_sparse();
+    }
+    ldlt_.factorize(sp_);
+    if (ldlt_.info() != Eigen::Success) return core::Status::rank_deficient("sparse factorisation of the reduced system failed");
+    const Vec d = ldlt_.vectorD();
+    if (d.size() > 0 && (d.minCoeff() <= 1e-14 * d.cwiseAbs().maxCoeff()))
+      return core::Status::rank_deficient("reduced normal equations are not positive definite");
+    return {};
+  }
+
+  /// Solve S X = B with the factorisation (dense / sparse) or PCG column by column.
+  Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& B, int* iterations = nullptr, int max_it = 500,
+                                double tol = 1e-9) const {
+    if (st_.nf_dim == 0) return Eigen::MatrixXd(0, B.cols());
+    if (solver_ == linear::ReducedSolver::kDense) return llt_.solve(B);
+    if (solver_ == linear::ReducedSolver::kSparse) return ldlt_.solve(B);
+    Eigen::MatrixXd X(B.rows(), B.cols());
+    int it_total = 0;
+    for (Idx c = 0; c < B.cols(); ++c) {
+      int it = 0;
+      X.col(c) = pcg(B.col(c), max_it, tol, it);
+      it_total += it;
+    }
+    if (iterations) *iterations = it_total;
+    return X;
+  }
+
+  /// Full step: dx = -(N + D)⁻¹ g (tangent, current scaling). Precondition: build + factorize.
+  Vec solve_step(int threads, int& linear_iterations, int max_it, double tol) const {
+    Vec dx = Vec::Zero(st_.n_dim);
+    linear_iterations = 1;
+    if (st_.nf_dim > 0) {
+      Eigen::MatrixXd b = -rhs_;
+      dx.head(st_.nf_dim) = solve_reduced(b, &linear_iterations, max_it, tol).col(0);
+    }
+    back_substitute(dx, threads);
+    return dx;
+  }
+
+  /// dx_e = -V⁻¹ (g_e + Wᵀ dx_f) for every e block.
+  void back_substitute(Vec& dx, int threads) const {
+    const int ne = st_.num_vars - st_.num_f;
+    parallel_for(threads, ne, [&](int, int b, int e) {
+      for (int j = b; j < e; ++j) {
+        const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+        Vec acc = Eigen::Map<const Vec>(ge_.data() + (off - st_.nf_dim), te);
+        for (int p = st_.e_nb_begin[static_cast<std::size_t>(j)]; p < st_.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p) {
+          const int a = st_.e_nb[static_cast<std::size_t>(p)], ta = st_.tsize[static_cast<std::size_t>(a)];
+          Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> W(
+              w_.data() + st_.w_offset[static_cast<std::size_t>(p)], ta, te);
+          acc.noalias() += W.transpose() * dx.segment(st_.offset[static_cast<std::size_t>(a)], ta);
+        }
+        dx.segment(off, te).noalias() = -(vinv(j) * acc);
+      }
+    });
+  }
+
+  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> vinv(int j) const {
+    const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
+    return {vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te};
+  }
+  /// W block (f var a at nb position p of e block j): ta x te, row-major.
+  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> w_block(int p) const {
+    const int a = st_.e_nb[static_cast<std::size_t>(p)];
+    int j = static_cast<int>(std::upper_bound(st_.e_nb_begin.begin(), st_.e_nb_begin.end(), p) - st_.e_nb_begin.begin()) - 1;
+    const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
+    return {w_.data() + st_.w_offset[static_cast<std::size_t>(p)], st_.tsize[static_cast<std::size_t>(a)], te};
+  }
+  const Vec& gradient_f() const noexcept { return g_f_; }
+  Eigen::Map<const Vec> gradient_e() const { return {ge_.data(), static_cast<Idx>(ge_.size())}; }
+  /// S as a dense symmetric matrix (for rank analysis; copies).
+  Eigen::MatrixXd dense_s() const {
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(st_.nf_dim, st_.nf_dim);
+    if (st_.dense) {
+      S = Eigen::Map<const Eigen::MatrixXd>(s_.data(), st_.nf_dim, st_.nf_dim);
+      S.triangularView<Eigen::StrictlyUpper>() = S.transpose();
+      return S;
+    }
+    for (const auto& pr : st_.pairs) {
+      const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> B(s_.data() + pr.off, ta, tb);
+      S.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb) = B;
+      if (pr.a != pr.b) S.block(st_.offset[static_cast<std::size_t>(pr.b)], st_.offset[static_cast<std::size_t>(pr.a)], tb, ta) = B.transpose();
+    }
+    return S;
+  }
+
+ private:
+  template <int kF>
+  using FBlock = Eigen::Map<Eigen::Matrix<double, kF, kF, Eigen::RowMajor>, 0, Eigen::OuterStride<>>;
+
+  template <int kR, int kF>
+  void add_ff(const Linearization& lin, int i, double* S, Vec& gf) const {
+    using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
+    const int m = static_cast<int>(st_.row.size()) > i + 1 ? st_.row[static_cast<std::size_t>(i) + 1] - st_.row[static_cast<std::size_t>(i)]
+                                                        : st_.num_rows - st_.row[static_cast<std::size_t>(i)];
+    const double* jac = lin.jacobian_values().data();
+    Eigen::Map<const Eigen::Matrix<double, kR, 1>> r(lin.residuals().data() + st_.row[static_cast<std::size_t>(i)], m);
+    const int s0 = st_.slot_begin[static_cast<std::size_t>(i)], s1 = st_.slot_begin[static_cast<std::size_t>(i) + 1];
+    Idx pp = st_.ff_begin[static_cast<std::size_t>(i)];
+    for (int s = s0; s < s1; ++s) {
+      const int va = st_.slot_var[static_cast<std::size_t>(s)];
+      if (va < 0 || va >= st_.num_f) continue;
+      const int ta = st_.tsize[static_cast<std::size_t>(va)];
+      Eigen::Map<const MatF> Fa(jac + st_.slot_jac[static_cast<std::size_t>(s)], m, ta);
+      gf.segment(st_.offset[static_cast<std::size_t>(va)], ta).noalias() += Fa.transpose() * r;
+      for (int t = s; t < s1; ++t) {
+        const int vb = st_.slot_var[static_cast<std::size_t>(t)];
+        if (vb < 0 || vb >= st_.num_f) continue;
+        const int tb = st_.tsize[static_cast<std::size_t>(vb)];
+        Eigen::Map<const MatF> Fb(jac + st_.slot_jac[static_cast<std::size_t>(t)], m, tb);
+        const Idx off = st_.ff_off[static_cast<std::size_t>(pp)];
+        if (!st_.ff_transposed[static_cast<std::size_t>(pp)]) {
+          FBlock<kF> B(S + off, ta, tb, Eigen::OuterStride<>(st_.stride(vb)));
+          B.noalias() += Fa.transpose() * Fb;
+        } else {
+          FBlock<kF> B(S + off, tb, ta, Eigen::OuterStride<>(st_.stride(va)));
+          B.noalias() += Fb.transpose() * Fa;
+        }
+        ++pp;
+      }
+    }
+  }
+
+  template <int kR, int kE, int kF>
+  void eliminate(const Linearization& lin, const Vec& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
+    using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
+    using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
+    using MatW = Eigen::Matrix<double, kF, kE, Eigen::RowMajor>;
+    using MatV = Eigen::Matrix<double, kE, kE, Eigen::RowMajor>;
+    using VecE = Eigen::Matrix<double, kE, 1>;
+    const double* jac = lin.jacobian_values().data();
+    const double* res = lin.residuals().data();
+    std::vector<double> tbuf;
+    for (int j = jb; j < je; ++j) {
+      const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], offe = st_.offset[static_cast<std::size_t>(v)];
+      MatV V = MatV::Zero(te, te);
+      VecE g = VecE::Zero(te);
+      V.diagonal() += D.segment(offe, te);
+      const int nb0 = st_.e_nb_begin[static_cast<std::size_t>(j)], nbn = st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - nb0;
+      for (int p = 0; p < nbn; ++p) {
+        const int a = st_.e_nb[static_cast<std::size_t>(nb0 + p)];
+        Eigen::Map<MatW>(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + p)], st_.tsize[static_cast<std::size_t>(a)], te).setZero();
+      }
+      for (int q = st_.e_res_begin[static_cast<std::size_t>(j)]; q < st_.e_res_begin[static_cast<std::size_t>(j) + 1]; ++q) {
+        const int i = st_.e_res[static_cast<std::size_t>(q)];
+        const int m = (i + 1 < static_cast<int>(st_.row.size()) ? st_.row[static_cast<std::size_t>(i) + 1] : st_.num_rows) -
+                      st_.row[static_cast<std::size_t>(i)];
+        const int se = st_.res_e_slot[static_cast<std::size_t>(i)];
+        Eigen::Map<const MatE> E(jac + st_.slot_jac[static_cast<std::size_t>(se)], m, te);
+        Eigen::Map<const Eigen::Matrix<double, kR, 1>> r(res + st_.row[static_cast<std::size_t>(i)], m);
+        V.noalias() += E.transpose() * E;
+        g.noalias() += E.transpose() * r;
+        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int va = st_.slot_var[static_cast<std::size_t>(s)];
+          if (va < 0 || va >= st_.num_f) continue;
+          const int ta = st_.tsize[static_cast<std::size_t>(va)];
+          Eigen::Map<const MatF> F(jac + st_.slot_jac[static_cast<std::size_t>(s)], m, ta);
+          Eigen::Map<MatW> Wp(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + st_.e_slot_pos[static_cast<std::size_t>(s)])], ta, te);
+          Wp.noalias() += F.transpose() * E;
+        }
+        add_ff<kR, kF>(lin, i, S, gf);
+      }
+      Eigen::LLT<MatV> llt(V);
+      Eigen::Map<MatV> Vi(vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te);
+      Eigen::Map<VecE>(ge_.data() + (offe - st_.nf_dim), te) = g;
+      if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(V.diagonal().maxCoeff() + 1e-300))) {
+        e_bad_[static_cast<std::size_t>(j)] = 1;
+        Vi.setZero();
+        continue;
+      }
+      Vi = llt.solve(MatV::Identity(te, te));
+      // T_p = W_p V⁻¹
+      std::size_t need = 0;
+      for (int p = 0; p < nbn; ++p) need += static_cast<std::size_t>(st_.tsize[static_cast<std::size_t>(st_.e_nb[static_cast<std::size_t>(nb0 + p)])] * te);
+      tbuf.resize(need);
+      std::size_t to = 0;
+      std::vector<std::size_t> toff(static_cast<std::size_t>(nbn));
+      for (int p = 0; p < nbn; ++p) {
+        const int a = st_.e_nb[static_cast<std::size_t>(nb0 + p)], ta = st_.tsize[static_cast<std::size_t>(a)];
+        Eigen::Map<const MatW> Wp(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + p)], ta, te);
+        Eigen::Map<MatW> Tp(tbuf.data() + to, ta, te);
+        Tp.noalias() = Wp * Vi;
+        gred.segment(st_.offset[static_cast<std::size_t>(a)], ta).noalias() -= Tp * g;
+        toff[static_cast<std::size_t>(p)] = to;
+        to += static_cast<std::size_t>(ta * te);
+      }
+      Idx pp = st_.e_pair_begin[static_cast<std::size_t>(j)];
+      for (int p = 0; p < nbn; ++p) {
+        const int a = st_.e_nb[static_cast<std::size_t>(nb0 + p)], ta = st_.tsize[static_cast<std::size_t>(a)];
+        Eigen::Map<const MatW> Tp(tbuf.data() + toff[static_cast<std::size_t>(p)], ta, te);
+        for (int q = p; q < nbn; ++q) {
+          const int b = st_.e_nb[static_cast<std::size_t>(nb0 + q)], tb = st_.tsize[static_cast<std::size_t>(b)];
+          Eigen::Map<const MatW> Wq(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + q)], tb, te);
+          FBlock<kF> B(S + st_.e_pair_off[static_cast<std::size_t>(pp)], ta, tb, Eigen::OuterStride<>(st_.stride(b)));
+          B.noalias() -= Tp * Wq.transpose();
+          ++pp;
+        }
+      }
+    }
+  }
+
+  void fill_sparse() {
+    double* val = sp_.valuePtr();
+    for (std::size_t k = 0; k < sp_map_.size(); ++k) val[k] = s_[static_cast<std::size_t>(sp_map_[k])];
+  }
+
+  // y = S x with the stored upper blocks.
+  void multiply(const Vec& x, Vec& y) const {
+    y.setZero(st_.nf_dim);
+    for (const auto& pr : st_.pairs) {
+      const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+      const int oa = st_.offset[static_cast<std::size_t>(pr.a)], ob = st_.offset[static_cast<std::size_t>(pr.b)];
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> B(s_.data() + pr.off, ta, tb);
+      y.segment(oa, ta).noalias() += B * x.segment(ob, tb);
+      if (pr.a != pr.b) y.segment(ob, tb).noalias() += B.transpose() * x.segment(oa, ta);
+    }
+  }
+
+  Vec pcg(const Vec& b, int max_it, double tol, int& iterations) const {
+    // block-Jacobi (Schur-Jacobi) preconditioner: inverse diagonal blocks of S
+    std::vector<Eigen::MatrixXd> pre(static_cast<std::size_t>(st_.num_f));
+    for (int a = 0; a < st_.num_f; ++a) {
+      const int ta = st_.tsize[static_cast<std::size_t>(a)];
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> B(
+          s_.data() + st_.diag_off[static_cast<std::size_t>(a)], ta, ta);
+      Eigen::MatrixXd Bs = B;
+      Eigen::LDLT<Eigen::MatrixXd> ldlt(Bs);
+      pre[static_cast<std::size_t>(a)] = ldlt.solve(Eigen::MatrixXd::Identity(ta, ta));
+    }
+    auto precond = [&](const Vec& r, Vec& z) {
+      z.resize(r.size());
+      for (int a = 0; a < st_.num_f; ++a) {
+        const int ta = st_.tsize[static_cast<std::size_t>(a)], oa = st_.offset[static_cast<std::size_t>(a)];
+        z.segment(oa, ta).noalias() = pre[static_cast<std::size_t>(a)] * r.segment(oa, ta);
+      }
+    };
+    Vec x = Vec::Zero(b.size()), r = b, z, p, q;
+    precond(r, z);
+    p = z;
+    double rz = r.dot(z);
+    const double bnorm = b.norm();
+    iterations = 0;
+    if (bnorm == 0.0) return x;
+    for (int it = 0; it < max_it; ++it) {
+      multiply(p, q);
+      const double pq = p.dot(q);
+      if (!(pq > 0)) break;
+      const double alpha = rz / pq;
+      x.noalias() += alpha * p;
+      r.noalias() -= alpha * q;
+      iterations = it + 1;
+      if (r.norm() <= tol * bnorm) break;
+      precond(r, z);
+      const double rz_new = r.dot(z);
+      p = z + (rz_new / rz) * p;
+      rz = rz_new;
+    }
+    return x;
+  }
+
+  const Structure& st_;
+  linear::ReducedSolver solver_;
+  std::vector<double> s_, w_, vinv_, ge_;
+  std::vector<std::vector<double>> bufs_;
+  std::vector<Idx> vinv_off_;
+  std::vector<char> e_bad_;
+  Vec g_f_, rhs_;
+  Eigen::MatrixXd dense_;
+  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;
+  Eigen::SparseMatrix<double> sp_;
+  std::vector<Idx> sp_map_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
+  bool sparse_ready_ = false;
+};
+
+}  // namespace iso::solve::detail
