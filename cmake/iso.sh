@@ -26,18 +26,24 @@ ensure_packages() {
 }
 
 jobs=$(nproc 2>/dev/null || echo 2)
-build() {  # $1 = preset
+build() {  # $1 = preset, $2... = targets (default: all)
   if [ ! -f "build/$1/CMakeCache.txt" ]; then
     cmake --preset "$1" >&2
   fi
-  cmake --build --preset "$1" -j "$jobs"
+  local preset="$1"
+  shift
+  if [ $# -gt 0 ]; then
+    cmake --build --preset "$preset" -j "$jobs" --target "$@"
+  else
+    cmake --build --preset "$preset" -j "$jobs"
+  fi
 }
 
 cmd="${1:-demo}"
 case "$cmd" in
   demo)
     ensure_packages
-    build dev >&2
+    build dev iso_demo >&2
     ./build/dev/examples/iso_demo
     ;;
   test)
@@ -52,7 +58,7 @@ case "$cmd" in
     ;;
   bench)
     ensure_packages
-    build dev
+    build dev iso_bench
     ./build/dev/bench/iso_bench "${@:2}"
     ;;
   *)
