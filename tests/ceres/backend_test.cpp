@@ -105,6 +105,11 @@ TEST_CASE("manifold blocks with fixed subsets behave alike in both backends") {
   DOCTEST_CHECK((qa->q - *qb).cwiseAbs().maxCoeff() <= 1e-6 * qa->q.cwiseAbs().maxCoeff());
 }
 
+// Not built under AddressSanitizer: Debian's static libceres.a carries its own instantiations of Eigen's
+// BDCSVD (used by ceres::Covariance's dense SVD path); the linker merges them with this TU's
+// sanitizer-instrumented ones (same mangled names, ODR), and ASan then reports a bad-free inside
+// Eigen's aligned allocation. The same check runs in the dev configuration.
+#if !defined(__SANITIZE_ADDRESS__)
 TEST_CASE("ceres::Covariance agrees with the Schur-path Qxx on a bundle block") {
   auto d = iso_examples::simulate_bal(5, 30, 3);
   Problem p;
@@ -119,6 +124,7 @@ TEST_CASE("ceres::Covariance agrees with the Schur-path Qxx on a bundle block") 
   REQUIRE(qc.ok());
   DOCTEST_CHECK((qi->q - *qc).cwiseAbs().maxCoeff() <= 1e-6 * qi->q.cwiseAbs().maxCoeff());
 }
+#endif
 
 TEST_CASE("BAL ladybug-49: same initial cost as Ceres, iso LM no worse after 20 iterations") {
   auto d = iso_examples::read_bal(ISO_REQUIRE_DATA("bal/problem-49-7776-pre.txt"));
