@@ -16,13 +16,15 @@ option(ISO_INSTALL "Generate the install rules" ${_iso_top})
 set(ISO_WITH_CERES "AUTO" CACHE STRING "Build the optional iso::ceres backend module: AUTO, ON or OFF")
 set_property(CACHE ISO_WITH_CERES PROPERTY STRINGS AUTO ON OFF)
 
-if(ISO_BUILD_TESTS)
+option(ISO_CHECK_HEADERS "Test that every public header compiles on its own (with the tests)" ${ISO_BUILD_TESTS})
+if(ISO_BUILD_TESTS AND ISO_CHECK_HEADERS)
   # Every public header gets a verify target compiling it alone (test "headers: ...").
   set(CMAKE_VERIFY_INTERFACE_HEADER_SETS ON)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # project files and JSON reports (modules io, report)
 
 set(ISO_HAVE_CERES OFF)
 if(NOT ISO_WITH_CERES STREQUAL "OFF")
@@ -50,8 +52,10 @@ iso_add_module(method      DEPENDS core lie camera geodesy solve trajectory fram
 iso_add_module(imu         DEPENDS core lie solve)
 iso_add_module(simulation  DEPENDS core lie camera geodesy solve trajectory frames observation method imu)
 iso_add_module(planning    DEPENDS core lie camera geodesy frames method simulation)
-iso_add_module(io          DEPENDS core lie camera geodesy solve trajectory frames observation method imu simulation)
-iso_add_module(report      DEPENDS core lie camera geodesy solve trajectory frames observation method imu simulation planning io)
+iso_add_module(io          DEPENDS core lie camera geodesy solve trajectory frames observation method imu simulation
+                           THIRD_PARTY nlohmann LINK nlohmann_json::nlohmann_json)
+iso_add_module(report      DEPENDS core lie camera geodesy solve trajectory frames observation method imu simulation planning io
+                           THIRD_PARTY nlohmann LINK nlohmann_json::nlohmann_json)
 if(ISO_HAVE_CERES)
   iso_add_module(ceres     DEPENDS core lie solve THIRD_PARTY ceres LINK Ceres::ceres)
 else()

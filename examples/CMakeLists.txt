@@ -9,6 +9,7 @@ function(iso_add_example name source)
   endif()
 endfunction()
 
+add_subdirectory(common)
 iso_add_example(iso_demo demo/iso_demo.cpp LIBS iso::iso)
 add_subdirectory(convert)
 add_subdirectory(camera)

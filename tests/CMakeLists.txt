@@ -16,6 +16,10 @@ if(ISO_HAVE_CERES)
   target_compile_definitions(iso_test_support INTERFACE ISO_TEST_HAVE_CERES=1)
 endif()
 
+# The one test instantiation of method::orient (LM + dense Schur), linked into every test program.
+add_library(iso_test_orient STATIC support/orient.cpp)
+target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support)
+
 # iso_add_module_tests(<module>): builds tests/<module>/*.cpp into iso_<module>_tests.
 function(iso_add_module_tests m)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${m}/*.cpp")
@@ -24,7 +28,7 @@ function(iso_add_module_tests m)
   endif()
   add_executable(iso_${m}_tests ${sources} $<TARGET_OBJECTS:iso_test_main>)
   # Tests may use any module (the layering rules bind headers, not tests).
-  target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support)
+  target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient)
   doctest_discover_tests(iso_${m}_tests TEST_PREFIX "${m}/"
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${m}")
 endfunction()
@@ -43,17 +47,21 @@ add_test(NAME "layering: the check catches the three deliberate violations of th
 set_tests_properties("layering: the check catches the three deliberate violations of the fixture"
   PROPERTIES PASS_REGULAR_EXPRESSION "layering: 4 headers checked, 3 violations")
 
-# Every public header compiles on its own: CMake verify-interface-header-sets, one TU per header.
-add_test(NAME "headers: every public header compiles on its own"
-  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target all_verify_interface_header_sets)
-set_tests_properties("headers: every public header compiles on its own" PROPERTIES TIMEOUT 1800 RUN_SERIAL ON)
-add_test(NAME "headers: fixture with a non-self-contained header fails"
-  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/support/header_fixture"
-          "${CMAKE_CURRENT_BINARY_DIR}/header_fixture" --build-generator "${CMAKE_GENERATOR}"
-          --build-target all_verify_interface_header_sets
-          --build-options "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
-set_tests_properties("headers: fixture with a non-self-contained header fails"
-  PROPERTIES PASS_REGULAR_EXPRESSION "needs_vector.hpp[^\n]*error")
+# (ISO_CHECK_HEADERS: on in the dev preset; the ASan preset turns it off, its C++20 coverage comes
+# from the tests, which include every header.)
+if(ISO_CHECK_HEADERS)
+  # Every public header compiles on its own: CMake verify-interface-header-sets, one TU per header.
+  add_test(NAME "headers: every public header compiles on its own"
+    COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target all_verify_interface_header_sets)
+  set_tests_properties("headers: every public header compiles on its own" PROPERTIES TIMEOUT 1800 RUN_SERIAL ON)
+  add_test(NAME "headers: fixture with a non-self-contained header fails"
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/support/header_fixture"
+            "${CMAKE_CURRENT_BINARY_DIR}/header_fixture" --build-generator "${CMAKE_GENERATOR}"
+            --build-target all_verify_interface_header_sets
+            --build-options "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+  set_tests_properties("headers: fixture with a non-self-contained header fails"
+    PROPERTIES PASS_REGULAR_EXPRESSION "needs_vector.hpp[^\n]*error")
+endif()
 
 # ---- Install and consume ---------------------------------------------------------------------------
 if(ISO_INSTALL)

@@ -1,10 +1,10 @@
-// The one instantiation of method::orient for the orientation examples (see example_runner.hpp).
+// The shared driver of the orientation examples (see example_runner.hpp); method::orient itself is
+// instantiated once in examples/common (orient_backends.hpp).
 #include "example_runner.hpp"
 
 #include <cstdio>
 
-#include <iso/solve/levenberg_marquardt.hpp>
-#include <iso/solve/linear.hpp>
+#include "orient_backends.hpp"
 
 namespace iso_examples {
 
@@ -21,8 +21,7 @@ int run(const OrientationExample& example) {
     return 1;
   }
   if (example.calibrated_lever_arm) sim->block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;
-  const auto backend = iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{};
-  auto result = iso::method::orient(sim->block, example.config, backend);
+  auto result = orient("lm-schur-dense", sim->block, example.config);
   if (!result.ok()) {
     std::fprintf(stderr, "%s\n", result.status().to_string().c_str());
     return 2;

@@ -3,10 +3,8 @@
 // `method::orient` with Levenberg-Marquardt + dense Schur complement, print the summary and the
 // check-point table. Each example only states its method: scenario, configuration, extra output.
 //
-// Compile firewall: iso is header-only, so every translation unit that calls `method::orient<Backend>`
-// instantiates the whole adjustment (all observation types, the solver, the Schur complement), about
-// 40 s of compile time. An integrator with several programs does what these examples do: one .cpp
-// (example_runner.cpp) instantiates it, the others call a plain function.
+// Compile firewall: the examples call a plain function; `method::orient<Backend>` is instantiated once
+// per backend in examples/common (orient_backends.hpp).
 #include <functional>
 
 #include <iso/method/orientation.hpp>

@@ -6,12 +6,10 @@
 #include "iso/method/direct.hpp"
 #include "iso/method/orientation.hpp"
 #include "iso/simulation/block_simulator.hpp"
-#include "iso/solve/levenberg_marquardt.hpp"
-#include "iso/solve/linear.hpp"
+#include "tests/support/orient.hpp"
 
 namespace m = iso::method;
 namespace sim = iso::simulation;
-using Lm = iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>;
 
 namespace {
 sim::SimulatedBlock make(const char* name, unsigned seed = 7) {
@@ -25,7 +23,7 @@ sim::SimulatedBlock make(const char* name, unsigned seed = 7) {
 
 TEST_CASE("orientation: indirect SO converges with sigma0 near 1 and cm-level check points") {
   auto s = make("cr1");
-  auto r = m::orient(s.block, m::OrientationConfig::indirect_so(), Lm{});
+  auto r = iso::test::orient_lm(s.block, m::OrientationConfig::indirect_so());
   REQUIRE_MESSAGE(r.ok(), r.status().to_string());
   CHECK(r->summary.usable());
   CHECK(r->redundancy > 500);
@@ -39,7 +37,7 @@ TEST_CASE("orientation: without GCP and absolute control the missing datum is na
   auto s = make("cr1");
   auto c = m::OrientationConfig::iso_relative_position();
   c.use_control_points = false;
-  auto r = m::orient(s.block, c, Lm{});
+  auto r = iso::test::orient_lm(s.block, c);
   REQUIRE_FALSE(r.ok());
   CHECK(r.status().code() == iso::core::StatusCode::kRankDeficient);
   CHECK(r.status().message().find("no datum") != std::string::npos);
@@ -51,7 +49,7 @@ TEST_CASE("orientation: ISO with absolute GNSS positions needs no GCP and estima
   auto s = sim::simulate(o);
   REQUIRE(s.ok());
   s->block.system.lever_arm_in_c = s->truth.system.lever_arm_in_c;  // calibrated lever-arm
-  auto r = m::orient(s->block, m::OrientationConfig::iso_absolute_position(), Lm{});
+  auto r = iso::test::orient_lm(s->block, m::OrientationConfig::iso_absolute_position());
   REQUIRE_MESSAGE(r.ok(), r.status().to_string());
   CHECK(r->sigma0 == doctest::Approx(1.0).epsilon(0.15));
   CHECK(r->checkpoints.rms_m.head<2>().maxCoeff() < 0.05);
@@ -61,7 +59,7 @@ TEST_CASE("orientation: ISO with absolute GNSS positions needs no GCP and estima
 TEST_CASE("orientation: full aerial control recovers the boresight misalignment") {
   auto s = make("fw2");
   s.block.system.lever_arm_in_c = s.truth.system.lever_arm_in_c;
-  auto r = m::orient(s.block, m::OrientationConfig::iso_full_aerial_control(), Lm{});
+  auto r = iso::test::orient_lm(s.block, m::OrientationConfig::iso_full_aerial_control());
   REQUIRE_MESSAGE(r.ok(), r.status().to_string());
   const Eigen::Vector3d err = r->adjusted.system.boresight_delta - s.truth.system.boresight_delta;
   MESSAGE("boresight error (rad): " << err.transpose());
@@ -77,8 +75,8 @@ TEST_CASE("orientation: relative position control removes a GNSS bias that spoil
   s->block.system.lever_arm_in_c = s->truth.system.lever_arm_in_c;
   auto abs_cfg = m::OrientationConfig::iso_absolute_position();
   abs_cfg.use_control_points = false;
-  auto a = m::orient(s->block, abs_cfg, Lm{});
-  auto rel = m::orient(s->block, m::OrientationConfig::iso_relative_position(), Lm{});
+  auto a = iso::test::orient_lm(s->block, abs_cfg);
+  auto rel = iso::test::orient_lm(s->block, m::OrientationConfig::iso_relative_position());
   REQUIRE(a.ok());
   REQUIRE_MESSAGE(rel.ok(), rel.status().to_string());
   MESSAGE("abs RMS " << a->checkpoints.rms_m.transpose() << " / rel RMS " << rel->checkpoints.rms_m.transpose());
@@ -96,7 +94,7 @@ TEST_CASE("orientation: spatio-temporal ISO recovers an injected delay within 1 
     auto s = sim::simulate(o);
     REQUIRE(s.ok());
     s.value().block.system.lever_arm_in_c = s->truth.system.lever_arm_in_c;
-    auto r = m::orient(s->block, m::OrientationConfig::spatio_temporal(), Lm{});
+    auto r = iso::test::orient_lm(s->block, m::OrientationConfig::spatio_temporal());
     REQUIRE_MESSAGE(r.ok(), r.status().to_string());
     MESSAGE("dt true " << dt << " estimated " << r->adjusted.system.delay_s);
     CHECK(std::abs(r->adjusted.system.delay_s - dt) < 1e-3);
@@ -106,8 +104,8 @@ TEST_CASE("orientation: spatio-temporal ISO recovers an injected delay within 1 
 TEST_CASE("orientation: FW1 corridor, attitude control lowers the check-point RMS (Tab. 7.11)") {
   auto s = make("fw1-corridor");
   s.block.system.lever_arm_in_c = s.truth.system.lever_arm_in_c;
-  auto p = m::orient(s.block, m::OrientationConfig::iso_absolute_position(), Lm{});
-  auto pa = m::orient(s.block, m::OrientationConfig::iso_full_aerial_control(), Lm{});
+  auto p = iso::test::orient_lm(s.block, m::OrientationConfig::iso_absolute_position());
+  auto pa = iso::test::orient_lm(s.block, m::OrientationConfig::iso_full_aerial_control());
   REQUIRE(p.ok());
   REQUIRE(pa.ok());
   MESSAGE("position only " << p->checkpoints.rms_m.transpose() << " / + attitude " << pa->checkpoints.rms_m.transpose());

@@ -62,11 +62,15 @@ inline core::Result<IntersectionResult> intersect_point(const ImageBlock& block,
   res.max_intersection_angle_rad = max_angle;
   res.rays = static_cast<int>(meas.size());
   res.x_in_m = A.ldlt().solve(b);
-  // Gauss-Newton on the image model, EO/IO fixed.
-  for (int it = 0; it < 10; ++it) {
-    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    double ss = 0;
+  // Gauss-Newton on the image model, EO/IO fixed. `normal` linearises at res.x_in_m (N, g and the
+  // sum of squared residuals in mm^2); the RMS is of the final point.
+  Eigen::Matrix3d N;
+  Eigen::Vector3d g;
+  double ss = 0;
+  auto normal = [&]() -> core::Status {
+    N.setZero();
+    g.setZero();
+    ss = 0;
     for (int k : meas) {
       const ImageMeasurement& m = block.measurements[static_cast<std::size_t>(k)];
       const Image& im = block.images[static_cast<std::size_t>(m.image)];
@@ -83,11 +87,16 @@ inline core::Result<IntersectionResult> intersect_point(const ImageBlock& block,
       g += w * Jm.transpose() * Eigen::Vector2d(r[0], r[1]);
       ss += r[0] * r[0] + r[1] * r[1];
     }
+    return {};
+  };
+  for (int it = 0; it < 10; ++it) {
+    if (core::Status s = normal(); !s.ok()) return s;
     const Eigen::Vector3d dx = -N.ldlt().solve(g);
     res.x_in_m += dx;
-    res.rms_mm = std::sqrt(ss / (2.0 * static_cast<double>(meas.size())));
     if (dx.norm() < 1e-10 * (1 + res.x_in_m.norm())) break;
   }
+  if (core::Status s = normal(); !s.ok()) return s;
+  res.rms_mm = std::sqrt(ss / (2.0 * static_cast<double>(meas.size())));
   return res;
 }
 

@@ -22,14 +22,23 @@
 /// adjustment: they are intersected afterwards from the adjusted orientation and compared with their
 /// surveyed coordinates (thesis tables 7.2-7.19).
 ///
+/// Stochastic output (§4.10, `orientation_result.hpp`): sigma0 and r = n - u; residual RMS per
+/// observation type; redundancy numbers; with `config.data_snooping`, Baarda's data snooping (eq
+/// 4.10.15, the rejected observations are listed with w_i); with `config.covariance`, a-posteriori
+/// sigmas of the named calibration parameters (IO, lever-arm, boresight, dt, GNSS shifts) and their
+/// correlations above `config.correlation_threshold`, and the EO and object-point precision (marginal
+/// covariances through the Schur complement).
+///
 /// Stochastic model: image sigma per measurement, GCP sigmas, GNSS/IMU sigmas per event (attitude
 /// residuals in the camera-aligned body axes), eq 4.9.1 for relative positions, eq 4.9.2 for relative
 /// attitude when a gyro model is given (otherwise the root sum square of the two absolute sigmas).
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,6 +48,7 @@
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/intersection.hpp"
+#include "iso/method/orientation_result.hpp"
 #include "iso/observation/absolute_attitude.hpp"
 #include "iso/observation/absolute_position.hpp"
 #include "iso/observation/image_point.hpp"
@@ -46,7 +56,10 @@
 #include "iso/observation/relative_position.hpp"
 #include "iso/observation/spatio_temporal.hpp"
 #include "iso/observation/stochastic.hpp"
+#include "iso/solve/covariance.hpp"
+#include "iso/solve/data_snooping.hpp"
 #include "iso/solve/problem.hpp"
+#include "iso/solve/statistics.hpp"
 #include "iso/solve/solve.hpp"
 #include "iso/solve/whitened.hpp"
 
@@ -69,6 +82,14 @@ struct OrientationConfig {
   bool free_boresight = false;
   double max_pair_separation_s = 10.0;  ///< relative control pairs: same strip, |t_j - t_i| <= this
   observation::GyroRelativeModel gyro{};  ///< eq 4.9.2; zero ARW and drift: RSS of absolute sigmas
+
+  // Stochastic output (§4.10).
+  bool covariance = true;            ///< sigmas of parameters, EO and points (cofactors via Schur)
+  bool redundancy_numbers = true;    ///< r_i per observation (needed by data snooping)
+  double correlation_threshold = 0.8;  ///< report |rho| >= this among the named parameters
+  bool data_snooping = false;        ///< Baarda data snooping (eq 4.10.15)
+  double snooping_critical_value = 3.29;  ///< |w| above this is rejected (alpha 0.001, two-sided)
+  bool snooping_multiple = false;    ///< reject all above the critical value per cycle (else the largest)
 
   static OrientationConfig indirect_so() {
     OrientationConfig c;
@@ -122,39 +143,11 @@ struct OrientationConfig {
   }
 };
 
-/// Check-point differences (intersected - surveyed), per axis X, Y, Z in m.
-struct CheckPointStats {
-  int count = 0;
-  Eigen::Vector3d mean_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rms_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d max_abs_m = Eigen::Vector3d::Zero();
-};
-
-/// "n=12 mean X/Y/Z 5/-3/2 mm, RMS 14/16/17 mm, max 31/29/40 mm" (millimetres, as the thesis tables).
-inline std::string to_string(const CheckPointStats& s) {
-  auto mm = [](const Eigen::Vector3d& v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.0f/%.0f/%.0f", 1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z());
-    return std::string(buf);
-  };
-  return "n=" + std::to_string(s.count) + " mean X/Y/Z " + mm(s.mean_m) + " mm, RMS " + mm(s.rms_m) + " mm, max " +
-         mm(s.max_abs_m) + " mm";
-}
-
-struct OrientationResult {
-  std::string method;
-  solve::Summary summary;
-  double sigma0 = 0.0;  ///< a-posteriori, eq 4.10.8 (unitless: observations are whitened)
-  int redundancy = 0;
-  CheckPointStats checkpoints;
-  ImageBlock adjusted;  ///< the block with adjusted EO, points, IO and system calibration
-  std::vector<std::string> notes;  ///< what was excluded and why (data checks, §4.11.1)
-};
-
 /// Check-point statistics of a block whose EO/IO are final: each check point measured in >= 2 images
 /// is intersected and compared with its reference coordinates. Points that fail to intersect are
 /// listed in `notes` (when given).
-inline CheckPointStats check_point_stats(const ImageBlock& block, std::vector<std::string>* notes = nullptr) {
+inline CheckPointStats check_point_stats(const ImageBlock& block, std::vector<std::string>* notes = nullptr,
+                                         std::vector<CheckPointResidual>* residuals = nullptr) {
   std::vector<std::vector<int>> rays(block.points.size());
   for (std::size_t k = 0; k < block.measurements.size(); ++k)
     rays[static_cast<std::size_t>(block.measurements[k].point)].push_back(static_cast<int>(k));
@@ -168,6 +161,7 @@ inline CheckPointStats check_point_stats(const ImageBlock& block, std::vector<st
       continue;
     }
     const Eigen::Vector3d d = r->x_in_m - block.points[p].reference_in_m;
+    if (residuals != nullptr) residuals->push_back({static_cast<int>(p), d, static_cast<int>(rays[p].size())});
     sum += d;
     sum2 += d.cwiseProduct(d);
     s.max_abs_m = s.max_abs_m.cwiseMax(d.cwiseAbs());
@@ -187,23 +181,164 @@ inline Eigen::Vector3d to_vec(const V3& a) { return {a[0], a[1], a[2]}; }
 inline std::array<double, 9> row_major(const Eigen::Matrix3d& m) {
   return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
 }
-template <class O>
-core::Status add_whitened(solve::Problem& problem, O obs, const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma,
-                          double* b0, double* b1 = nullptr, double* b2 = nullptr, double* b3 = nullptr,
-                          double* b4 = nullptr, double* b5 = nullptr, double* b6 = nullptr, double* b7 = nullptr) {
+template <class O, class... P>
+core::Result<solve::ResidualId> add_whitened(solve::Problem& problem, O obs,
+                                             const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma, P*... blocks) {
+  static_assert(sizeof...(P) == static_cast<std::size_t>(solve::kNumBlocks<O>), "one pointer per parameter block");
   auto w = solve::Whitened<O>::from_sigmas(std::move(obs), sigma);
   if (!w.ok()) return w.status();
-  constexpr int kNb = solve::kNumBlocks<O>;
-  core::Result<solve::ResidualId> id = core::Status::invalid_argument("unsupported block count");
-  if constexpr (kNb == 1) id = problem.add_residual_block(std::move(*w), b0);
-  if constexpr (kNb == 2) id = problem.add_residual_block(std::move(*w), b0, b1);
-  if constexpr (kNb == 3) id = problem.add_residual_block(std::move(*w), b0, b1, b2);
-  if constexpr (kNb == 4) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3);
-  if constexpr (kNb == 5) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4);
-  if constexpr (kNb == 6) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4, b5);
-  if constexpr (kNb == 8) id = problem.add_residual_block(std::move(*w), b0, b1, b2, b3, b4, b5, b6, b7);
-  (void)b1; (void)b2; (void)b3; (void)b4; (void)b5; (void)b6; (void)b7;
-  return id.status();
+  return problem.add_residual_block(std::move(*w), blocks...);
+}
+
+/// What a residual block of the orientation problem observes (for the report), and its sigmas.
+struct ResidualTag {
+  ObservationType type = ObservationType::kImagePoint;
+  int index = -1;  ///< measurement, point or aerial index
+  int image = -1;
+  int point = -1;
+  std::vector<double> sigma;
+};
+
+template <class O, class... P>
+core::Status add_tagged(solve::Problem& problem, std::vector<ResidualTag>& tags, ResidualTag tag, O obs,
+                        const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma, P*... blocks) {
+  auto id = add_whitened(problem, std::move(obs), sigma, blocks...);
+  if (!id.ok()) return id.status();
+  tag.sigma.assign(sigma.data(), sigma.data() + sigma.size());
+  const auto r = static_cast<std::size_t>(*id);
+  if (r >= tags.size()) tags.resize(r + 1);
+  tags[r] = std::move(tag);
+  return {};
+}
+
+/// Residual RMS per observation type in the type's units, the image and GNSS position residuals
+/// per observation, and the redundancy-number sums (when statistics are given).
+inline void residual_groups(const solve::Problem& problem, const std::vector<ResidualTag>& tags,
+                            const solve::Statistics* stats, const ImageBlock& block, OrientationResult& res) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  res.image_residuals_mm.assign(block.measurements.size(), Eigen::Vector2d::Constant(nan));
+  res.position_residuals_m.assign(block.aerial.size(), Eigen::Vector3d::Constant(nan));
+  std::vector<double> r_sum(tags.size(), 0.0);
+  if (stats != nullptr)
+    for (const auto& r : stats->residuals) r_sum[static_cast<std::size_t>(r.residual)] += r.redundancy;
+  constexpr std::size_t kTypes = static_cast<std::size_t>(ObservationType::kPrior) + 1;
+  std::array<Eigen::VectorXd, kTypes> sum_sq;
+  std::array<double, kTypes> sum_w2{}, redundancy{};
+  std::array<int, kTypes> count{};
+  std::vector<double> v;
+  for (std::size_t id = 0; id < tags.size(); ++id) {
+    const auto rid = static_cast<solve::ResidualId>(id);
+    const auto& rb = problem.residual_block(rid);
+    if (!rb.active) continue;
+    v.assign(static_cast<std::size_t>(rb.num_residuals), 0.0);
+    if (!problem.evaluate_residual_block(rid, v.data())) continue;
+    const ResidualTag& t = tags[id];
+    const auto ti = static_cast<std::size_t>(t.type);
+    if (sum_sq[ti].size() == 0) sum_sq[ti] = Eigen::VectorXd::Zero(rb.num_residuals);
+    Eigen::VectorXd native(rb.num_residuals);
+    for (int c = 0; c < rb.num_residuals; ++c) {
+      native[c] = v[static_cast<std::size_t>(c)] * t.sigma[static_cast<std::size_t>(c)];
+      sum_w2[ti] += v[static_cast<std::size_t>(c)] * v[static_cast<std::size_t>(c)];
+    }
+    if (sum_sq[ti].size() == native.size()) sum_sq[ti] += native.cwiseProduct(native);
+    ++count[ti];
+    redundancy[ti] += r_sum[id];
+    if (t.type == ObservationType::kImagePoint) res.image_residuals_mm[static_cast<std::size_t>(t.index)] = native.head<2>();
+    if (t.type == ObservationType::kAbsolutePosition || t.type == ObservationType::kSpatioTemporalPosition)
+      res.position_residuals_m[static_cast<std::size_t>(t.index)] = native.head<3>();
+  }
+  for (std::size_t ti = 0; ti < kTypes; ++ti) {
+    if (count[ti] == 0) continue;
+    ObservationGroup g;
+    g.type = static_cast<ObservationType>(ti);
+    g.count = count[ti];
+    g.rms = (sum_sq[ti] / count[ti]).cwiseSqrt();
+    g.rms_normalised = std::sqrt(sum_w2[ti] / (static_cast<double>(count[ti]) * static_cast<double>(sum_sq[ti].size())));
+    g.redundancy_sum = redundancy[ti];
+    res.groups.push_back(std::move(g));
+  }
+}
+
+/// Named parameters with a-posteriori sigmas and significant correlations (joint covariance of the
+/// small calibration blocks), and EO / object-point precision (marginal covariances).
+inline core::Status precision(const solve::Problem& problem, const ImageBlock& block, const std::vector<V3>& x0,
+                              const std::vector<V3>& w, const std::vector<V3>& X,
+                              const std::vector<std::array<double, 8>>& io, const V3& lever, const V3& bore,
+                              const std::array<double, 1>& dt, const std::vector<V3>& shift, bool use_shift,
+                              const OrientationConfig& config, OrientationResult& res) {
+  const double s0 = res.redundancy > 0 ? res.sigma0 : 1.0;
+  struct Named {
+    const double* block;
+    int coord;
+  };
+  std::vector<Named> where;
+  auto in_problem = [&](const double* b) { return problem.block_id(b) >= 0; };
+  auto add = [&](std::string name, const double* b, int coord, bool free) {
+    ParameterEstimate e;
+    e.name = std::move(name);
+    e.value = b[coord];
+    e.free = free && in_problem(b);
+    res.parameters.push_back(std::move(e));
+    where.push_back({b, coord});
+  };
+  const bool multi = block.cameras.size() > 1;
+  for (std::size_t c = 0; c < block.cameras.size(); ++c)
+    for (int k = 0; k < 8; ++k)
+      add((multi ? block.cameras[c].id + "/" : std::string()) + CameraIo::kNames[static_cast<std::size_t>(k)], io[c].data(), k,
+          block.cameras[c].free[static_cast<std::size_t>(k)]);
+  const char* xyz[3] = {"x", "y", "z"};
+  const char* opk[3] = {"omega", "phi", "kappa"};
+  for (int k = 0; k < 3; ++k) add(std::string("lever_arm_") + xyz[k] + "_m", lever.data(), k, config.free_lever_arm);
+  for (int k = 0; k < 3; ++k) add(std::string("boresight_") + opk[k] + "_rad", bore.data(), k, config.free_boresight);
+  add("delay_s", dt.data(), 0, config.estimate_delay);
+  if (use_shift)
+    for (std::size_t st = 0; st < shift.size(); ++st)
+      if (in_problem(shift[st].data()))
+        for (int k = 0; k < 3; ++k)
+          add("gnss_shift_strip" + std::to_string(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true);
+  std::vector<const double*> blocks;
+  for (std::size_t q = 0; q < where.size(); ++q)
+    if (res.parameters[q].free && std::find(blocks.begin(), blocks.end(), where[q].block) == blocks.end())
+      blocks.push_back(where[q].block);
+  if (!blocks.empty()) {
+    auto cov = solve::covariance(problem, blocks);
+    if (!cov.ok()) return cov.status();
+    std::vector<int> qi(where.size(), -1);
+    for (std::size_t q = 0; q < where.size(); ++q) {
+      if (!res.parameters[q].free) continue;
+      const auto b = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), where[q].block) - blocks.begin());
+      qi[q] = cov->offsets[b] + where[q].coord;
+      res.parameters[q].sigma = s0 * std::sqrt(std::max(0.0, cov->q(qi[q], qi[q])));
+    }
+    const Eigen::MatrixXd rho = cov->correlation();
+    for (std::size_t a = 0; a < where.size(); ++a)
+      for (std::size_t b = a + 1; b < where.size(); ++b)
+        if (qi[a] >= 0 && qi[b] >= 0 && std::abs(rho(qi[a], qi[b])) >= config.correlation_threshold)
+          res.correlations.push_back({res.parameters[a].name, res.parameters[b].name, rho(qi[a], qi[b])});
+  }
+  // EO and object points: marginal cofactors from one factorisation.
+  std::vector<const double*> mb;
+  for (std::size_t i = 0; i < x0.size(); ++i)
+    if (in_problem(x0[i].data())) {
+      mb.push_back(x0[i].data());
+      mb.push_back(w[i].data());
+    }
+  for (const auto& p : X)
+    if (in_problem(p.data())) mb.push_back(p.data());
+  auto marg = solve::marginal_covariances(problem, mb);
+  if (!marg.ok()) return marg.status();
+  res.eo_precision.assign(x0.size(), EoPrecision{});
+  res.point_precision.assign(X.size(), PointPrecision{});
+  std::size_t q = 0;
+  for (std::size_t i = 0; i < x0.size(); ++i)
+    if (in_problem(x0[i].data())) {
+      res.eo_precision[i].sigma_x0_m = s0 * (*marg)[q++].diagonal().cwiseMax(0.0).cwiseSqrt();
+      res.eo_precision[i].sigma_w_rad = s0 * (*marg)[q++].diagonal().cwiseMax(0.0).cwiseSqrt();
+    }
+  for (std::size_t p = 0; p < X.size(); ++p)
+    if (in_problem(X[p].data())) res.point_precision[p].covariance_m2 = s0 * s0 * (*marg)[q++];
+  res.has_covariance = true;
+  return {};
 }
 }  // namespace detail
 
@@ -212,6 +347,7 @@ core::Status add_whitened(solve::Problem& problem, O obs, const Eigen::Matrix<do
 template <class Backend>
 core::Result<OrientationResult> orient(const ImageBlock& input, const OrientationConfig& config, const Backend& backend) {
   using detail::V3;
+  const auto t_start = std::chrono::steady_clock::now();
   if (core::Status s = input.validate(); !s.ok()) return s.with_context("orient(" + config.name + ")");
   OrientationResult res;
   res.method = config.name;
@@ -322,6 +458,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   const Eigen::Matrix3d M = block.system.nominal_c_from_b;
 
   solve::Problem problem;
+  std::vector<detail::ResidualTag> tags;
   using Sig2 = Eigen::Matrix<double, 2, 1>;
   using Sig3 = Eigen::Matrix<double, 3, 1>;
   for (std::size_t k = 0; k < block.measurements.size(); ++k) {
@@ -332,7 +469,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     o.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
     const auto i = static_cast<std::size_t>(m.image);
     const auto cam = static_cast<std::size_t>(block.images[i].camera);
-    if (auto s = detail::add_whitened(problem, o, Sig2::Constant(m.sigma_mm), x0[i].data(), w[i].data(),
+    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}}, o,
+                                    Sig2::Constant(m.sigma_mm), x0[i].data(), w[i].data(),
                                       X[static_cast<std::size_t>(m.point)].data(), io[cam].data());
         !s.ok())
       return s;
@@ -341,12 +479,16 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     if (!point_on[p] || block.points[p].role != PointRole::kControl) continue;
     observation::GroundControlPoint g;
     g.observed = detail::to_arr(block.points[p].reference_in_m);
-    if (auto s = detail::add_whitened(problem, g, Sig3(block.points[p].sigma_m), X[p].data()); !s.ok()) return s;
+    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kControlPoint, static_cast<int>(p), -1, static_cast<int>(p), {}}, g,
+                                    Sig3(block.points[p].sigma_m), X[p].data());
+        !s.ok())
+      return s;
   }
   // Aerial control.
   const bool use_shift = config.gnss_shift_per_strip;
   for (std::size_t k = 0; k < block.aerial.size(); ++k) {
     const AerialObservation& a = block.aerial[k];
+    const int ik = static_cast<int>(k);
     const auto i = static_cast<std::size_t>(a.image);
     const std::size_t strip = static_cast<std::size_t>(std::max(0, block.images[i].strip));
     if (config.position == ControlMode::kAbsolute && a.has_position) {
@@ -354,24 +496,28 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         observation::SpatioTemporalPosition o;
         o.observed_in_m = detail::to_arr(a.position_in_m);
         vel[k] = detail::to_arr(a.velocity_in_m);
-        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalPosition, ik, a.image, -1, {}}, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
                                           shift[strip].data(), vel[k].data(), dt.data());
             !s.ok())
           return s;
         observation::VelocityObservation v;
         v.observed = vel[k];
-        if (auto s = detail::add_whitened(problem, v, Sig3(a.sigma_velocity_mps), vel[k].data()); !s.ok()) return s;
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kVelocity, ik, a.image, -1, {}}, v, Sig3(a.sigma_velocity_mps),
+                                      vel[k].data());
+            !s.ok())
+          return s;
       } else if (use_shift) {
         observation::AbsolutePosition<observation::GnssBias::kShift> o;
         o.observed_in_m = detail::to_arr(a.position_in_m);
-        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
-                                          shift[strip].data());
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
+                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(), shift[strip].data());
             !s.ok())
           return s;
       } else {
         observation::AbsolutePosition<> o;
         o.observed_in_m = detail::to_arr(a.position_in_m);
-        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data());
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
+                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data());
             !s.ok())
           return s;
       }
@@ -382,18 +528,22 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         observation::SpatioTemporalAttitude o;
         o.observed_m_from_b = detail::row_major(obs_aligned);
         rate[k] = detail::to_arr(M * a.angular_rate_in_b);  // rates in the camera-aligned axes
-        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_attitude_rad), w[i].data(), bore.data(),
-                                          rate[k].data(), dt.data());
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalAttitude, ik, a.image, -1, {}}, o,
+                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore.data(), rate[k].data(), dt.data());
             !s.ok())
           return s;
         observation::AngularRateObservation r;
         r.observed = rate[k];
-        if (auto s = detail::add_whitened(problem, r, Sig3(a.sigma_angular_rate_radps), rate[k].data()); !s.ok())
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAngularRate, ik, a.image, -1, {}}, r,
+                                        Sig3(a.sigma_angular_rate_radps), rate[k].data());
+            !s.ok())
           return s;
       } else {
         observation::AbsoluteAttitude o;
         o.observed_m_from_b = detail::row_major(obs_aligned);
-        if (auto s = detail::add_whitened(problem, o, Sig3(a.sigma_attitude_rad), w[i].data(), bore.data()); !s.ok())
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsoluteAttitude, ik, a.image, -1, {}}, o,
+                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore.data());
+            !s.ok())
           return s;
       }
     }
@@ -423,7 +573,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
         const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
                                                              detail::to_arr(b.sigma_position_m));
-        if (auto s = detail::add_whitened(problem, o, Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(),
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativePosition, static_cast<int>(order[q]), b.image, -1, {}}, o,
+                                        Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(),
                                           x0[ib].data(), w[ib].data(), lever.data());
             !s.ok())
           return s;
@@ -439,7 +590,10 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         } else {
           sg = (a.sigma_attitude_rad.cwiseProduct(a.sigma_attitude_rad) + b.sigma_attitude_rad.cwiseProduct(b.sigma_attitude_rad)).cwiseSqrt();
         }
-        if (auto s = detail::add_whitened(problem, o, sg, w[ia].data(), w[ib].data()); !s.ok()) return s;
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o, sg,
+                                        w[ia].data(), w[ib].data());
+            !s.ok())
+          return s;
         ++pairs;
       }
     }
@@ -449,7 +603,9 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   if (config.free_lever_arm && config.lever_arm_prior_sigma_m > 0) {
     observation::EuclideanPrior<3> pr;
     pr.observed = lever;
-    if (auto s = detail::add_whitened(problem, pr, Sig3::Constant(config.lever_arm_prior_sigma_m), lever.data()); !s.ok())
+    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr, Sig3::Constant(config.lever_arm_prior_sigma_m),
+                                    lever.data());
+        !s.ok())
       return s;
   }
   // Fixed parameters.
@@ -472,13 +628,56 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   for (std::size_t p = 0; p < np; ++p)
     if (problem.block_id(X[p].data()) >= 0) (void)problem.set_elimination(X[p].data(), solve::Elimination::kEliminate);
 
-  res.summary = solve::solve(problem, backend);
+  solve::Statistics stats;
+  bool have_stats = false;
+  if (config.data_snooping) {
+    solve::SnoopingOptions so;
+    so.critical_value = config.snooping_critical_value;
+    so.multiple_rejection = config.snooping_multiple;
+    auto sn = solve::data_snooping(problem, backend, so);
+    if (!sn.ok()) return sn.status().with_context("orient(" + config.name + ")");
+    res.summary = sn->last_summary;
+    stats = std::move(sn->statistics);
+    have_stats = true;
+    for (const auto& rj : sn->rejected) {
+      const detail::ResidualTag& t = tags[static_cast<std::size_t>(rj.residual)];
+      RejectedObservation r;
+      r.type = t.type;
+      r.index = t.index;
+      if (t.image >= 0) r.image = block.images[static_cast<std::size_t>(t.image)].id;
+      if (t.point >= 0) r.point = block.points[static_cast<std::size_t>(t.point)].id;
+      r.component = rj.component;
+      r.w = rj.w;
+      r.cycle = rj.cycle;
+      res.rejected.push_back(std::move(r));
+    }
+    res.notes.push_back("data snooping: " + std::to_string(res.rejected.size()) + " observations rejected (|w| > " +
+                        std::to_string(config.snooping_critical_value) + "), " + std::to_string(sn->cycles) + " cycles");
+  } else {
+    res.summary = solve::solve(problem, backend);
+  }
   if (!res.summary.usable()) {
     auto st = res.summary.status.ok() ? core::Status::numerical_failure(res.summary.message) : res.summary.status;
     return st.with_context("orient(" + config.name + ")");
   }
+  res.num_observations = res.summary.num_residuals;
+  res.num_unknowns = res.summary.num_parameters;
   res.redundancy = res.summary.num_residuals - res.summary.num_parameters;
   res.sigma0 = res.redundancy > 0 ? std::sqrt(2.0 * res.summary.final_cost / res.redundancy) : 0.0;
+  if (!have_stats && config.redundancy_numbers) {
+    auto st = solve::statistics(problem);
+    if (st.ok()) {
+      stats = std::move(*st);
+      have_stats = true;
+    } else {
+      res.notes.push_back("redundancy numbers not computed: " + st.status().message());
+    }
+  }
+  detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, res);
+  if (config.covariance) {
+    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, dt, shift, use_shift, config, res);
+    if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
+  }
 
   // Write back.
   for (std::size_t i = 0; i < ni; ++i) {
@@ -494,8 +693,9 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   block.system.lever_arm_in_c = detail::to_vec(lever);
   block.system.boresight_delta = detail::to_vec(bore);
   block.system.delay_s = dt[0];
-  res.checkpoints = check_point_stats(block, &res.notes);
+  res.checkpoints = check_point_stats(block, &res.notes, &res.checkpoint_residuals);
   res.adjusted = std::move(block);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;
 }
 

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "iso/camera/collinearity_brown.hpp"
+#include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -266,7 +267,13 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       a.sigma_angular_rate_radps = Eigen::Vector3d::Constant(o.angular_rate_sigma_radps);
       sim.truth.aerial.push_back(a);
     }
-    t_start += s.length / o.speed_mps + 60.0;  // turn
+    // the strip's own duration (its speed and acceleration), then a 60 s turn
+    double duration = s.length / s.speed;
+    if (std::abs(s.accel) > 1e-12) {
+      const double disc = s.speed * s.speed + 2 * s.accel * s.length;
+      duration = disc > 0 ? (-s.speed + std::sqrt(disc)) / s.accel : s.length / s.speed;
+    }
+    t_start += duration + 60.0;
   }
   if (sim.truth.images.empty()) return core::Status::invalid_argument("scenario '" + o.name + "': no images generated");
 
@@ -311,27 +318,24 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     add_point(method::PointRole::kCheck, ix0 + (ix1 - ix0) * 0.5 * (1 + 0.9 * uni(rng)),
               iy0 + (iy1 - iy0) * 0.5 * (1 + 0.9 * uni(rng)));
 
-  // Image measurements: exact projection (solve the Brown correction for the measured coordinates by
-  // fixed-point iteration) + noise.
+  // Image measurements: exact projection + noise. The thesis' Brown model corrects the measurement
+  // (ideal = measured - delta(measured), eq 4.2.1 with 4.3.1), so the measurement of an ideal image
+  // point is the inverse: camera::distortion::Brown<>::project (Newton).
   const double sigma_mm = o.image_sigma_px * o.pixel_mm;
+  const camera::distortion::Brown<> brown;
   for (std::size_t i = 0; i < sim.truth.images.size(); ++i) {
     const auto& im = sim.truth.images[i];
     const Eigen::Matrix3d R = detail::rot(im.w_m_from_c);
     for (std::size_t p = 0; p < sim.truth.points.size(); ++p) {
       const Eigen::Vector3d n = R.transpose() * (sim.truth.points[p].x_in_m - im.x0_in_m);
       if (n.z() >= 0) continue;
-      const double xi = o.io[1] - c * n.x() / n.z(), yi = o.io[2] - c * n.y() / n.z();  // ideal
-      if (std::abs(xi) > 0.5 * o.width_mm - 0.2 || std::abs(yi) > 0.5 * o.height_mm - 0.2) continue;
-      // eq 4.2.1 with 4.3.1: the measurement is m = ideal + dx(m - x0): fixed-point iteration
-      double mx = xi, my = yi;
-      for (int it = 0; it < 20; ++it) {
-        const double xb = mx - o.io[1], yb = my - o.io[2], r2 = xb * xb + yb * yb;
-        const double radial = o.io[3] * r2 + o.io[4] * r2 * r2 + o.io[5] * r2 * r2 * r2;
-        const double dx = xb * radial + o.io[7] * (r2 + 2 * xb * xb) + 2 * o.io[6] * xb * yb;
-        const double dy = yb * radial + o.io[6] * (r2 + 2 * yb * yb) + 2 * o.io[7] * xb * yb;
-        mx = xi + dx;
-        my = yi + dy;
-      }
+      const double ideal_reduced[2] = {-c * n.x() / n.z(), -c * n.y() / n.z()};
+      if (std::abs(o.io[1] + ideal_reduced[0]) > 0.5 * o.width_mm - 0.2 ||
+          std::abs(o.io[2] + ideal_reduced[1]) > 0.5 * o.height_mm - 0.2)
+        continue;
+      double measured_reduced[2];
+      if (!brown.project(ideal_reduced, o.io.data() + 3, measured_reduced).ok()) continue;  // outside the fold
+      const double mx = o.io[1] + measured_reduced[0], my = o.io[2] + measured_reduced[1];
       method::ImageMeasurement m;
       m.image = static_cast<int>(i);
       m.point = static_cast<int>(p);

@@ -126,6 +126,78 @@ struct NormalSystem {
 
 }  // namespace detail
 
+namespace detail {
+
+/// The pieces shared by `covariance` and `marginal_covariances`: the vars of the requested blocks,
+/// the needed columns X = S⁻¹(:, cols), and Q(e_j, cols) for the requested eliminated blocks.
+struct CovarianceColumns {
+  std::vector<int> vars, sizes, col_off;
+  Eigen::MatrixXd X;
+  std::vector<Eigen::MatrixXd> qe;
+
+  core::Status compute(const Problem& problem, const NormalSystem& ns, const std::vector<const double*>& blocks) {
+    const auto& st = ns.st;
+    for (const double* b : blocks) {
+      const int id = problem.block_id(b);
+      if (id < 0) return core::Status::not_found("covariance: unknown parameter block");
+      sizes.push_back(problem.parameter_block(id).info.tangent_size);
+      vars.push_back(st.var_of_block[static_cast<std::size_t>(id)]);
+    }
+    std::vector<char> need(static_cast<std::size_t>(st.num_f), 0);
+    for (int v : vars) {
+      if (v < 0) continue;
+      if (v < st.num_f) {
+        need[static_cast<std::size_t>(v)] = 1;
+      } else {
+        const int j = v - st.num_f;
+        for (int p = st.e_nb_begin[static_cast<std::size_t>(j)]; p < st.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p)
+          need[static_cast<std::size_t>(st.e_nb[static_cast<std::size_t>(p)])] = 1;
+      }
+    }
+    std::vector<int> cols;
+    for (int a = 0; a < st.num_f; ++a)
+      if (need[static_cast<std::size_t>(a)]) cols.push_back(a);
+    X = ns.inverse_columns(cols, col_off);
+    qe.resize(vars.size());
+    for (std::size_t i = 0; i < vars.size(); ++i)
+      if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X);
+    return {};
+  }
+
+  /// Q block of requested blocks i and k (request indices); zero rows/columns for fixed coordinates.
+  Eigen::MatrixXd pair(const NormalSystem& ns, std::size_t i, std::size_t k) const {
+    const auto& st = ns.st;
+    const int vi = vars[i], vk = vars[k];
+    if (vi < 0 || vk < 0) return Eigen::MatrixXd::Zero(sizes[i], sizes[k]);
+    const auto ti = st.tsize[static_cast<std::size_t>(vi)], tk = st.tsize[static_cast<std::size_t>(vk)];
+    Eigen::MatrixXd B;
+    if (vi < st.num_f && vk < st.num_f) {
+      B = X.block(st.offset[static_cast<std::size_t>(vi)], col_off[static_cast<std::size_t>(vk)], ti, tk);
+    } else if (vi >= st.num_f && vk < st.num_f) {
+      B = qe[i].middleCols(col_off[static_cast<std::size_t>(vk)], tk);
+    } else if (vi < st.num_f && vk >= st.num_f) {
+      B = qe[k].middleCols(col_off[static_cast<std::size_t>(vi)], ti).transpose();
+    } else {
+      // δ V_j⁻¹ + T_jᵀ S⁻¹ T_k = δ V_j⁻¹ - Q(e_j, f) T_k   with Q(e_j, f_a) from qe[i]
+      const int j = vi - st.num_f, kk = vk - st.num_f;
+      B = Eigen::MatrixXd::Zero(ti, tk);
+      for (int p = st.e_nb_begin[static_cast<std::size_t>(kk)]; p < st.e_nb_begin[static_cast<std::size_t>(kk) + 1]; ++p) {
+        const int a = st.e_nb[static_cast<std::size_t>(p)];
+        B.noalias() -= qe[i].middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) *
+                       ns.rs->w_block(p) * ns.rs->vinv(kk);
+      }
+      if (j == kk) B += ns.rs->vinv(j);
+    }
+    for (int r = 0; r < B.rows(); ++r)
+      if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vi)] + r)]) B.row(r).setZero();
+    for (int c = 0; c < B.cols(); ++c)
+      if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vk)] + c)]) B.col(c).setZero();
+    return B;
+  }
+};
+
+}  // namespace detail
+
 /// Q_xx of the requested blocks (joint, request order). Cost: one reduced solve per column of the
 /// requested kept blocks and of the kept blocks observing the requested eliminated blocks.
 inline core::Result<Covariance> covariance(const Problem& problem, const std::vector<const double*>& blocks,
@@ -133,76 +205,40 @@ inline core::Result<Covariance> covariance(const Problem& problem, const std::ve
   detail::NormalSystem ns;
   core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
   if (!s.ok()) return s.with_context("covariance");
-  const auto& st = ns.st;
+  detail::CovarianceColumns cc;
+  if (s = cc.compute(problem, ns, blocks); !s.ok()) return s;
   Covariance out;
   int n = 0;
-  std::vector<int> vars;
-  for (const double* b : blocks) {
-    const int id = problem.block_id(b);
-    if (id < 0) return core::Status::not_found("covariance: unknown parameter block");
-    out.blocks.push_back(id);
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    out.blocks.push_back(problem.block_id(blocks[i]));
     out.offsets.push_back(n);
-    const int t = problem.parameter_block(id).info.tangent_size;
-    out.sizes.push_back(t);
-    n += t;
-    vars.push_back(st.var_of_block[static_cast<std::size_t>(id)]);
+    out.sizes.push_back(cc.sizes[i]);
+    n += cc.sizes[i];
   }
-  // needed f columns
-  std::vector<char> need(static_cast<std::size_t>(st.num_f), 0);
-  for (int v : vars) {
-    if (v < 0) continue;
-    if (v < st.num_f) {
-      need[static_cast<std::size_t>(v)] = 1;
-    } else {
-      const int j = v - st.num_f;
-      for (int p = st.e_nb_begin[static_cast<std::size_t>(j)]; p < st.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p)
-        need[static_cast<std::size_t>(st.e_nb[static_cast<std::size_t>(p)])] = 1;
-    }
-  }
-  std::vector<int> cols;
-  for (int a = 0; a < st.num_f; ++a)
-    if (need[static_cast<std::size_t>(a)]) cols.push_back(a);
-  std::vector<int> col_off;
-  const Eigen::MatrixXd X = ns.inverse_columns(cols, col_off);  // S⁻¹(:, cols)
-  // Q(e_j, cols) for requested e blocks
-  std::vector<Eigen::MatrixXd> qe(vars.size());
-  for (std::size_t i = 0; i < vars.size(); ++i)
-    if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X);
   out.q = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    const int vi = vars[i];
-    if (vi < 0) continue;
-    for (std::size_t k = i; k < vars.size(); ++k) {
-      const int vk = vars[k];
-      if (vk < 0) continue;
-      Eigen::MatrixXd B;
-      if (vi < st.num_f && vk < st.num_f) {
-        B = X.block(st.offset[static_cast<std::size_t>(vi)], col_off[static_cast<std::size_t>(vk)], st.tsize[static_cast<std::size_t>(vi)],
-                    st.tsize[static_cast<std::size_t>(vk)]);
-      } else if (vi >= st.num_f && vk < st.num_f) {
-        B = qe[i].middleCols(col_off[static_cast<std::size_t>(vk)], st.tsize[static_cast<std::size_t>(vk)]);
-      } else if (vi < st.num_f && vk >= st.num_f) {
-        B = qe[k].middleCols(col_off[static_cast<std::size_t>(vi)], st.tsize[static_cast<std::size_t>(vi)]).transpose();
-      } else {
-        // δ V_j⁻¹ + T_jᵀ S⁻¹ T_k = δ V_j⁻¹ - Q(e_j, f) T_k   with Q(e_j, f_a) from qe[i]
-        const int j = vi - st.num_f, kk = vk - st.num_f;
-        B = Eigen::MatrixXd::Zero(st.tsize[static_cast<std::size_t>(vi)], st.tsize[static_cast<std::size_t>(vk)]);
-        for (int p = st.e_nb_begin[static_cast<std::size_t>(kk)]; p < st.e_nb_begin[static_cast<std::size_t>(kk) + 1]; ++p) {
-          const int a = st.e_nb[static_cast<std::size_t>(p)];
-          B.noalias() -= qe[i].middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) *
-                         ns.rs->w_block(p) * ns.rs->vinv(kk);
-        }
-        if (j == kk) B += ns.rs->vinv(j);
-      }
-      // fixed coordinates
-      for (int r = 0; r < B.rows(); ++r)
-        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vi)] + r)]) B.row(r).setZero();
-      for (int c = 0; c < B.cols(); ++c)
-        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(vk)] + c)]) B.col(c).setZero();
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    for (std::size_t k = i; k < blocks.size(); ++k) {
+      const Eigen::MatrixXd B = cc.pair(ns, i, k);
       out.q.block(out.offsets[i], out.offsets[k], B.rows(), B.cols()) = B;
       if (k != i) out.q.block(out.offsets[k], out.offsets[i], B.cols(), B.rows()) = B.transpose();
     }
-  }
+  return out;
+}
+
+/// Marginal cofactor matrices Q_bb (tangent space, one per requested block, request order) sharing
+/// one factorisation: the per-point precision of a block with many object points without the joint
+/// matrix. Memory: nf_dim x (columns of the kept blocks observing the requested ones).
+inline core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances(const Problem& problem,
+                                                                       const std::vector<const double*>& blocks,
+                                                                       const CovarianceOptions& options = {}) {
+  detail::NormalSystem ns;
+  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
+  if (!s.ok()) return s.with_context("marginal_covariances");
+  detail::CovarianceColumns cc;
+  if (s = cc.compute(problem, ns, blocks); !s.ok()) return s;
+  std::vector<Eigen::MatrixXd> out;
+  out.reserve(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) out.push_back(cc.pair(ns, i, i));
   return out;
 }
 

@@ -10,12 +10,29 @@
 /// - gradient: max_i |g_i| <= gradient_tolerance (g = Jᵀ W r in the tangent space),
 /// or stops without convergence at max_iterations (kNoConvergence).
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "iso/core/status.hpp"
 
 namespace iso::solve {
+
+/// One line of the iteration log (iteration 0 is the initial state).
+struct IterationLog {
+  int iteration = 0;
+  double cost = 0.0;            ///< after the iteration (the accepted state)
+  double cost_change = 0.0;     ///< old - new of the candidate step (negative: rejected)
+  double gradient_max_norm = 0.0;
+  double step_norm = 0.0;       ///< |δx| (2-norm, tangent space)
+  double max_correction = 0.0;  ///< max |δx_i|
+  double damping = 0.0;         ///< LM: 1 / radius; GN: step length factor
+  double relative_decrease = 0.0;
+  int linear_iterations = 0;    ///< PCG iterations (1 for direct solvers)
+  bool step_accepted = true;
+  double seconds = 0.0;         ///< wall time of this iteration
+  double seconds_total = 0.0;   ///< since the start of solve()
+};
 
 struct SolverOptions {
   int max_iterations = 50;            ///< steps (accepted or rejected), as Ceres' max_num_iterations
@@ -39,22 +56,9 @@ struct SolverOptions {
   /// Check the rank of the normal equations before iterating (Gauss-Newton only; LM is damped):
   /// a rank defect returns kRankDeficient naming the missing datum.
   bool check_datum = true;
-};
-
-/// One line of the iteration log (iteration 0 is the initial state).
-struct IterationLog {
-  int iteration = 0;
-  double cost = 0.0;            ///< after the iteration (the accepted state)
-  double cost_change = 0.0;     ///< old - new of the candidate step (negative: rejected)
-  double gradient_max_norm = 0.0;
-  double step_norm = 0.0;       ///< |δx| (2-norm, tangent space)
-  double max_correction = 0.0;  ///< max |δx_i|
-  double damping = 0.0;         ///< LM: 1 / radius; GN: step length factor
-  double relative_decrease = 0.0;
-  int linear_iterations = 0;    ///< PCG iterations (1 for direct solvers)
-  bool step_accepted = true;
-  double seconds = 0.0;         ///< wall time of this iteration
-  double seconds_total = 0.0;   ///< since the start of solve()
+  /// Called after every iteration with its log line (iteration 0 = the initial state), e.g. for a
+  /// progress line on stderr. The iso backends call it; the Ceres backend fills the log afterwards.
+  std::function<void(const IterationLog&)> iteration_callback;
 };
 
 enum class Termination { kConvergence, kNoConvergence, kFailure };

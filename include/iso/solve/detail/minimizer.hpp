@@ -154,6 +154,7 @@ struct Minimizer {
     l0.cost = cost;
     l0.seconds_total = seconds_since(t0);
     sum.log.push_back(l0);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
     const Vec dfix = fixed_diagonal(st);
     if (st.n_dim == 0) {
       sum.termination = Termination::kConvergence;
@@ -223,6 +224,7 @@ struct Minimizer {
         lg.seconds = seconds_since(ti);
         lg.seconds_total = seconds_since(t0);
         sum.log.push_back(lg);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
         ++sum.iterations;
         if (radius < o.min_trust_region_radius) {
           sum.termination = Termination::kFailure;
@@ -245,6 +247,7 @@ struct Minimizer {
         lg.seconds = seconds_since(ti);
         lg.seconds_total = seconds_since(t0);
         sum.log.push_back(lg);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
         break;
       }
       double factor = 1.0, new_cost = 0.0;
@@ -292,6 +295,7 @@ struct Minimizer {
         lg.seconds = seconds_since(ti);
         lg.seconds_total = seconds_since(t0);
         sum.log.push_back(lg);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
         if (std::abs(old - cost) <= o.function_tolerance * old) {
           sum.termination = Termination::kConvergence;
           sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
@@ -309,6 +313,7 @@ struct Minimizer {
         lg.seconds = seconds_since(ti);
         lg.seconds_total = seconds_since(t0);
         sum.log.push_back(lg);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
         if (kind == Kind::kGaussNewton) {
           sum.termination = Termination::kConvergence;
           sum.message = "no Gauss-Newton step (with halving) decreases the cost";

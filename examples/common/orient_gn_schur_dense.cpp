@@ -1,0 +1,15 @@
+// One instantiation of method::orient (see orient_backends.hpp).
+#include "orient_backends.hpp"
+
+#include <iso/solve/gauss_newton.hpp>
+#include <iso/solve/linear.hpp>
+
+namespace iso_examples {
+
+iso::core::Result<iso::method::OrientationResult> orient_gn_schur_dense(const iso::method::ImageBlock& block,
+                                                                        const iso::method::OrientationConfig& config,
+                                                                        const iso::solve::SolverOptions& options) {
+  return iso::method::orient(block, config, iso::solve::GaussNewton<iso::solve::linear::SchurDense>{options});
+}
+
+}  // namespace iso_examples

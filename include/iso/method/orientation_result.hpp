@@ -1,0 +1,179 @@
+#pragma once
+/// \file
+/// What an orientation returns (thesis §4.10, §4.11.3, the tables of ch. 6-7): the adjusted block,
+/// the global test quantities (sigma0 eq 4.10.8, redundancy r = n - u), residual RMS per observation
+/// type in the type's own units, named parameters with a-posteriori sigmas (eq 4.10.10), significant
+/// correlations (eq 4.10.11, as Tabs. 6.8 and 7.7), data-snooping rejections with their normalised
+/// residuals w_i (eq 4.10.15), object-point and EO precision, and check-point statistics.
+///
+/// Sigmas are a-posteriori: sigma = s0_hat sqrt(q_ii) with the whitened cofactors q_ii (the a-priori
+/// sigma0 is 1 because every observation is whitened by its own sigma).
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "iso/method/image_block.hpp"
+#include "iso/solve/options.hpp"
+
+namespace iso::method {
+
+/// Check-point differences (intersected - surveyed), per axis X, Y, Z in m.
+struct CheckPointStats {
+  int count = 0;
+  Eigen::Vector3d mean_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rms_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_abs_m = Eigen::Vector3d::Zero();
+};
+
+/// "n=12 mean X/Y/Z 5/-3/2 mm, RMS 14/16/17 mm, max 31/29/40 mm" (millimetres, as the thesis tables).
+inline std::string to_string(const CheckPointStats& s) {
+  auto mm = [](const Eigen::Vector3d& v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f/%.0f/%.0f", 1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z());
+    return std::string(buf);
+  };
+  return "n=" + std::to_string(s.count) + " mean X/Y/Z " + mm(s.mean_m) + " mm, RMS " + mm(s.rms_m) + " mm, max " +
+         mm(s.max_abs_m) + " mm";
+}
+
+/// One check point: intersected from the adjusted orientation minus surveyed (m, mapping frame).
+struct CheckPointResidual {
+  int point = -1;  ///< index in block.points
+  Eigen::Vector3d d_m = Eigen::Vector3d::Zero();
+  int rays = 0;
+};
+
+/// Observation types of an orientation (one residual block each).
+enum class ObservationType {
+  kImagePoint,            ///< collinearity, 2 components x, y (mm)
+  kControlPoint,          ///< GCP coordinates, 3 components X, Y, Z (m)
+  kAbsolutePosition,      ///< GNSS antenna position, eq 4.5.1 (m)
+  kAbsoluteAttitude,      ///< IMU attitude, eq 4.5.2 (rad, camera-aligned body axes)
+  kRelativePosition,      ///< eq 4.6.1 (m)
+  kRelativeAttitude,      ///< eq 4.6.2 (rad)
+  kSpatioTemporalPosition,  ///< eq 4.7.1 with velocity and dt (m)
+  kSpatioTemporalAttitude,  ///< eq 4.7.2-4.7.4 with body rates and dt (rad)
+  kVelocity,              ///< velocity pseudo-observation (m/s)
+  kAngularRate,           ///< body-rate pseudo-observation (rad/s)
+  kPrior,                 ///< parameter priors (lever-arm, IO): units of the parameter
+};
+
+inline const char* to_string(ObservationType t) {
+  switch (t) {
+    case ObservationType::kImagePoint: return "image_point";
+    case ObservationType::kControlPoint: return "control_point";
+    case ObservationType::kAbsolutePosition: return "absolute_position";
+    case ObservationType::kAbsoluteAttitude: return "absolute_attitude";
+    case ObservationType::kRelativePosition: return "relative_position";
+    case ObservationType::kRelativeAttitude: return "relative_attitude";
+    case ObservationType::kSpatioTemporalPosition: return "spatio_temporal_position";
+    case ObservationType::kSpatioTemporalAttitude: return "spatio_temporal_attitude";
+    case ObservationType::kVelocity: return "velocity";
+    case ObservationType::kAngularRate: return "angular_rate";
+    case ObservationType::kPrior: return "prior";
+  }
+  return "unknown";
+}
+
+/// Unit of the residual components of a type ("mm", "m", "rad", "m/s", "rad/s", "" for priors).
+inline const char* unit_of(ObservationType t) {
+  switch (t) {
+    case ObservationType::kImagePoint: return "mm";
+    case ObservationType::kControlPoint:
+    case ObservationType::kAbsolutePosition:
+    case ObservationType::kRelativePosition:
+    case ObservationType::kSpatioTemporalPosition: return "m";
+    case ObservationType::kAbsoluteAttitude:
+    case ObservationType::kRelativeAttitude:
+    case ObservationType::kSpatioTemporalAttitude: return "rad";
+    case ObservationType::kVelocity: return "m/s";
+    case ObservationType::kAngularRate: return "rad/s";
+    case ObservationType::kPrior: return "";
+  }
+  return "";
+}
+
+/// Residual statistics of one observation type over the observations that entered the final
+/// adjustment (rejected ones excluded). Residual v = model - observation, in the type's unit.
+struct ObservationGroup {
+  ObservationType type = ObservationType::kImagePoint;
+  int count = 0;                  ///< residual blocks (observations) of this type
+  Eigen::VectorXd rms;            ///< per component, in `unit_of(type)` (x, y for images; X, Y, Z otherwise)
+  double rms_normalised = 0.0;    ///< RMS of the whitened residuals v_i / sigma_i (unitless)
+  double redundancy_sum = 0.0;    ///< sum of the redundancy numbers r_i (0 when not computed)
+};
+
+/// One estimated (or fixed) scalar parameter. `name` follows the report convention: SI units unless
+/// the suffix says otherwise, e.g. `c_mm`, `x0_mm`, `K1`, `lever_arm_x_m`, `boresight_omega_rad`
+/// (small rotation about the camera x axis, ~ the omega misalignment), `delay_s`,
+/// `gnss_shift_strip3_z_m`. With several cameras the IO names are prefixed by the camera id and '/'.
+struct ParameterEstimate {
+  std::string name;
+  double value = 0.0;
+  double sigma = 0.0;  ///< a-posteriori; 0 for fixed parameters or when covariances were not computed
+  bool free = false;
+};
+
+/// A correlation |rho| above the configured threshold between two named parameters.
+struct Correlation {
+  std::string a, b;
+  double rho = 0.0;
+};
+
+/// An observation rejected by data snooping (Baarda, eq 4.10.15).
+struct RejectedObservation {
+  ObservationType type = ObservationType::kImagePoint;
+  int index = -1;     ///< index in block.measurements (image points), block.points (GCP) or block.aerial
+  std::string image;  ///< image id, when the observation belongs to one
+  std::string point;  ///< point id, when it belongs to one
+  int component = 0;  ///< component with the largest |w|
+  double w = 0.0;     ///< normalised residual when rejected
+  int cycle = 0;      ///< adjustment cycle (1-based)
+};
+
+/// A-posteriori standard deviations of the adjusted EO of one image.
+struct EoPrecision {
+  Eigen::Vector3d sigma_x0_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_w_rad = Eigen::Vector3d::Zero();  ///< of the angle-axis (right perturbation, in c)
+};
+
+/// A-posteriori covariance of an adjusted object point (mapping frame, m^2); zero when not estimated.
+struct PointPrecision {
+  Eigen::Matrix3d covariance_m2 = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sigma_m() const { return covariance_m2.diagonal().cwiseMax(0.0).cwiseSqrt(); }
+};
+
+struct OrientationResult {
+  std::string method;
+  solve::Summary summary;
+  double sigma0 = 0.0;  ///< a-posteriori, eq 4.10.8 (unitless: observations are whitened)
+  int redundancy = 0;   ///< r = n - u
+  int num_observations = 0;  ///< n (scalar residuals)
+  int num_unknowns = 0;      ///< u (free scalar parameters)
+  CheckPointStats checkpoints;
+  std::vector<CheckPointResidual> checkpoint_residuals;  ///< per check point (the map of the report)
+  ImageBlock adjusted;  ///< the block with adjusted EO, points, IO and system calibration
+  std::vector<std::string> notes;  ///< what was excluded and why (data checks, §4.11.1)
+
+  std::vector<ObservationGroup> groups;        ///< residual RMS per observation type (types present)
+  std::vector<ParameterEstimate> parameters;   ///< IO, lever-arm, boresight, delay, GNSS shifts
+  std::vector<Correlation> correlations;       ///< |rho| >= threshold among `parameters`
+  std::vector<RejectedObservation> rejected;   ///< data snooping
+  /// Image residuals (model - measured, mm) aligned with `adjusted.measurements`; NaN when the
+  /// measurement did not enter (check point, excluded, rejected).
+  std::vector<Eigen::Vector2d> image_residuals_mm;
+  /// GNSS position residuals (m) aligned with `adjusted.aerial`; NaN when not used.
+  std::vector<Eigen::Vector3d> position_residuals_m;
+  /// Precision aligned with `adjusted.images` / `adjusted.points` (empty without covariances).
+  std::vector<EoPrecision> eo_precision;
+  std::vector<PointPrecision> point_precision;
+  bool has_covariance = false;
+  double seconds = 0.0;  ///< wall time of orient()
+};
+
+}  // namespace iso::method
