@@ -105,6 +105,13 @@ struct ImageBlock {
       if (!(cameras[k].io[0] > 0))
         return bad("camera " + std::to_string(k) + " '" + cameras[k].id + "': principal distance c_mm = " +
                    std::to_string(cameras[k].io[0]) + " must be > 0");
+    for (std::size_t k = 0; k < cameras.size(); ++k)
+      for (std::size_t j = 0; j < 8; ++j)
+        if (!(cameras[k].prior_sigma[j] >= 0) || !std::isfinite(cameras[k].prior_sigma[j]) ||
+            !std::isfinite(cameras[k].io[j]))
+          return bad("camera " + std::to_string(k) + " '" + cameras[k].id + "': " + CameraIo::kNames[j] +
+                     " value " + std::to_string(cameras[k].io[j]) + " / prior sigma " +
+                     std::to_string(cameras[k].prior_sigma[j]) + " must be finite, the sigma >= 0");
     for (std::size_t k = 0; k < images.size(); ++k) {
       const Image& im = images[k];
       if (im.camera < 0 || im.camera >= static_cast<int>(cameras.size()))

@@ -40,6 +40,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,6 +81,9 @@ struct OrientationConfig {
   bool free_lever_arm = false;
   double lever_arm_prior_sigma_m = 0.0;  ///< > 0: weighted prior at the block's value
   bool free_boresight = false;
+  double boresight_prior_sigma_rad = 0.0;  ///< > 0 (with free_boresight): weighted prior at the block's value
+  double delay_prior_sigma_s = 0.0;        ///< > 0 (with estimate_delay): weighted prior at the block's dt
+  // Camera IO priors: CameraIo::prior_sigma > 0 on a free IO parameter (weighted, at the block's value).
   double max_pair_separation_s = 10.0;  ///< relative control pairs: same strip, |t_j - t_i| <= this
   observation::GyroRelativeModel gyro{};  ///< eq 4.9.2; zero ARW and drift: RSS of absolute sigmas
 
@@ -349,6 +353,18 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   using detail::V3;
   const auto t_start = std::chrono::steady_clock::now();
   if (core::Status s = input.validate(); !s.ok()) return s.with_context("orient(" + config.name + ")");
+  {
+    const std::pair<const char*, double> sigmas[] = {{"lever_arm_prior_sigma_m", config.lever_arm_prior_sigma_m},
+                                                     {"boresight_prior_sigma_rad", config.boresight_prior_sigma_rad},
+                                                     {"delay_prior_sigma_s", config.delay_prior_sigma_s},
+                                                     {"max_pair_separation_s", config.max_pair_separation_s},
+                                                     {"correlation_threshold", config.correlation_threshold},
+                                                     {"snooping_critical_value", config.snooping_critical_value}};
+    for (const auto& [name, v] : sigmas)
+      if (!(v >= 0) || !std::isfinite(v))
+        return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + std::to_string(v) +
+                                              " must be finite and >= 0");
+  }
   OrientationResult res;
   res.method = config.name;
   ImageBlock block = input;
@@ -605,6 +621,37 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     pr.observed = lever;
     if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr, Sig3::Constant(config.lever_arm_prior_sigma_m),
                                     lever.data());
+        !s.ok())
+      return s;
+  }
+  // Priors on IO (per free parameter with CameraIo::prior_sigma > 0), boresight and dt.
+  for (std::size_t c = 0; c < block.cameras.size(); ++c) {
+    if (problem.block_id(io[c].data()) < 0) continue;
+    for (int k = 0; k < 8; ++k) {
+      const double sg = block.cameras[c].prior_sigma[static_cast<std::size_t>(k)];
+      if (!block.cameras[c].free[static_cast<std::size_t>(k)] || !(sg > 0)) continue;
+      observation::ComponentPrior<8> pr;
+      pr.index = k;
+      pr.observed = io[c][static_cast<std::size_t>(k)];
+      if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, static_cast<int>(c), -1, -1, {}}, pr,
+                                      Eigen::Matrix<double, 1, 1>::Constant(sg), io[c].data());
+          !s.ok())
+        return s;
+    }
+  }
+  if (config.free_boresight && config.boresight_prior_sigma_rad > 0 && problem.block_id(bore.data()) >= 0) {
+    observation::RotationPrior pr;
+    pr.observed_angle_axis = bore;
+    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
+                                    Sig3::Constant(config.boresight_prior_sigma_rad), bore.data());
+        !s.ok())
+      return s;
+  }
+  if (config.estimate_delay && config.delay_prior_sigma_s > 0 && problem.block_id(dt.data()) >= 0) {
+    observation::DelayPrior pr;
+    pr.observed = dt;
+    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
+                                    Eigen::Matrix<double, 1, 1>::Constant(config.delay_prior_sigma_s), dt.data());
         !s.ok())
       return s;
   }

@@ -37,6 +37,31 @@ struct EuclideanPrior {
   }
 };
 
+/// One coordinate of an N-vector block observed: r = x[index] - observed (1), e.g. the a-priori value
+/// of a single IO parameter (c, x0, y0, K1, ... of the thesis camera, §6.3) in self-calibration.
+/// Jacobian dr/dx = e_index^T. An index outside [0, N) is not evaluable (returns false).
+template <int N>
+struct ComponentPrior {
+  static constexpr int kNumResiduals = 1;
+  using Blocks = std::tuple<core::Block<N>>;
+  int index = 0;
+  double observed = 0.0;
+
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    if (index < 0 || index >= N) return false;
+    r[0] = x[index] - T(observed);
+    return true;
+  }
+  bool evaluate(const double* x, double* r, double* d_r_d_x) const {
+    if (index < 0 || index >= N) return false;
+    r[0] = x[index] - observed;
+    if (d_r_d_x != nullptr)
+      for (int i = 0; i < N; ++i) d_r_d_x[i] = i == index ? 1.0 : 0.0;
+    return true;
+  }
+};
+
 /// Ground control point: observed object-point coordinates X^m (m); residual = X - X_obs (3).
 using GroundControlPoint = EuclideanPrior<3>;
 /// Observed velocity V^m (m/s) of a camera event; residual = V - V_obs.
