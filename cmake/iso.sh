@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # iso developer entry point (the README's Quick start calls it).
-#   bash cmake/iso.sh demo   install what is missing, build, run the main job on the embedded demo
+#   bash cmake/iso.sh demo   install what is missing, build iso_adjust, run it on examples/data/demo
 #   bash cmake/iso.sh test   install what is missing, build, run the whole test suite (CTest summary)
 #   bash cmake/iso.sh asan   the same tests as C++20 with ASan+UBSan (CI runs it after 'test')
 #   bash cmake/iso.sh bench  build and run the micro-benchmarks
@@ -43,8 +43,8 @@ cmd="${1:-demo}"
 case "$cmd" in
   demo)
     ensure_packages
-    build dev iso_demo >&2
-    ./build/dev/examples/iso_demo
+    build dev iso_adjust >&2
+    ./build/dev/examples/adjust/iso_adjust examples/data/demo/project.json
     ;;
   test)
     ensure_packages

@@ -10,7 +10,7 @@ function(iso_add_example name source)
 endfunction()
 
 add_subdirectory(common)
-iso_add_example(iso_demo demo/iso_demo.cpp LIBS iso::iso)
+add_subdirectory(adjust)
 add_subdirectory(convert)
 add_subdirectory(camera)
 add_subdirectory(frames)

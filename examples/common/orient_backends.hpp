@@ -18,16 +18,14 @@
 
 namespace iso_examples {
 
-/// Backend names, as in the project file's "backend" key (docs/formats.md).
+/// Backend names, as in the project file's "backend" key (docs/formats.md, io::kBackendNames).
+/// Compiled in (each ~90 s of compile time, so the three that matter for blocks):
 ///   lm-schur-dense   Levenberg-Marquardt, Schur complement on the points, reduced camera system dense LDLT
 ///   lm-schur-sparse  the same with a sparse Cholesky of the reduced system (large blocks)
-///   lm-schur-pcg     the same solved by conjugate gradients with Schur-Jacobi preconditioning
 ///   gn-schur-dense   Gauss-Newton (thesis §4.10 iteration) with the dense reduced system; checks the datum
-///   lm-sparse-cholesky  LM on the full normal equations (no Schur), sparse Cholesky
-///   lm-dense         LM on the full normal equations, dense LDLT (small problems, reference)
-/// The same names as io::kBackendNames (the project file's "backend" key).
-inline constexpr std::array<const char*, 6> kOrientBackends{"lm-schur-dense", "lm-schur-sparse", "lm-schur-pcg",
-                                                           "gn-schur-dense", "lm-sparse-cholesky", "lm-dense"};
+/// The other names io accepts (lm-schur-pcg, lm-sparse-cholesky, lm-dense) are library backends an
+/// integrator instantiates directly; here they are an error naming the compiled ones.
+inline constexpr std::array<const char*, 3> kOrientBackends{"lm-schur-dense", "lm-schur-sparse", "gn-schur-dense"};
 
 /// `method::orient` with the named backend; an unknown name is an invalid_argument listing the names.
 iso::core::Result<iso::method::OrientationResult> orient(const std::string& backend, const iso::method::ImageBlock& block,
@@ -41,18 +39,8 @@ iso::core::Result<iso::method::OrientationResult> orient_lm_schur_dense(const is
 iso::core::Result<iso::method::OrientationResult> orient_lm_schur_sparse(const iso::method::ImageBlock&,
                                                                          const iso::method::OrientationConfig&,
                                                                          const iso::solve::SolverOptions&);
-iso::core::Result<iso::method::OrientationResult> orient_lm_schur_pcg(const iso::method::ImageBlock&,
-                                                                      const iso::method::OrientationConfig&,
-                                                                      const iso::solve::SolverOptions&);
 iso::core::Result<iso::method::OrientationResult> orient_gn_schur_dense(const iso::method::ImageBlock&,
                                                                         const iso::method::OrientationConfig&,
                                                                         const iso::solve::SolverOptions&);
-
-iso::core::Result<iso::method::OrientationResult> orient_lm_sparse_cholesky(const iso::method::ImageBlock&,
-                                                                            const iso::method::OrientationConfig&,
-                                                                            const iso::solve::SolverOptions&);
-iso::core::Result<iso::method::OrientationResult> orient_lm_dense(const iso::method::ImageBlock&,
-                                                                  const iso::method::OrientationConfig&,
-                                                                  const iso::solve::SolverOptions&);
 
 }  // namespace iso_examples

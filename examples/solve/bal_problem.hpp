@@ -1,26 +1,27 @@
 #pragma once
 // BAL ("Bundle Adjustment in the Large", Agarwal et al. 2010) problems for the solve examples,
-// tests and benchmarks: file reader, the Snavely camera model as an iso observation type, and the
-// Problem set-up that matches Ceres' bundle_adjuster (angle-axis as a plain Euclidean block,
-// residual = predicted - observed in pixels, cost = ½ Σ r²).
-//
-// Written here (not in module camera) because solve knows nothing of cameras; the camera module's
-// own BAL projection can replace `BalReprojection::evaluate` when it is available.
+// tests and benchmarks: the file reader/writer is `iso/io/bal.hpp`, the camera model is
+// `iso::camera::BalSnavely`; this header wraps the model as an iso observation type and sets up the
+// Problem that matches Ceres' bundle_adjuster (angle-axis as a plain Euclidean block, residual =
+// predicted - observed in pixels, cost = ½ Σ r²).
 #include <cstdio>
 #include <random>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "iso/camera/bal_snavely.hpp"
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/status.hpp"
-#include "iso/lie/so3.hpp"
+#include "iso/io/bal.hpp"
 #include "iso/solve/problem.hpp"
 
 namespace iso_examples {
 
-/// One BAL image observation: camera [w(3) angle-axis, t(3), f, k1, k2], point X(3), pixel (u, v).
-/// P = R(w) X + t, p = -P_xy / P_z, d = 1 + k1 |p|² + k2 |p|⁴, prediction f d p (pixels).
+/// One BAL image observation: camera [w(3) angle-axis, t(3), f, k1, k2], point X(3), pixel (u, v);
+/// residual = camera::BalSnavely::residual (prediction f d p - (u, v), p = -P_xy / P_z,
+/// d = 1 + k1 |p|² + k2 |p|⁴, P = R(w) X + t). Points behind a camera are evaluated as they are
+/// (BAL / Ceres convention: no domain check), so the status of the camera model is not used.
 struct BalReprojection {
   static constexpr int kNumResiduals = 2;
   using Blocks = std::tuple<iso::core::Block<9>, iso::core::Block<3>>;
@@ -28,111 +29,29 @@ struct BalReprojection {
 
   template <class T>
   bool operator()(const T* camera, const T* point, T* residuals) const {
-    T P[3];
-    iso::lie::so3_rotate(camera, point, P);
-    P[0] += camera[3];
-    P[1] += camera[4];
-    P[2] += camera[5];
-    const T x = -P[0] / P[2], y = -P[1] / P[2];
-    const T r2 = x * x + y * y;
-    const T d = T(1.0) + r2 * (camera[7] + camera[8] * r2);
-    residuals[0] = camera[6] * d * x - T(u);
-    residuals[1] = camera[6] * d * y - T(v);
+    const T observed[2] = {T(u), T(v)};
+    iso::camera::BalSnavely::residual(camera, point, observed, residuals).ignore();
     return true;
   }
 
   /// Analytic Jacobians (2x9 and 2x3, row-major), each may be nullptr.
   bool evaluate(const double* camera, const double* point, double* residuals, double* d_r_d_camera,
                 double* d_r_d_point) const {
-    if (d_r_d_camera == nullptr && d_r_d_point == nullptr) return (*this)(camera, point, residuals);
-    double P[3], dP_dw[9], dP_dX[9];
-    iso::lie::so3_rotate(camera, point, P, dP_dw, dP_dX);
-    P[0] += camera[3];
-    P[1] += camera[4];
-    P[2] += camera[5];
-    const double iz = 1.0 / P[2];
-    const double x = -P[0] * iz, y = -P[1] * iz;
-    const double f = camera[6], k1 = camera[7], k2 = camera[8];
-    const double r2 = x * x + y * y;
-    const double d = 1.0 + r2 * (k1 + k2 * r2);
-    residuals[0] = f * d * x - u;
-    residuals[1] = f * d * y - v;
-    // d(res)/d(x, y)
-    const double dd = 2.0 * (k1 + 2.0 * k2 * r2);
-    const double a00 = f * (d + x * x * dd), a01 = f * x * y * dd;
-    const double a10 = a01, a11 = f * (d + y * y * dd);
-    // d(x, y)/dP = [[-iz, 0, -x iz], [0, -iz, -y iz]]
-    const double dres_dP[6] = {-a00 * iz, -a01 * iz, -(a00 * x + a01 * y) * iz,
-                               -a10 * iz, -a11 * iz, -(a10 * x + a11 * y) * iz};
-    if (d_r_d_camera) {
-      for (int i = 0; i < 2; ++i) {
-        const double* g = dres_dP + 3 * i;
-        double* J = d_r_d_camera + 9 * i;
-        for (int c = 0; c < 3; ++c) J[c] = g[0] * dP_dw[c] + g[1] * dP_dw[3 + c] + g[2] * dP_dw[6 + c];
-        J[3] = g[0];
-        J[4] = g[1];
-        J[5] = g[2];
-      }
-      d_r_d_camera[6] = d * x;
-      d_r_d_camera[15] = d * y;
-      d_r_d_camera[7] = f * x * r2;
-      d_r_d_camera[16] = f * y * r2;
-      d_r_d_camera[8] = f * x * r2 * r2;
-      d_r_d_camera[17] = f * y * r2 * r2;
-    }
-    if (d_r_d_point) {
-      for (int i = 0; i < 2; ++i) {
-        const double* g = dres_dP + 3 * i;
-        for (int c = 0; c < 3; ++c)
-          d_r_d_point[3 * i + c] = g[0] * dP_dX[c] + g[1] * dP_dX[3 + c] + g[2] * dP_dX[6 + c];
-      }
+    const double observed[2] = {u, v};
+    if (d_r_d_camera == nullptr && d_r_d_point == nullptr) {
+      iso::camera::BalSnavely::residual(camera, point, observed, residuals).ignore();
+    } else {
+      iso::camera::BalSnavely::residual(camera, point, observed, residuals, d_r_d_camera, d_r_d_point).ignore();
     }
     return true;
   }
 };
 
 /// A BAL data set (values of the file; the Problem points into cameras / points).
-struct BalData {
-  int num_cameras = 0, num_points = 0;
-  std::vector<int> camera_index, point_index;
-  std::vector<double> observations;  // u, v per observation
-  std::vector<double> cameras;       // 9 per camera
-  std::vector<double> points;        // 3 per point
-};
+using BalData = iso::io::BalProblem;
 
-/// Read a BAL text file.
-inline iso::core::Result<BalData> read_bal(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  if (!f) return iso::core::Status::io_error("cannot open BAL file '" + path + "'");
-  BalData d;
-  int nobs = 0;
-  auto fail = [&](const std::string& what) {
-    std::fclose(f);
-    return iso::core::Status::parse_error(path + ": " + what);
-  };
-  if (std::fscanf(f, "%d %d %d", &d.num_cameras, &d.num_points, &nobs) != 3 || d.num_cameras <= 0 ||
-      d.num_points <= 0 || nobs <= 0)
-    return fail("bad header (expected: num_cameras num_points num_observations)");
-  d.camera_index.resize(static_cast<std::size_t>(nobs));
-  d.point_index.resize(static_cast<std::size_t>(nobs));
-  d.observations.resize(2 * static_cast<std::size_t>(nobs));
-  for (int i = 0; i < nobs; ++i) {
-    if (std::fscanf(f, "%d %d %lf %lf", &d.camera_index[static_cast<std::size_t>(i)], &d.point_index[static_cast<std::size_t>(i)],
-                    &d.observations[2 * static_cast<std::size_t>(i)], &d.observations[2 * static_cast<std::size_t>(i) + 1]) != 4)
-      return fail("observation " + std::to_string(i) + " unreadable");
-    if (d.camera_index[static_cast<std::size_t>(i)] < 0 || d.camera_index[static_cast<std::size_t>(i)] >= d.num_cameras ||
-        d.point_index[static_cast<std::size_t>(i)] < 0 || d.point_index[static_cast<std::size_t>(i)] >= d.num_points)
-      return fail("observation " + std::to_string(i) + " has an index out of range");
-  }
-  d.cameras.resize(9 * static_cast<std::size_t>(d.num_cameras));
-  for (double& x : d.cameras)
-    if (std::fscanf(f, "%lf", &x) != 1) return fail("camera parameters truncated");
-  d.points.resize(3 * static_cast<std::size_t>(d.num_points));
-  for (double& x : d.points)
-    if (std::fscanf(f, "%lf", &x) != 1) return fail("point coordinates truncated");
-  std::fclose(f);
-  return d;
-}
+/// Read a BAL text file (errors name file:line:column, field and value).
+inline iso::core::Result<BalData> read_bal(const std::string& path) { return iso::io::read_bal(path); }
 
 /// A small synthetic BAL-like data set (cameras on a circle looking at a point cloud), with noise
 /// on the observations and perturbed initial values; deterministic for a seed.

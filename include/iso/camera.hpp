@@ -43,6 +43,7 @@
 #include "iso/camera/camera.hpp"
 #include "iso/camera/chain.hpp"
 #include "iso/camera/collinearity_brown.hpp"
+#include "iso/camera/distortion/aicon.hpp"
 #include "iso/camera/distortion/australis.hpp"
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/camera/distortion/kannala_brandt.hpp"

@@ -15,3 +15,5 @@
 #include "iso/method.hpp"
 #include "iso/imu.hpp"
 #include "iso/simulation.hpp"
+#include "iso/io.hpp"
+#include "iso/report.hpp"

@@ -21,4 +21,6 @@
 #include "iso/method/direct.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/intersection.hpp"
+#include "iso/method/linear_intersection.hpp"
 #include "iso/method/orientation.hpp"
+#include "iso/method/resection.hpp"

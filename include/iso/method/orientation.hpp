@@ -91,6 +91,9 @@ struct OrientationConfig {
   bool covariance = true;            ///< sigmas of parameters, EO and points (cofactors via Schur)
   bool redundancy_numbers = true;    ///< r_i per observation (needed by data snooping)
   double correlation_threshold = 0.8;  ///< report |rho| >= this among the named parameters
+  /// Scale the cofactors by the a-priori sigma0 = 1 instead of the a-posteriori one (accuracy
+  /// prediction on noise-free blocks, where the a-posteriori sigma0 is ~0).
+  bool sigmas_from_a_priori = false;
   bool data_snooping = false;        ///< Baarda data snooping (eq 4.10.15)
   double snooping_critical_value = 3.29;  ///< |w| above this is rejected (alpha 0.001, two-sided)
   bool snooping_multiple = false;    ///< reject all above the critical value per cycle (else the largest)
@@ -270,7 +273,7 @@ inline core::Status precision(const solve::Problem& problem, const ImageBlock& b
                               const std::vector<std::array<double, 8>>& io, const V3& lever, const V3& bore,
                               const std::array<double, 1>& dt, const std::vector<V3>& shift, bool use_shift,
                               const OrientationConfig& config, OrientationResult& res) {
-  const double s0 = res.redundancy > 0 ? res.sigma0 : 1.0;
+  const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
   struct Named {
     const double* block;
     int coord;

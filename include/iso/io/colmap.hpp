@@ -1,0 +1,577 @@
+#pragma once
+/// \file
+/// COLMAP text model (colmap.github.io/format.html): `cameras.txt`, `images.txt`, `points3D.txt`,
+/// reader and writer, the camera models mapped onto iso camera types, and the conversion to and from
+/// a `method::ImageBlock`.
+///
+/// **Files.** Lines starting with '#' are comments.
+///   cameras.txt  : CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]
+///   images.txt   : two lines per image: IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME
+///                                       POINTS2D[] as (X Y POINT3D_ID), POINT3D_ID = -1 when none
+///                  (the second line may be empty, it is always read).
+///   points3D.txt : POINT3D_ID X Y Z R G B ERROR TRACK[] as (IMAGE_ID POINT2D_IDX)
+///
+/// **Pose convention.** (QW, QX, QY, QZ) is a unit Hamilton quaternion, scalar first, of the rotation
+/// R_cam_from_world; T is t_cam_from_world: x_cam = R X_world + t. The COLMAP camera frame is the
+/// computer-vision one: x right (columns), y down (rows), z along the viewing direction. The
+/// projection centre is C = -R^T t. The thesis camera frame c (x right, y up, z backwards) is the
+/// COLMAP frame rotated by 180° about x: R_c^m = R^T diag(1, -1, -1), i.e.
+/// R_cam_from_world = diag(1, -1, -1) (R_c^m)^T.
+///
+/// **Pixels.** Origin at the upper-left corner of the upper-left pixel (its centre is (0.5, 0.5)),
+/// x right, y down. The parameters are kept as COLMAP writes them; `to_iso_camera` maps them onto
+/// the registry models (camera/registry.hpp), whose FocalCentre stage is u = fx x + cx:
+///   SIMPLE_PINHOLE f cx cy           -> "pinhole" (fx = fy = f)
+///   PINHOLE fx fy cx cy              -> "pinhole"
+///   SIMPLE_RADIAL f cx cy k          -> "opencv" (k1 = k, fx = fy = f)
+///   RADIAL f cx cy k1 k2             -> "opencv" (k1, k2)
+///   OPENCV fx fy cx cy k1 k2 p1 p2   -> "opencv" (k1, k2, p1, p2)
+/// (COLMAP's radial and OpenCV distortions are the OpenCV formulas on the normalised plane; the
+/// other OpenCV coefficients are 0). Other COLMAP models are read and written unchanged but
+/// `to_iso_camera` reports them as unsupported.
+///
+/// **ImageBlock conversion** (thesis image coordinates: mm, x right, y up about the sensor centre).
+/// With the pixel size s (mm) and the integer format W x H px (W = round(width_mm / s)):
+/// u = W/2 + x_mm / s, v = H/2 - y_mm / s; a camera c, x0, y0 becomes PINHOLE fx = fy = c / s,
+/// cx = W/2 + x0 / s, cy = H/2 - y0 / s. Lost on export: the thesis distortion (only cameras with
+/// K1..P2 = 0 are exported; otherwise unsupported), point roles, reference coordinates and sigmas,
+/// measurement sigmas, times, strips, GNSS/IMU observations and the system calibration, string
+/// ids of cameras and points (COLMAP ids are index + 1), the sensor format below one pixel, and the
+/// measurements of points without an estimate (written with POINT3D_ID = -1, not read back).
+/// Import: images become has_eo images of camera `camera_id - 1`, every 3D point a tie point
+/// with an estimate (id = the POINT3D_ID as text), every 2D point with a 3D point a measurement of
+/// sigma `sigma_px * s`.
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "iso/core/input_error.hpp"
+#include "iso/core/status.hpp"
+#include "iso/io/bal.hpp"
+#include "iso/lie/quaternion.hpp"
+#include "iso/lie/so3.hpp"
+#include "iso/method/image_block.hpp"
+
+namespace iso::io {
+
+struct ColmapCamera {
+  long long id = 0;
+  std::string model;
+  long long width = 0, height = 0;
+  std::vector<double> params;
+  int line = 0;
+};
+
+struct ColmapPoint2D {
+  double x = 0, y = 0;      ///< pixels (see the file comment)
+  long long point3d_id = -1;  ///< -1: not triangulated
+};
+
+struct ColmapImage {
+  long long id = 0;
+  Eigen::Vector4d qvec{1, 0, 0, 0};  ///< R_cam_from_world, Hamilton, (w, x, y, z)
+  Eigen::Vector3d tvec = Eigen::Vector3d::Zero();  ///< t_cam_from_world
+  long long camera_id = 0;
+  std::string name;
+  std::vector<ColmapPoint2D> points2d;
+  int line = 0;
+
+  /// R_cam_from_world (row-major convention of Eigen's operator()).
+  Eigen::Matrix3d cam_from_world_rotation() const {
+    double q[4] = {qvec[0], qvec[1], qvec[2], qvec[3]};
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (double& v : q) v /= n;
+    double r[9];
+    lie::quaternion_to_rotation(q, r);
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R(i, j) = r[3 * i + j];
+    return R;
+  }
+  /// Projection centre C = -R^T t (world frame).
+  Eigen::Vector3d projection_centre() const { return -cam_from_world_rotation().transpose() * tvec; }
+};
+
+struct ColmapTrackElement {
+  long long image_id = 0;
+  long long point2d_idx = 0;
+};
+
+struct ColmapPoint3D {
+  long long id = 0;
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  std::array<int, 3> rgb{0, 0, 0};
+  double error = 0;
+  std::vector<ColmapTrackElement> track;
+  int line = 0;
+};
+
+struct ColmapModel {
+  std::vector<ColmapCamera> cameras;
+  std::vector<ColmapImage> images;
+  std::vector<ColmapPoint3D> points;
+};
+
+/// Number of parameters of a COLMAP camera model, -1 when unknown (all models of COLMAP 3.x).
+inline int colmap_num_params(std::string_view model) {
+  static const std::pair<const char*, int> kModels[] = {
+      {"SIMPLE_PINHOLE", 3}, {"PINHOLE", 4},  {"SIMPLE_RADIAL", 4},      {"RADIAL", 5},
+      {"OPENCV", 8},         {"OPENCV_FISHEYE", 8}, {"FULL_OPENCV", 12}, {"FOV", 5},
+      {"SIMPLE_RADIAL_FISHEYE", 4}, {"RADIAL_FISHEYE", 5}, {"THIN_PRISM_FISHEYE", 12}};
+  for (const auto& m : kModels)
+    if (model == m.first) return m.second;
+  return -1;
+}
+
+/// A COLMAP camera as an iso registry model: `model` is "pinhole" (fx fy cx cy) or "opencv"
+/// (k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 fx fy cx cy), parameters in that order.
+struct IsoCameraModel {
+  std::string model;
+  std::vector<double> params;
+};
+
+inline core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
+  const auto& p = c.params;
+  if (static_cast<int>(p.size()) != colmap_num_params(c.model))
+    return core::Status::invalid_argument("to_iso_camera: camera " + std::to_string(c.id) + " model '" + c.model +
+                                          "' with " + std::to_string(p.size()) + " parameters");
+  auto opencv = [](double fx, double fy, double cx, double cy, double k1, double k2, double p1, double p2) {
+    IsoCameraModel m;
+    m.model = "opencv";
+    m.params = {k1, k2, p1, p2, 0, 0, 0, 0, 0, 0, 0, 0, fx, fy, cx, cy};
+    return m;
+  };
+  if (c.model == "SIMPLE_PINHOLE") return IsoCameraModel{"pinhole", {p[0], p[0], p[1], p[2]}};
+  if (c.model == "PINHOLE") return IsoCameraModel{"pinhole", {p[0], p[1], p[2], p[3]}};
+  if (c.model == "SIMPLE_RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], 0, 0, 0);
+  if (c.model == "RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], p[4], 0, 0);
+  if (c.model == "OPENCV") return opencv(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+  return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + std::to_string(c.id) +
+                                   " has no iso counterpart (supported: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV)");
+}
+
+namespace colmap_detail {
+inline core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
+                        const std::string& what) {
+  return core::input_error(source, line, col, field, std::string(value), what).to_status();
+}
+constexpr long long kMaxId = 2147483647LL;
+inline bool skip(const std::vector<text_detail::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
+}  // namespace colmap_detail
+
+inline core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_view text, const std::string& source) {
+  using colmap_detail::err;
+  std::vector<ColmapCamera> out;
+  std::map<long long, int> seen;
+  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = text_detail::split_fields(line);
+    if (colmap_detail::skip(f)) return {};
+    if (f.size() < 4) return err(source, n, f.back().column, "CAMERA_ID MODEL WIDTH HEIGHT", "", "expected at least 4 fields");
+    ColmapCamera c;
+    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId, &c.id))
+      return err(source, n, f[0].column, "CAMERA_ID", f[0].text, "expected a positive integer");
+    c.model = std::string(f[1].text);
+    const int np = colmap_num_params(c.model);
+    if (np < 0) return err(source, n, f[1].column, "MODEL", f[1].text, "unknown COLMAP camera model");
+    if (!text_detail::parse_int(f[2].text, 1, 1000000, &c.width))
+      return err(source, n, f[2].column, "WIDTH", f[2].text, "expected an integer in [1, 1000000]");
+    if (!text_detail::parse_int(f[3].text, 1, 1000000, &c.height))
+      return err(source, n, f[3].column, "HEIGHT", f[3].text, "expected an integer in [1, 1000000]");
+    if (static_cast<int>(f.size()) != 4 + np)
+      return err(source, n, f.back().column, "PARAMS", "",
+                 "model " + c.model + " has " + std::to_string(np) + " parameters, found " + std::to_string(f.size() - 4));
+    for (std::size_t k = 4; k < f.size(); ++k) {
+      double v = 0;
+      if (!text_detail::parse_double(f[k].text, &v))
+        return err(source, n, f[k].column, "PARAMS[" + std::to_string(k - 4) + "]", f[k].text, "expected a finite number");
+      c.params.push_back(v);
+    }
+    c.line = n;
+    if (auto it = seen.find(c.id); it != seen.end())
+      return err(source, n, f[0].column, "CAMERA_ID", f[0].text, "duplicate camera id (first on line " + std::to_string(it->second) + ")");
+    seen[c.id] = n;
+    out.push_back(std::move(c));
+    return {};
+  });
+  if (!st.ok()) return st;
+  return out;
+}
+
+inline core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text, const std::string& source) {
+  using colmap_detail::err;
+  std::vector<ColmapImage> out;
+  std::map<long long, int> seen;
+  bool expect_points = false;
+  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = text_detail::split_fields(line);
+    if (expect_points) {
+      expect_points = false;
+      ColmapImage& im = out.back();
+      if (f.size() % 3 != 0)
+        return err(source, n, f.back().column, "POINTS2D", "",
+                   "expected triples 'X Y POINT3D_ID', found " + std::to_string(f.size()) + " fields");
+      for (std::size_t k = 0; k < f.size(); k += 3) {
+        ColmapPoint2D p;
+        const std::string at = "[" + std::to_string(k / 3) + "]";
+        if (!text_detail::parse_double(f[k].text, &p.x))
+          return err(source, n, f[k].column, "POINTS2D" + at + ".X", f[k].text, "expected a finite number");
+        if (!text_detail::parse_double(f[k + 1].text, &p.y))
+          return err(source, n, f[k + 1].column, "POINTS2D" + at + ".Y", f[k + 1].text, "expected a finite number");
+        if (!text_detail::parse_int(f[k + 2].text, -1, colmap_detail::kMaxId * 4, &p.point3d_id) || p.point3d_id == 0)
+          return err(source, n, f[k + 2].column, "POINTS2D" + at + ".POINT3D_ID", f[k + 2].text,
+                     "expected -1 or a positive integer");
+        im.points2d.push_back(p);
+      }
+      return {};
+    }
+    if (colmap_detail::skip(f)) return {};
+    if (f.size() != 10)
+      return err(source, n, f.back().column, "IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME", "",
+                 "expected 10 fields, found " + std::to_string(f.size()) + " (image names must not contain spaces)");
+    ColmapImage im;
+    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId, &im.id))
+      return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "expected a positive integer");
+    static constexpr const char* kNames[7] = {"QW", "QX", "QY", "QZ", "TX", "TY", "TZ"};
+    double v[7];
+    for (std::size_t k = 0; k < 7; ++k)
+      if (!text_detail::parse_double(f[k + 1].text, &v[k]))
+        return err(source, n, f[k + 1].column, kNames[k], f[k + 1].text, "expected a finite number");
+    im.qvec = {v[0], v[1], v[2], v[3]};
+    im.tvec = {v[4], v[5], v[6]};
+    if (std::abs(im.qvec.norm() - 1.0) > 1e-6)
+      return err(source, n, f[1].column, "QW QX QY QZ", f[1].text,
+                 "quaternion norm " + std::to_string(im.qvec.norm()) + " is not 1 (tolerance 1e-6)");
+    if (!text_detail::parse_int(f[8].text, 1, colmap_detail::kMaxId, &im.camera_id))
+      return err(source, n, f[8].column, "CAMERA_ID", f[8].text, "expected a positive integer");
+    im.name = std::string(f[9].text);
+    im.line = n;
+    if (auto it = seen.find(im.id); it != seen.end())
+      return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "duplicate image id (first on line " + std::to_string(it->second) + ")");
+    seen[im.id] = n;
+    out.push_back(std::move(im));
+    expect_points = true;
+    return {};
+  });
+  if (!st.ok()) return st;
+  if (expect_points)  // last image without its POINTS2D line (COLMAP always writes it)
+    return err(source, out.back().line + 1, 0, "POINTS2D", "", "file truncated: missing the POINTS2D line of image " +
+                                                                 std::to_string(out.back().id));
+  return out;
+}
+
+inline core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view text, const std::string& source) {
+  using colmap_detail::err;
+  std::vector<ColmapPoint3D> out;
+  std::map<long long, int> seen;
+  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = text_detail::split_fields(line);
+    if (colmap_detail::skip(f)) return {};
+    if (f.size() < 8 || (f.size() - 8) % 2 != 0)
+      return err(source, n, f.back().column, "POINT3D_ID X Y Z R G B ERROR TRACK[]", "",
+                 "expected 8 fields and (IMAGE_ID POINT2D_IDX) pairs, found " + std::to_string(f.size()) + " fields");
+    ColmapPoint3D p;
+    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId * 4, &p.id))
+      return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "expected a positive integer");
+    static constexpr const char* kXyz[3] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k)
+      if (!text_detail::parse_double(f[static_cast<std::size_t>(k) + 1].text, &p.xyz[k]))
+        return err(source, n, f[static_cast<std::size_t>(k) + 1].column, kXyz[k], f[static_cast<std::size_t>(k) + 1].text,
+                   "expected a finite number");
+    static constexpr const char* kRgb[3] = {"R", "G", "B"};
+    for (int k = 0; k < 3; ++k) {
+      long long c = 0;
+      if (!text_detail::parse_int(f[static_cast<std::size_t>(k) + 4].text, 0, 255, &c))
+        return err(source, n, f[static_cast<std::size_t>(k) + 4].column, kRgb[k], f[static_cast<std::size_t>(k) + 4].text,
+                   "expected an integer in [0, 255]");
+      p.rgb[static_cast<std::size_t>(k)] = static_cast<int>(c);
+    }
+    if (!text_detail::parse_double(f[7].text, &p.error) || p.error < 0)
+      return err(source, n, f[7].column, "ERROR", f[7].text, "expected a finite number >= 0");
+    for (std::size_t k = 8; k < f.size(); k += 2) {
+      ColmapTrackElement e;
+      const std::string at = "TRACK[" + std::to_string((k - 8) / 2) + "]";
+      if (!text_detail::parse_int(f[k].text, 1, colmap_detail::kMaxId, &e.image_id))
+        return err(source, n, f[k].column, at + ".IMAGE_ID", f[k].text, "expected a positive integer");
+      if (!text_detail::parse_int(f[k + 1].text, 0, colmap_detail::kMaxId, &e.point2d_idx))
+        return err(source, n, f[k + 1].column, at + ".POINT2D_IDX", f[k + 1].text, "expected an integer >= 0");
+      p.track.push_back(e);
+    }
+    p.line = n;
+    if (auto it = seen.find(p.id); it != seen.end())
+      return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "duplicate point id (first on line " + std::to_string(it->second) + ")");
+    seen[p.id] = n;
+    out.push_back(std::move(p));
+    return {};
+  });
+  if (!st.ok()) return st;
+  return out;
+}
+
+/// Cross-file consistency: image cameras exist, 2D points refer to existing 3D points whose track
+/// lists them, tracks refer to existing images and 2D points. Messages name file:line.
+inline core::Status check_colmap_model(const ColmapModel& m, const std::string& images_source,
+                                       const std::string& points_source) {
+  using colmap_detail::err;
+  std::map<long long, const ColmapCamera*> cams;
+  for (const auto& c : m.cameras) cams[c.id] = &c;
+  std::map<long long, const ColmapImage*> ims;
+  for (const auto& im : m.images) {
+    if (cams.count(im.camera_id) == 0)
+      return err(images_source, im.line, 0, "CAMERA_ID", std::to_string(im.camera_id), "no such camera in cameras.txt");
+    ims[im.id] = &im;
+  }
+  std::map<long long, const ColmapPoint3D*> pts;
+  for (const auto& p : m.points) {
+    pts[p.id] = &p;
+    for (std::size_t k = 0; k < p.track.size(); ++k) {
+      const auto& e = p.track[k];
+      auto it = ims.find(e.image_id);
+      const std::string at = "TRACK[" + std::to_string(k) + "]";
+      if (it == ims.end()) return err(points_source, p.line, 0, at + ".IMAGE_ID", std::to_string(e.image_id), "no such image in images.txt");
+      const auto& p2 = it->second->points2d;
+      if (e.point2d_idx >= static_cast<long long>(p2.size()) || p2[static_cast<std::size_t>(e.point2d_idx)].point3d_id != p.id)
+        return err(points_source, p.line, 0, at + ".POINT2D_IDX", std::to_string(e.point2d_idx),
+                   "image " + std::to_string(e.image_id) + " has no 2D point of this index referring to point " +
+                       std::to_string(p.id));
+    }
+  }
+  for (const auto& im : m.images)
+    for (std::size_t k = 0; k < im.points2d.size(); ++k)
+      if (im.points2d[k].point3d_id > 0 && pts.count(im.points2d[k].point3d_id) == 0)
+        return err(images_source, im.line + 1, 0, "POINTS2D[" + std::to_string(k) + "].POINT3D_ID",
+                   std::to_string(im.points2d[k].point3d_id), "no such point in points3D.txt");
+  return {};
+}
+
+/// Reads `dir/cameras.txt`, `dir/images.txt`, `dir/points3D.txt` and checks their consistency.
+inline core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
+  ColmapModel m;
+  const std::string fc = dir + "/cameras.txt", fi = dir + "/images.txt", fp = dir + "/points3D.txt";
+  auto tc = text_detail::read_text_file(fc, "COLMAP cameras file");
+  if (!tc.ok()) return tc.status();
+  auto c = parse_colmap_cameras(*tc, fc);
+  if (!c.ok()) return c.status();
+  auto ti = text_detail::read_text_file(fi, "COLMAP images file");
+  if (!ti.ok()) return ti.status();
+  auto i = parse_colmap_images(*ti, fi);
+  if (!i.ok()) return i.status();
+  auto tp = text_detail::read_text_file(fp, "COLMAP points file");
+  if (!tp.ok()) return tp.status();
+  auto p = parse_colmap_points3d(*tp, fp);
+  if (!p.ok()) return p.status();
+  m.cameras = std::move(*c);
+  m.images = std::move(*i);
+  m.points = std::move(*p);
+  if (auto s = check_colmap_model(m, fi, fp); !s.ok()) return s;
+  return m;
+}
+
+/// The three files' text (17 significant digits: exact round trip).
+struct ColmapText {
+  std::string cameras, images, points3d;
+};
+
+inline ColmapText to_colmap_text(const ColmapModel& m) {
+  ColmapText t;
+  char buf[160];
+  auto g = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  t.cameras = "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
+              "# Number of cameras: " + std::to_string(m.cameras.size()) + "\n";
+  for (const auto& c : m.cameras) {
+    t.cameras += std::to_string(c.id) + " " + c.model + " " + std::to_string(c.width) + " " + std::to_string(c.height);
+    for (double v : c.params) t.cameras += " " + g(v);
+    t.cameras += "\n";
+  }
+  t.images = "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
+             "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " + std::to_string(m.images.size()) + "\n";
+  for (const auto& im : m.images) {
+    t.images += std::to_string(im.id);
+    for (int k = 0; k < 4; ++k) t.images += " " + g(im.qvec[k]);
+    for (int k = 0; k < 3; ++k) t.images += " " + g(im.tvec[k]);
+    t.images += " " + std::to_string(im.camera_id) + " " + im.name + "\n";
+    for (std::size_t k = 0; k < im.points2d.size(); ++k)
+      t.images += (k ? " " : "") + g(im.points2d[k].x) + " " + g(im.points2d[k].y) + " " + std::to_string(im.points2d[k].point3d_id);
+    t.images += "\n";
+  }
+  t.points3d = "# 3D point list with one line of data per point:\n"
+               "#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n"
+               "# Number of points: " + std::to_string(m.points.size()) + "\n";
+  for (const auto& p : m.points) {
+    t.points3d += std::to_string(p.id) + " " + g(p.xyz.x()) + " " + g(p.xyz.y()) + " " + g(p.xyz.z());
+    for (int c : p.rgb) t.points3d += " " + std::to_string(c);
+    t.points3d += " " + g(p.error);
+    for (const auto& e : p.track) t.points3d += " " + std::to_string(e.image_id) + " " + std::to_string(e.point2d_idx);
+    t.points3d += "\n";
+  }
+  return t;
+}
+
+/// Writes the three files into `dir` (which must exist).
+inline core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
+  const ColmapText t = to_colmap_text(m);
+  if (auto s = text_detail::write_text_file(dir + "/cameras.txt", t.cameras, "COLMAP cameras file"); !s.ok()) return s;
+  if (auto s = text_detail::write_text_file(dir + "/images.txt", t.images, "COLMAP images file"); !s.ok()) return s;
+  return text_detail::write_text_file(dir + "/points3D.txt", t.points3d, "COLMAP points file");
+}
+
+/// Options of the ImageBlock conversions.
+struct ColmapBlockOptions {
+  double pixel_size_mm = 0.0;  ///< > 0 (required): mm per pixel of every camera
+  double sigma_px = 0.5;       ///< import: image sigma in pixels
+};
+
+/// ImageBlock -> COLMAP (see the file comment for what is lost).
+inline core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlockOptions& o) {
+  const double s = o.pixel_size_mm;
+  if (!(s > 0)) return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
+  ColmapModel m;
+  std::vector<double> half_w(b.cameras.size()), half_h(b.cameras.size());
+  for (std::size_t k = 0; k < b.cameras.size(); ++k) {
+    const method::CameraIo& c = b.cameras[k];
+    for (int j = 3; j < 8; ++j)
+      if (c.io[static_cast<std::size_t>(j)] != 0)
+        return core::Status::unsupported("to_colmap: camera '" + c.id + "' has " + method::CameraIo::kNames[static_cast<std::size_t>(j)] +
+                                         " = " + std::to_string(c.io[static_cast<std::size_t>(j)]) +
+                                         "; the thesis distortion has no COLMAP equivalent (only K1..P2 = 0 is exported)");
+    if (!(c.width_mm > 0) || !(c.height_mm > 0))
+      return core::Status::invalid_argument("to_colmap: camera '" + c.id + "' needs its sensor format (width_mm, height_mm)");
+    ColmapCamera cc;
+    cc.id = static_cast<long long>(k) + 1;
+    cc.model = "PINHOLE";
+    cc.width = std::llround(c.width_mm / s);
+    cc.height = std::llround(c.height_mm / s);
+    half_w[k] = 0.5 * static_cast<double>(cc.width);
+    half_h[k] = 0.5 * static_cast<double>(cc.height);
+    cc.params = {c.io[0] / s, c.io[0] / s, half_w[k] + c.io[1] / s, half_h[k] - c.io[2] / s};
+    m.cameras.push_back(cc);
+  }
+  const Eigen::Matrix3d D = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  std::vector<long long> point_id(b.points.size(), -1);
+  for (std::size_t p = 0; p < b.points.size(); ++p)
+    if (b.points[p].has_estimate) {
+      point_id[p] = static_cast<long long>(p) + 1;
+      ColmapPoint3D q;
+      q.id = point_id[p];
+      q.xyz = b.points[p].x_in_m;
+      m.points.push_back(q);
+    }
+  std::vector<int> point_row(b.points.size(), -1);
+  for (std::size_t k = 0; k < m.points.size(); ++k) point_row[static_cast<std::size_t>(m.points[k].id - 1)] = static_cast<int>(k);
+  std::vector<std::vector<int>> per_image(b.images.size());
+  for (std::size_t k = 0; k < b.measurements.size(); ++k)
+    per_image[static_cast<std::size_t>(b.measurements[k].image)].push_back(static_cast<int>(k));
+  for (std::size_t i = 0; i < b.images.size(); ++i) {
+    const method::Image& im = b.images[i];
+    if (!im.has_eo) return core::Status::invalid_argument("to_colmap: image '" + im.id + "' has no EO (COLMAP needs a pose)");
+    if (im.id.empty() || im.id.find_first_of(" \t\n") != std::string::npos)
+      return core::Status::invalid_argument("to_colmap: image name '" + im.id + "' is empty or contains white space");
+    ColmapImage ci;
+    ci.id = static_cast<long long>(i) + 1;
+    ci.camera_id = im.camera + 1;
+    ci.name = im.id;
+    const Eigen::Matrix3d R = D * lie::rotation_from_angle_axis<double>(im.w_m_from_c).transpose();
+    double r[9], q[4];
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) r[3 * a + c] = R(a, c);
+    lie::rotation_to_quaternion(r, q);
+    ci.qvec = {q[0], q[1], q[2], q[3]};
+    ci.tvec = -R * im.x0_in_m;
+    const auto cam = static_cast<std::size_t>(im.camera);
+    for (int k : per_image[i]) {
+      const method::ImageMeasurement& mm = b.measurements[static_cast<std::size_t>(k)];
+      ColmapPoint2D p2;
+      p2.x = half_w[cam] + mm.xy_mm.x() / s;
+      p2.y = half_h[cam] - mm.xy_mm.y() / s;
+      p2.point3d_id = point_id[static_cast<std::size_t>(mm.point)];
+      if (p2.point3d_id > 0)
+        m.points[static_cast<std::size_t>(point_row[static_cast<std::size_t>(mm.point)])].track.push_back(
+            {ci.id, static_cast<long long>(ci.points2d.size())});
+      ci.points2d.push_back(p2);
+    }
+    m.images.push_back(std::move(ci));
+  }
+  return m;
+}
+
+/// COLMAP -> ImageBlock (PINHOLE/SIMPLE_PINHOLE with square pixels, or the radial/OpenCV models
+/// with all distortion coefficients 0; otherwise unsupported). See the file comment.
+inline core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapBlockOptions& o) {
+  const double s = o.pixel_size_mm;
+  if (!(s > 0)) return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
+  if (!(o.sigma_px > 0)) return core::Status::invalid_argument("from_colmap: sigma_px must be > 0, got " + std::to_string(o.sigma_px));
+  method::ImageBlock b;
+  std::map<long long, int> cam_index;
+  for (const auto& c : m.cameras) {
+    auto iso = to_iso_camera(c);
+    if (!iso.ok()) return iso.status();
+    const auto& p = iso->params;
+    const std::size_t off = iso->model == "opencv" ? 12 : 0;
+    for (std::size_t k = 0; k < off; ++k)
+      if (p[k] != 0)
+        return core::Status::unsupported("from_colmap: camera " + std::to_string(c.id) + " (" + c.model +
+                                         ") has distortion; the thesis camera cannot represent it exactly");
+    if (p[off] != p[off + 1])
+      return core::Status::unsupported("from_colmap: camera " + std::to_string(c.id) + " has fx != fy (non-square pixels)");
+    method::CameraIo io;
+    io.id = "camera" + std::to_string(c.id);
+    io.io[0] = p[off] * s;
+    io.io[1] = (p[off + 2] - 0.5 * static_cast<double>(c.width)) * s;
+    io.io[2] = -(p[off + 3] - 0.5 * static_cast<double>(c.height)) * s;
+    io.width_mm = static_cast<double>(c.width) * s;
+    io.height_mm = static_cast<double>(c.height) * s;
+    cam_index[c.id] = static_cast<int>(b.cameras.size());
+    b.cameras.push_back(io);
+  }
+  std::map<long long, int> point_index;
+  for (const auto& p : m.points) {
+    method::ObjectPoint q;
+    q.id = std::to_string(p.id);
+    q.x_in_m = p.xyz;
+    q.has_estimate = true;
+    point_index[p.id] = static_cast<int>(b.points.size());
+    b.points.push_back(q);
+  }
+  const Eigen::Matrix3d D = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  for (const auto& ci : m.images) {
+    auto cam = cam_index.find(ci.camera_id);
+    if (cam == cam_index.end())
+      return core::Status::not_found("from_colmap: image " + std::to_string(ci.id) + " refers to camera " +
+                                     std::to_string(ci.camera_id) + " which does not exist");
+    const ColmapCamera& cc = m.cameras[static_cast<std::size_t>(cam->second)];
+    method::Image im;
+    im.id = ci.name;
+    im.camera = cam->second;
+    const Eigen::Matrix3d R = ci.cam_from_world_rotation();
+    im.w_m_from_c = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(R.transpose() * D));
+    im.x0_in_m = -R.transpose() * ci.tvec;
+    im.has_eo = true;
+    const int image = static_cast<int>(b.images.size());
+    b.images.push_back(im);
+    for (const auto& p2 : ci.points2d) {
+      if (p2.point3d_id < 0) continue;
+      auto pt = point_index.find(p2.point3d_id);
+      if (pt == point_index.end())
+        return core::Status::not_found("from_colmap: image " + std::to_string(ci.id) + " refers to 3D point " +
+                                       std::to_string(p2.point3d_id) + " which does not exist");
+      method::ImageMeasurement mm;
+      mm.image = image;
+      mm.point = pt->second;
+      mm.xy_mm = {(p2.x - 0.5 * static_cast<double>(cc.width)) * s, -(p2.y - 0.5 * static_cast<double>(cc.height)) * s};
+      mm.sigma_mm = o.sigma_px * s;
+      b.measurements.push_back(mm);
+    }
+  }
+  return b;
+}
+
+}  // namespace iso::io
