@@ -8,3 +8,8 @@ if(ISO_HAVE_CERES)
   target_link_libraries(iso_bench PRIVATE Ceres::ceres)
   target_compile_definitions(iso_bench PRIVATE ISO_BENCH_HAVE_CERES=1)
 endif()
+if(TARGET iso_example_orient)
+  # The aerial benchmark times iso's orientation through the programs' backend instantiations.
+  target_link_libraries(iso_bench PRIVATE iso_example_orient)
+  target_compile_definitions(iso_bench PRIVATE ISO_BENCH_HAVE_EXAMPLE_ORIENT=1)
+endif()

@@ -17,8 +17,15 @@ if(ISO_HAVE_CERES)
 endif()
 
 # The one test instantiation of method::orient (LM + dense Schur), linked into every test program.
-add_library(iso_test_orient STATIC support/orient.cpp)
-target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support)
+# With the examples, the tests reuse the programs' instantiation (examples/common) instead of
+# compiling the same backend a second time.
+if(ISO_BUILD_EXAMPLES)
+  add_library(iso_test_orient STATIC support/orient_from_examples.cpp)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_example_orient)
+else()
+  add_library(iso_test_orient STATIC support/orient.cpp)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support)
+endif()
 
 # iso_add_module_tests(<module>): builds tests/<module>/*.cpp into iso_<module>_tests.
 function(iso_add_module_tests m)

@@ -7,6 +7,7 @@
 // usage: iso_bal FILE [--backend iso|ceres] [--linear dense-schur|sparse-schur|pcg-schur]
 //                     [--threads N] [--max-iterations N] [--json]
 // Without FILE a small simulated block is adjusted (smoke test).
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,23 @@
 #ifdef ISO_EXAMPLE_HAVE_CERES
 #include "iso/ceres.hpp"
 #endif
+
+namespace {
+
+// A whole-string decimal integer in [lo, hi]; false (with a message naming the option) otherwise.
+bool parse_count(const std::string& option, const std::string& text, int lo, int hi, int* out) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < lo || v > hi) {
+    std::fprintf(stderr, "iso_bal: %s expects an integer in [%d, %d], got '%s'\n", option.c_str(), lo, hi, text.c_str());
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string file, backend = "iso", linear = "dense-schur";
@@ -33,14 +51,25 @@ int main(int argc, char** argv) {
     };
     if (a == "--backend") backend = next();
     else if (a == "--linear") linear = next();
-    else if (a == "--threads") threads = std::atoi(next().c_str());
-    else if (a == "--max-iterations") iterations = std::atoi(next().c_str());
+    else if (a == "--threads") {
+      if (!parse_count(a, next(), 1, 256, &threads)) return 2;
+    } else if (a == "--max-iterations") {
+      if (!parse_count(a, next(), 0, 100000, &iterations)) return 2;
+    }
     else if (a == "--json") json = true;
     else if (!a.empty() && a[0] != '-') file = a;
     else {
       std::fprintf(stderr, "iso_bal: unknown option %s\n", a.c_str());
       return 2;
     }
+  }
+  if (backend != "iso" && backend != "ceres") {
+    std::fprintf(stderr, "iso_bal: --backend expects iso or ceres, got '%s'\n", backend.c_str());
+    return 2;
+  }
+  if (linear != "dense-schur" && linear != "sparse-schur" && linear != "pcg-schur") {
+    std::fprintf(stderr, "iso_bal: --linear expects dense-schur, sparse-schur or pcg-schur, got '%s'\n", linear.c_str());
+    return 2;
   }
   iso_examples::BalData data;
   if (file.empty()) {

@@ -47,7 +47,8 @@ struct NormSpread {
 };
 
 /// |accel.apply(m_k)| over the static-interval means: mean, standard deviation (n - 1), min, max.
-inline NormSpread norm_spread(const std::vector<StaticInterval>& intervals, const SensorModel<double>& accel) {
+template <class Lazy = void>
+NormSpread norm_spread(const std::vector<StaticInterval>& intervals, const SensorModel<double>& accel) {
   NormSpread s;
   s.count = intervals.size();
   if (intervals.empty()) return s;
@@ -98,7 +99,8 @@ struct MultiPositionCalibration {
 };
 
 namespace detail {
-inline core::Status too_few_intervals(std::size_t found, std::size_t need, double factor, double threshold) {
+template <class Lazy = void>
+core::Status too_few_intervals(std::size_t found, std::size_t need, double factor, double threshold) {
   std::ostringstream os;
   os << "found " << found << " static intervals";
   if (factor > 0.0) os << " (threshold factor " << factor << ", variance threshold " << threshold << ")";
@@ -108,7 +110,8 @@ inline core::Status too_few_intervals(std::size_t found, std::size_t need, doubl
 }
 
 // Sphere fit |m - c| = r on centred means; returns false when the means are (nearly) coplanar.
-inline bool sphere_fit(const std::vector<StaticInterval>& iv, Eigen::Vector3d& c, double& r) {
+template <class Lazy = void>
+bool sphere_fit(const std::vector<StaticInterval>& iv, Eigen::Vector3d& c, double& r) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& s : iv) mean += s.mean_accel;
   mean /= static_cast<double>(iv.size());
@@ -134,7 +137,8 @@ inline bool sphere_fit(const std::vector<StaticInterval>& iv, Eigen::Vector3d& c
 /// Accelerometer calibration from static-interval means (step 2). Errors: fewer than
 /// `min_intervals` intervals, coplanar orientations (sphere fit impossible), g <= 0, or a singular
 /// normal matrix at the solution (orientations do not constrain all 9 parameters).
-inline core::Result<Estimate<SensorModel<double>>> calibrate_accelerometer(
+template <class Lazy = void>
+core::Result<Estimate<SensorModel<double>>> calibrate_accelerometer(
     const std::vector<StaticInterval>& intervals, double gravity_mps2,
     const std::optional<SensorModel<double>>& initial = std::nullopt, std::size_t min_intervals = 10,
     int max_iterations = 100) {
@@ -198,7 +202,8 @@ inline core::Result<Estimate<SensorModel<double>>> calibrate_accelerometer(
 /// Gyroscope calibration (step 3) with a calibrated accelerometer model. `intervals[0]` must be the
 /// initial rest (bias). Errors: no gyro samples, fewer than 5 intervals, or an unobservable model
 /// (motions about too few axes).
-inline core::Result<Estimate<GyroModel<double>>> calibrate_gyroscope(
+template <class Lazy = void>
+core::Result<Estimate<GyroModel<double>>> calibrate_gyroscope(
     const ImuSamples& s, const std::vector<StaticInterval>& intervals, const SensorModel<double>& accel,
     const SensorModel<double>& initial = SensorModel<double>::identity(), int max_iterations = 100) {
   if (auto st = validate_samples(s, 3, false); !st.ok()) return st.with_context("calibrate_gyroscope");
@@ -254,7 +259,8 @@ inline core::Result<Estimate<GyroModel<double>>> calibrate_gyroscope(
 /// The whole procedure (steps 1-3). Errors name the cause: invalid samples, too few static
 /// intervals for every tried threshold factor, degenerate orientations, missing gyro samples when
 /// `calibrate_gyro` is set.
-inline core::Result<MultiPositionCalibration> calibrate_multi_position(const ImuSamples& s,
+template <class Lazy = void>
+core::Result<MultiPositionCalibration> calibrate_multi_position(const ImuSamples& s,
                                                                        const MultiPositionOptions& opt = {}) {
   if (auto st = validate_samples(s, 3, !opt.calibrate_gyro); !st.ok()) return st.with_context("calibrate_multi_position");
   std::vector<double> factors;

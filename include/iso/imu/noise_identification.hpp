@@ -55,7 +55,8 @@ struct NoiseCoefficients {
 inline constexpr double kBiasInstabilityFactor = 0.6642824702679601;
 
 /// Allan variance of white noise (N) plus a first-order Gauss-Markov process (sigma s, T_c) at tau.
-inline double gauss_markov_allan_variance(double tau, double white_n, double sigma, double tc) {
+template <class Lazy = void>
+double gauss_markov_allan_variance(double tau, double white_n, double sigma, double tc) {
   const double x = tau / tc;
   double gm;
   if (x < 1e-3) {
@@ -69,7 +70,8 @@ inline double gauss_markov_allan_variance(double tau, double white_n, double sig
 namespace detail {
 // Relative LS of var_i ~ a / tau_i + b g_i(T_c) + k tau_i / 3 with a, b, k >= 0 for a fixed T_c
 // (active set by enumeration of the 7 non-empty subsets); returns the cost.
-inline double gm_fit_fixed_tc(const std::vector<AllanPoint>& c, double tc, double& a, double& b, double& k) {
+template <class Lazy = void>
+double gm_fit_fixed_tc(const std::vector<AllanPoint>& c, double tc, double& a, double& b, double& k) {
   const int n = static_cast<int>(c.size());
   Eigen::MatrixXd F(n, 3);
   for (int i = 0; i < n; ++i) {
@@ -106,7 +108,8 @@ inline double gm_fit_fixed_tc(const std::vector<AllanPoint>& c, double tc, doubl
 /// at least 5 points). Errors: too few points, non-positive/non-finite deviation or tau (index
 /// named), tau not increasing, or no point on the -1/2 slope (no angle random walk visible: the
 /// record starts above the white-noise region).
-inline core::Result<NoiseCoefficients> identify_noise(const std::vector<AllanPoint>& c,
+template <class Lazy = void>
+core::Result<NoiseCoefficients> identify_noise(const std::vector<AllanPoint>& c,
                                                       const NoiseIdentificationOptions& opt = {}) {
   if (c.size() < 5)
     return core::Status::invalid_argument("identify_noise: " + std::to_string(c.size()) +

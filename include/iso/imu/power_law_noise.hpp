@@ -38,7 +38,8 @@ struct PowerLawNoise {
 };
 
 namespace detail {
-inline std::vector<double> detrend(const std::vector<double>& v, int degree) {
+template <class Lazy = void>
+std::vector<double> detrend(const std::vector<double>& v, int degree) {
   // Least-squares polynomial on t scaled to [-1, 1] (well-conditioned normal equations, O(n)).
   const int n = static_cast<int>(v.size());
   const int k = degree + 1;
@@ -63,7 +64,8 @@ inline std::vector<double> detrend(const std::vector<double>& v, int degree) {
   }
   return out;
 }
-inline double lag1_autocorrelation(const std::vector<double>& v) {
+template <class Lazy = void>
+double lag1_autocorrelation(const std::vector<double>& v) {
   double mu = 0.0;
   for (double x : v) mu += x;
   mu /= static_cast<double>(v.size());
@@ -79,7 +81,8 @@ inline double lag1_autocorrelation(const std::vector<double>& v) {
 /// Identify the dominant power-law noise at averaging factor m (see file comment). `max_differences`
 /// is 2 for Allan-type variances (3 for Hadamard). Errors: m < 1, fewer than 30 reduced samples,
 /// or a constant series.
-inline core::Result<PowerLawNoise> identify_power_law_noise(const std::vector<double>& samples, DataKind kind, int m,
+template <class Lazy = void>
+core::Result<PowerLawNoise> identify_power_law_noise(const std::vector<double>& samples, DataKind kind, int m,
                                                             int max_differences = 2) {
   if (m < 1) return core::Status::invalid_argument("identify_power_law_noise: m must be >= 1 (value " + std::to_string(m) + ")");
   std::vector<double> v;

@@ -54,7 +54,8 @@ struct StaticDetection {
 /// Detect the static intervals. Errors name the value: invalid samples (see `validate_samples`),
 /// window/interval lengths not positive, initial interval longer than the record or shorter than
 /// the window, or a perfectly noise-free reference (v_ref = 0: use absolute_threshold).
-inline core::Result<StaticDetection> detect_static_intervals(const ImuSamples& s,
+template <class Lazy = void>
+core::Result<StaticDetection> detect_static_intervals(const ImuSamples& s,
                                                              const StaticDetectorOptions& opt = {}) {
   if (auto st = validate_samples(s, 3); !st.ok()) return st.with_context("detect_static_intervals");
   const std::size_t n = s.size();

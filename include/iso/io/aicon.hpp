@@ -166,9 +166,11 @@ struct Field {
   int index = 0;  ///< 1-based field number
 };
 
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+template <class Lazy = void>
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-inline std::vector<Field> split(std::string_view line) {
+template <class Lazy = void>
+std::vector<Field> split(std::string_view line) {
   std::vector<Field> out;
   std::size_t i = 0;
   while (i < line.size()) {
@@ -214,13 +216,15 @@ struct Where {
   int line;
 };
 
-inline core::Status error(const Where& w, int field, std::string_view name, std::string_view value, std::string message,
+template <class Lazy = void>
+core::Status error(const Where& w, int field, std::string_view name, std::string_view value, std::string message,
                           core::StatusCode code = core::StatusCode::kParseError) {
   return core::input_error(*w.source, w.line, field, std::string(name), std::string(value), std::move(message), code)
       .to_status();
 }
 
-inline core::Status parse_double(const Where& w, const Field& f, std::string_view name, double* out) {
+template <class Lazy = void>
+core::Status parse_double(const Where& w, const Field& f, std::string_view name, double* out) {
   std::string_view t = f.text;
   if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
   for (char c : t)
@@ -237,7 +241,8 @@ inline core::Status parse_double(const Where& w, const Field& f, std::string_vie
   return {};
 }
 
-inline core::Status parse_integer(const Where& w, const Field& f, std::string_view name, long long* out) {
+template <class Lazy = void>
+core::Status parse_integer(const Where& w, const Field& f, std::string_view name, long long* out) {
   std::string_view t = f.text;
   bool neg = false;
   if (!t.empty() && (t[0] == '-' || t[0] == '+')) {
@@ -254,7 +259,8 @@ inline core::Status parse_integer(const Where& w, const Field& f, std::string_vi
   return {};
 }
 
-inline core::Status parse_int(const Where& w, const Field& f, std::string_view name, int* out) {
+template <class Lazy = void>
+core::Status parse_int(const Where& w, const Field& f, std::string_view name, int* out) {
   long long v = 0;
   if (core::Status s = parse_integer(w, f, name, &v); !s.ok()) return s;
   if (v < -2147483647LL || v > 2147483647LL) return error(w, f.index, name, f.text, "integer out of range");
@@ -262,7 +268,8 @@ inline core::Status parse_int(const Where& w, const Field& f, std::string_view n
   return {};
 }
 
-inline core::Status field_count(const Where& w, const std::vector<Field>& f, std::size_t expected,
+template <class Lazy = void>
+core::Status field_count(const Where& w, const std::vector<Field>& f, std::size_t expected,
                                 std::string_view what) {
   if (f.size() == expected) return {};
   const int idx = f.size() < expected ? static_cast<int>(f.size()) + 1 : static_cast<int>(expected) + 1;
@@ -272,12 +279,14 @@ inline core::Status field_count(const Where& w, const std::vector<Field>& f, std
                    std::to_string(f.size()));
 }
 
-inline core::Status non_negative(const Where& w, const Field& f, std::string_view name, double v) {
+template <class Lazy = void>
+core::Status non_negative(const Where& w, const Field& f, std::string_view name, double v) {
   if (v >= 0) return {};
   return error(w, f.index, name, f.text, "must be >= 0", core::StatusCode::kOutOfDomain);
 }
 
-inline core::Result<std::string> read_text(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::string> read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return core::Status::io_error(path.string() + ": cannot open for reading");
   std::ostringstream os;
@@ -289,7 +298,8 @@ inline core::Result<std::string> read_text(const std::filesystem::path& path) {
 }  // namespace aicon_detail
 
 /// Parse the text of an .ior file (`source` names it in messages). At least one camera.
-inline core::Result<std::vector<AiconCamera>> parse_aicon_ior(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<AiconCamera>> parse_aicon_ior(std::string_view text, const std::string& source) {
   using namespace aicon_detail;
   std::vector<AiconCamera> cams;
   Lines lines(text);
@@ -362,7 +372,8 @@ inline core::Result<std::vector<AiconCamera>> parse_aicon_ior(std::string_view t
 }
 
 /// Parse the text of an .eor file (11 fields per line). Image ids must be unique.
-inline core::Result<std::vector<AiconImage>> parse_aicon_eor(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<AiconImage>> parse_aicon_eor(std::string_view text, const std::string& source) {
   using namespace aicon_detail;
   std::vector<AiconImage> out;
   std::map<long long, int> seen;
@@ -396,7 +407,8 @@ inline core::Result<std::vector<AiconImage>> parse_aicon_eor(std::string_view te
 }
 
 /// Parse the text of a .phc file (11 fields per line). Sigmas must be >= 0.
-inline core::Result<std::vector<AiconImagePoint>> parse_aicon_phc(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<AiconImagePoint>> parse_aicon_phc(std::string_view text, const std::string& source) {
   using namespace aicon_detail;
   std::vector<AiconImagePoint> out;
   Lines lines(text);
@@ -428,7 +440,8 @@ inline core::Result<std::vector<AiconImagePoint>> parse_aicon_phc(std::string_vi
 }
 
 /// Parse the text of an .obc file (11 fields, or 4: id X Y Z). Point ids must be unique.
-inline core::Result<std::vector<AiconObjectPoint>> parse_aicon_obc(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<AiconObjectPoint>> parse_aicon_obc(std::string_view text, const std::string& source) {
   using namespace aicon_detail;
   std::vector<AiconObjectPoint> out;
   std::map<std::string, int, std::less<>> seen;
@@ -470,7 +483,8 @@ inline core::Result<std::vector<AiconObjectPoint>> parse_aicon_obc(std::string_v
 }
 
 /// Parse the text of a .scale file: id "name" A B length sigma status (name in double quotes).
-inline core::Result<std::vector<AiconScaleBar>> parse_aicon_scale(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<AiconScaleBar>> parse_aicon_scale(std::string_view text, const std::string& source) {
   using namespace aicon_detail;
   std::vector<AiconScaleBar> out;
   Lines lines(text);
@@ -520,26 +534,32 @@ core::Result<V> read_with(const std::filesystem::path& path, P parse) {
 }
 }  // namespace aicon_detail
 
-inline core::Result<std::vector<AiconCamera>> read_aicon_ior(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::vector<AiconCamera>> read_aicon_ior(const std::filesystem::path& path) {
   return aicon_detail::read_with<std::vector<AiconCamera>>(path, parse_aicon_ior);
 }
-inline core::Result<std::vector<AiconImage>> read_aicon_eor(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::vector<AiconImage>> read_aicon_eor(const std::filesystem::path& path) {
   return aicon_detail::read_with<std::vector<AiconImage>>(path, parse_aicon_eor);
 }
-inline core::Result<std::vector<AiconImagePoint>> read_aicon_phc(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::vector<AiconImagePoint>> read_aicon_phc(const std::filesystem::path& path) {
   return aicon_detail::read_with<std::vector<AiconImagePoint>>(path, parse_aicon_phc);
 }
-inline core::Result<std::vector<AiconObjectPoint>> read_aicon_obc(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::vector<AiconObjectPoint>> read_aicon_obc(const std::filesystem::path& path) {
   return aicon_detail::read_with<std::vector<AiconObjectPoint>>(path, parse_aicon_obc);
 }
-inline core::Result<std::vector<AiconScaleBar>> read_aicon_scale(const std::filesystem::path& path) {
+template <class Lazy = void>
+core::Result<std::vector<AiconScaleBar>> read_aicon_scale(const std::filesystem::path& path) {
   return aicon_detail::read_with<std::vector<AiconScaleBar>>(path, parse_aicon_scale);
 }
 
 /// Cross-file consistency: every image's camera is in the .ior, every measurement's image in the
 /// .eor, every scale bar's points in the .obc. (Measurements of points missing from the .obc are
 /// allowed, as in AICON, which warns "missing data" and skips them.)
-inline core::Status check_aicon_project(const AiconProject& p, const std::string& eor_source = "eor",
+template <class Lazy = void>
+core::Status check_aicon_project(const AiconProject& p, const std::string& eor_source = "eor",
                                         const std::string& phc_source = "phc", const std::string& scale_source = "scale") {
   std::map<long long, int> cams, imgs;
   std::map<std::string, int, std::less<>> pts;
@@ -566,7 +586,8 @@ inline core::Status check_aicon_project(const AiconProject& p, const std::string
 }
 
 /// Read `<stem>.ior`, `.eor`, `.phc`, `.obc` and, when present, `.scale`, and check them together.
-inline core::Result<AiconProject> read_aicon(const std::filesystem::path& stem) {
+template <class Lazy = void>
+core::Result<AiconProject> read_aicon(const std::filesystem::path& stem) {
   auto with = [&](const char* ext) {
     std::filesystem::path q = stem;
     q += ext;
@@ -607,7 +628,8 @@ inline core::Result<AiconProject> read_aicon(const std::filesystem::path& stem) 
 /// The observations and unknowns of AICON's adjustment (see AiconNetwork and docs/aicon.md).
 /// Images without an active measurement are left out (their orientation would be undetermined);
 /// an active object point with fewer than two active rays is an error naming the point.
-inline core::Result<AiconNetwork> select_aicon_network(const AiconProject& p) {
+template <class Lazy = void>
+core::Result<AiconNetwork> select_aicon_network(const AiconProject& p) {
   AiconNetwork net;
   std::map<long long, std::size_t> img;
   std::map<std::string, std::size_t, std::less<>> pt;

@@ -55,9 +55,11 @@ struct CameraRecord {
 };
 
 namespace detail {
-inline bool is_brown(const std::string& m) { return m == "brown" || m == "photogrammetric_brown"; }
+template <class Lazy = void>
+bool is_brown(const std::string& m) { return m == "brown" || m == "photogrammetric_brown"; }
 /// Index in CameraIo::kNames of a Brown parameter name (c_mm or c, ...), -1 if unknown.
-inline int brown_index(const std::string& n) {
+template <class Lazy = void>
+int brown_index(const std::string& n) {
   for (std::size_t k = 0; k < method::CameraIo::kNames.size(); ++k) {
     const std::string full = method::CameraIo::kNames[k];
     if (n == full) return static_cast<int>(k);
@@ -66,12 +68,14 @@ inline int brown_index(const std::string& n) {
   }
   return -1;
 }
-inline std::string brown_names() {
+template <class Lazy = void>
+std::string brown_names() {
   std::string s;
   for (const char* n : method::CameraIo::kNames) s += (s.empty() ? "" : ", ") + std::string(n);
   return s;
 }
-inline core::Status check_param_name(const JsonReader& jr, const std::string& model, const std::string& name,
+template <class Lazy = void>
+core::Status check_param_name(const JsonReader& jr, const std::string& model, const std::string& name,
                                      const std::string& path) {
   if (is_brown(model)) {
     if (brown_index(name) >= 0) return {};
@@ -92,7 +96,8 @@ inline core::Status check_param_name(const JsonReader& jr, const std::string& mo
 
 /// Cameras of a parsed JSON value: either {"cameras": [...]} or the array itself. `path` prefixes
 /// the key paths in messages (e.g. "cameras" inside a project file).
-inline core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j, const std::string& source,
+template <class Lazy = void>
+core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j, const std::string& source,
                                                                  const std::string& path = "") {
   const detail::JsonReader jr{source};
   try {
@@ -206,13 +211,15 @@ inline core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::J
   }
 }
 
-inline core::Result<std::vector<CameraRecord>> parse_cameras(const std::string& text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<CameraRecord>> parse_cameras(const std::string& text, const std::string& source) {
   auto j = detail::parse_json(text, source);
   if (!j.ok()) return j.status();
   return cameras_from_json(*j, source);
 }
 
-inline core::Result<std::vector<CameraRecord>> read_cameras(const std::filesystem::path& file) {
+template <class Lazy = void>
+core::Result<std::vector<CameraRecord>> read_cameras(const std::filesystem::path& file) {
   auto text = detail::read_file(file);
   if (!text.ok()) return text.status();
   return parse_cameras(*text, file.string());
@@ -220,7 +227,8 @@ inline core::Result<std::vector<CameraRecord>> read_cameras(const std::filesyste
 
 /// The thesis Brown camera orient() uses. unsupported for other models, invalid_argument for c <= 0.
 /// `where` names the camera in messages (file and key path).
-inline core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const std::string& where = "") {
+template <class Lazy = void>
+core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const std::string& where = "") {
   const std::string w = (where.empty() ? std::string() : where + ": ") + "camera '" + r.id + "'";
   if (!detail::is_brown(r.model))
     return core::Status::unsupported(w + ": model '" + r.model +
@@ -248,7 +256,8 @@ inline core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const 
 }
 
 /// The record of a block camera (model "brown", every parameter written).
-inline CameraRecord camera_record_from_io(const method::CameraIo& io, const SensorGeometry& sensor = {}) {
+template <class Lazy = void>
+CameraRecord camera_record_from_io(const method::CameraIo& io, const SensorGeometry& sensor = {}) {
   CameraRecord r;
   r.id = io.id;
   r.model = "brown";
@@ -263,7 +272,8 @@ inline CameraRecord camera_record_from_io(const method::CameraIo& io, const Sens
   return r;
 }
 
-inline detail::Json cameras_to_json(const std::vector<CameraRecord>& cams) {
+template <class Lazy = void>
+detail::Json cameras_to_json(const std::vector<CameraRecord>& cams) {
   detail::Json list = detail::Json::array();
   for (const auto& c : cams) {
     detail::Json j;
@@ -292,14 +302,17 @@ inline detail::Json cameras_to_json(const std::vector<CameraRecord>& cams) {
 }
 
 /// JSON text (2-space indent, doubles with round-trip precision).
-inline std::string format_cameras(const std::vector<CameraRecord>& cams) { return cameras_to_json(cams).dump(2) + "\n"; }
+template <class Lazy = void>
+std::string format_cameras(const std::vector<CameraRecord>& cams) { return cameras_to_json(cams).dump(2) + "\n"; }
 
-inline core::Status write_cameras(const std::filesystem::path& file, const std::vector<CameraRecord>& cams) {
+template <class Lazy = void>
+core::Status write_cameras(const std::filesystem::path& file, const std::vector<CameraRecord>& cams) {
   return detail::write_file(file, format_cameras(cams));
 }
 
 /// The sensor as a camera::Sensor (for px <-> mm), or invalid_argument when the geometry is incomplete.
-inline core::Result<camera::Sensor> to_sensor(const CameraRecord& r,
+template <class Lazy = void>
+core::Result<camera::Sensor> to_sensor(const CameraRecord& r,
                                               camera::PixelConvention convention = camera::PixelConvention::kIntegerCentres) {
   if (!r.sensor.has_pixels())
     return core::Status::invalid_argument("camera '" + r.id +

@@ -120,7 +120,8 @@ struct ColmapModel {
 };
 
 /// Number of parameters of a COLMAP camera model, -1 when unknown (all models of COLMAP 3.x).
-inline int colmap_num_params(std::string_view model) {
+template <class Lazy = void>
+int colmap_num_params(std::string_view model) {
   static const std::pair<const char*, int> kModels[] = {
       {"SIMPLE_PINHOLE", 3}, {"PINHOLE", 4},  {"SIMPLE_RADIAL", 4},      {"RADIAL", 5},
       {"OPENCV", 8},         {"OPENCV_FISHEYE", 8}, {"FULL_OPENCV", 12}, {"FOV", 5},
@@ -137,7 +138,8 @@ struct IsoCameraModel {
   std::vector<double> params;
 };
 
-inline core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
+template <class Lazy = void>
+core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
   const auto& p = c.params;
   if (static_cast<int>(p.size()) != colmap_num_params(c.model))
     return core::Status::invalid_argument("to_iso_camera: camera " + std::to_string(c.id) + " model '" + c.model +
@@ -158,15 +160,18 @@ inline core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
 }
 
 namespace colmap_detail {
-inline core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
+template <class Lazy = void>
+core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
                         const std::string& what) {
   return core::input_error(source, line, col, field, std::string(value), what).to_status();
 }
 constexpr long long kMaxId = 2147483647LL;
-inline bool skip(const std::vector<text_detail::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
+template <class Lazy = void>
+bool skip(const std::vector<text_detail::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
 }  // namespace colmap_detail
 
-inline core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_view text, const std::string& source) {
   using colmap_detail::err;
   std::vector<ColmapCamera> out;
   std::map<long long, int> seen;
@@ -204,7 +209,8 @@ inline core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_
   return out;
 }
 
-inline core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text, const std::string& source) {
   using colmap_detail::err;
   std::vector<ColmapImage> out;
   std::map<long long, int> seen;
@@ -266,7 +272,8 @@ inline core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_vi
   return out;
 }
 
-inline core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view text, const std::string& source) {
   using colmap_detail::err;
   std::vector<ColmapPoint3D> out;
   std::map<long long, int> seen;
@@ -316,7 +323,8 @@ inline core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::strin
 
 /// Cross-file consistency: image cameras exist, 2D points refer to existing 3D points whose track
 /// lists them, tracks refer to existing images and 2D points. Messages name file:line.
-inline core::Status check_colmap_model(const ColmapModel& m, const std::string& images_source,
+template <class Lazy = void>
+core::Status check_colmap_model(const ColmapModel& m, const std::string& images_source,
                                        const std::string& points_source) {
   using colmap_detail::err;
   std::map<long long, const ColmapCamera*> cams;
@@ -351,7 +359,8 @@ inline core::Status check_colmap_model(const ColmapModel& m, const std::string& 
 }
 
 /// Reads `dir/cameras.txt`, `dir/images.txt`, `dir/points3D.txt` and checks their consistency.
-inline core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
+template <class Lazy = void>
+core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
   ColmapModel m;
   const std::string fc = dir + "/cameras.txt", fi = dir + "/images.txt", fp = dir + "/points3D.txt";
   auto tc = text_detail::read_text_file(fc, "COLMAP cameras file");
@@ -378,7 +387,8 @@ struct ColmapText {
   std::string cameras, images, points3d;
 };
 
-inline ColmapText to_colmap_text(const ColmapModel& m) {
+template <class Lazy = void>
+ColmapText to_colmap_text(const ColmapModel& m) {
   ColmapText t;
   char buf[160];
   auto g = [&](double v) {
@@ -417,7 +427,8 @@ inline ColmapText to_colmap_text(const ColmapModel& m) {
 }
 
 /// Writes the three files into `dir` (which must exist).
-inline core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
+template <class Lazy = void>
+core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
   const ColmapText t = to_colmap_text(m);
   if (auto s = text_detail::write_text_file(dir + "/cameras.txt", t.cameras, "COLMAP cameras file"); !s.ok()) return s;
   if (auto s = text_detail::write_text_file(dir + "/images.txt", t.images, "COLMAP images file"); !s.ok()) return s;
@@ -431,7 +442,8 @@ struct ColmapBlockOptions {
 };
 
 /// ImageBlock -> COLMAP (see the file comment for what is lost).
-inline core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlockOptions& o) {
+template <class Lazy = void>
+core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
   if (!(s > 0)) return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
   ColmapModel m;
@@ -505,7 +517,8 @@ inline core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const Co
 
 /// COLMAP -> ImageBlock (PINHOLE/SIMPLE_PINHOLE with square pixels, or the radial/OpenCV models
 /// with all distortion coefficients 0; otherwise unsupported). See the file comment.
-inline core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapBlockOptions& o) {
+template <class Lazy = void>
+core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
   if (!(s > 0)) return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
   if (!(o.sigma_px > 0)) return core::Status::invalid_argument("from_colmap: sigma_px must be > 0, got " + std::to_string(o.sigma_px));

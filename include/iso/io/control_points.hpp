@@ -41,7 +41,8 @@ struct ControlPointRecord {
   bool has_sigma() const { return sigma.allFinite(); }
 };
 
-inline const char* role_name(method::PointRole r) {
+template <class Lazy = void>
+const char* role_name(method::PointRole r) {
   switch (r) {
     case method::PointRole::kControl: return "control";
     case method::PointRole::kCheck: return "check";
@@ -51,21 +52,24 @@ inline const char* role_name(method::PointRole r) {
 }
 
 /// "control"/"gcp", "check"/"chp", "tie" (case-insensitive) -> role.
-inline core::Result<method::PointRole> parse_role(std::string_view s) {
+template <class Lazy = void>
+core::Result<method::PointRole> parse_role(std::string_view s) {
   if (detail::iequals(s, "control") || detail::iequals(s, "gcp")) return method::PointRole::kControl;
   if (detail::iequals(s, "check") || detail::iequals(s, "chp")) return method::PointRole::kCheck;
   if (detail::iequals(s, "tie")) return method::PointRole::kTie;
   return core::Status::invalid_argument("unknown role (valid: control, check, tie; aliases gcp, chp)");
 }
 
-inline const TableSchema& control_points_schema() {
+template <class Lazy = void>
+const TableSchema& control_points_schema() {
   static const TableSchema kSchema{"control points",
                                    {{"id", true}, {"x", true}, {"y", true}, {"z", true}, {"sigma_x", false},
                                     {"sigma_y", false}, {"sigma_z", false}, {"role", false}}};
   return kSchema;
 }
 
-inline core::Result<std::vector<ControlPointRecord>> control_points_from_table(const Table& t) {
+template <class Lazy = void>
+core::Result<std::vector<ControlPointRecord>> control_points_from_table(const Table& t) {
   if (auto s = t.all_or_none({"sigma_X", "sigma_Y", "sigma_Z"}); !s.ok()) return s;
   std::vector<ControlPointRecord> out;
   std::map<std::string, int> seen;
@@ -107,21 +111,24 @@ inline core::Result<std::vector<ControlPointRecord>> control_points_from_table(c
   return out;
 }
 
-inline core::Result<std::vector<ControlPointRecord>> parse_control_points(std::string_view text,
+template <class Lazy = void>
+core::Result<std::vector<ControlPointRecord>> parse_control_points(std::string_view text,
                                                                           const std::string& source) {
   auto t = parse_table(text, source, control_points_schema());
   if (!t.ok()) return t.status();
   return control_points_from_table(*t);
 }
 
-inline core::Result<std::vector<ControlPointRecord>> read_control_points(const std::filesystem::path& file) {
+template <class Lazy = void>
+core::Result<std::vector<ControlPointRecord>> read_control_points(const std::filesystem::path& file) {
   auto t = read_table(file, control_points_schema());
   if (!t.ok()) return t.status();
   return control_points_from_table(*t);
 }
 
 /// Whitespace table; sigmas written when every record has them; role always written.
-inline std::string format_control_points(const std::vector<ControlPointRecord>& records,
+template <class Lazy = void>
+std::string format_control_points(const std::vector<ControlPointRecord>& records,
                                          const std::string& crs_comment = "") {
   bool sig = !records.empty();
   for (const auto& r : records) sig = sig && r.has_sigma();
@@ -141,7 +148,8 @@ inline std::string format_control_points(const std::vector<ControlPointRecord>& 
   return format_table(comments, cols, rows);
 }
 
-inline core::Status write_control_points(const std::filesystem::path& file, const std::vector<ControlPointRecord>& records,
+template <class Lazy = void>
+core::Status write_control_points(const std::filesystem::path& file, const std::vector<ControlPointRecord>& records,
                                          const std::string& crs_comment = "") {
   return detail::write_file(file, format_control_points(records, crs_comment));
 }

@@ -51,7 +51,8 @@ struct ExteriorOrientationRecord {
   int line = 0;
 };
 
-inline const TableSchema& exterior_orientations_schema() {
+template <class Lazy = void>
+const TableSchema& exterior_orientations_schema() {
   static const TableSchema kSchema = [] {
     TableSchema s{"exterior orientations", {{"image", true}, {"time", false}}};
     for (auto& c : detail::nav_columns()) s.columns.push_back(c);
@@ -61,7 +62,8 @@ inline const TableSchema& exterior_orientations_schema() {
   return kSchema;
 }
 
-inline core::Result<std::vector<ExteriorOrientationRecord>> exterior_orientations_from_table(const Table& t,
+template <class Lazy = void>
+core::Result<std::vector<ExteriorOrientationRecord>> exterior_orientations_from_table(const Table& t,
                                                                                              core::AngleUnit unit) {
   if (auto s = detail::check_nav_header(t); !s.ok()) return s;
   std::vector<ExteriorOrientationRecord> out;
@@ -107,7 +109,8 @@ inline core::Result<std::vector<ExteriorOrientationRecord>> exterior_orientation
   return out;
 }
 
-inline core::Result<std::vector<ExteriorOrientationRecord>> parse_exterior_orientations(std::string_view text,
+template <class Lazy = void>
+core::Result<std::vector<ExteriorOrientationRecord>> parse_exterior_orientations(std::string_view text,
                                                                                         const std::string& source,
                                                                                         core::AngleUnit unit) {
   auto t = parse_table(text, source, exterior_orientations_schema());
@@ -115,7 +118,8 @@ inline core::Result<std::vector<ExteriorOrientationRecord>> parse_exterior_orien
   return exterior_orientations_from_table(*t, unit);
 }
 
-inline core::Result<std::vector<ExteriorOrientationRecord>> read_exterior_orientations(const std::filesystem::path& file,
+template <class Lazy = void>
+core::Result<std::vector<ExteriorOrientationRecord>> read_exterior_orientations(const std::filesystem::path& file,
                                                                                        core::AngleUnit unit) {
   auto t = read_table(file, exterior_orientations_schema());
   if (!t.ok()) return t.status();
@@ -125,7 +129,8 @@ inline core::Result<std::vector<ExteriorOrientationRecord>> read_exterior_orient
 /// Whitespace table in `unit`. Optional groups are written when every record has them; the
 /// attitude convention is that of the first record with attitude (all must agree, else the others
 /// are written without attitude — callers convert first).
-inline std::string format_exterior_orientations(const std::vector<ExteriorOrientationRecord>& records,
+template <class Lazy = void>
+std::string format_exterior_orientations(const std::vector<ExteriorOrientationRecord>& records,
                                                 core::AngleUnit unit) {
   detail::NavWriter w;
   w.unit = unit;
@@ -166,7 +171,8 @@ inline std::string format_exterior_orientations(const std::vector<ExteriorOrient
   return format_table({"iso exterior orientations, angles in " + std::string(core::to_string(unit))}, cols, rows);
 }
 
-inline core::Status write_exterior_orientations(const std::filesystem::path& file,
+template <class Lazy = void>
+core::Status write_exterior_orientations(const std::filesystem::path& file,
                                                 const std::vector<ExteriorOrientationRecord>& records,
                                                 core::AngleUnit unit) {
   return detail::write_file(file, format_exterior_orientations(records, unit));

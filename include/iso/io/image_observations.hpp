@@ -40,7 +40,8 @@ struct ImageObservationRecord {
   bool has_sigma() const { return std::isfinite(sigma_x) && std::isfinite(sigma_y); }
 };
 
-inline const TableSchema& image_observations_schema() {
+template <class Lazy = void>
+const TableSchema& image_observations_schema() {
   static const TableSchema kSchema{"image observations",
                                    {{"image", true}, {"point", true}, {"x", true}, {"y", true},
                                     {"sigma_x", false}, {"sigma_y", false}}};
@@ -48,7 +49,8 @@ inline const TableSchema& image_observations_schema() {
 }
 
 /// Records of an already parsed table.
-inline core::Result<std::vector<ImageObservationRecord>> image_observations_from_table(const Table& t) {
+template <class Lazy = void>
+core::Result<std::vector<ImageObservationRecord>> image_observations_from_table(const Table& t) {
   if (auto s = t.all_or_none({"sigma_x", "sigma_y"}); !s.ok()) return s;
   std::vector<ImageObservationRecord> out;
   out.reserve(t.num_rows());
@@ -85,14 +87,16 @@ inline core::Result<std::vector<ImageObservationRecord>> image_observations_from
   return out;
 }
 
-inline core::Result<std::vector<ImageObservationRecord>> parse_image_observations(std::string_view text,
+template <class Lazy = void>
+core::Result<std::vector<ImageObservationRecord>> parse_image_observations(std::string_view text,
                                                                                   const std::string& source) {
   auto t = parse_table(text, source, image_observations_schema());
   if (!t.ok()) return t.status();
   return image_observations_from_table(*t);
 }
 
-inline core::Result<std::vector<ImageObservationRecord>> read_image_observations(const std::filesystem::path& file) {
+template <class Lazy = void>
+core::Result<std::vector<ImageObservationRecord>> read_image_observations(const std::filesystem::path& file) {
   auto t = read_table(file, image_observations_schema());
   if (!t.ok()) return t.status();
   return image_observations_from_table(*t);
@@ -100,7 +104,8 @@ inline core::Result<std::vector<ImageObservationRecord>> read_image_observations
 
 /// Whitespace table with shortest round-trip numbers; sigmas written when every record has them.
 /// `unit` ("mm" or "px") is written into the leading comment.
-inline std::string format_image_observations(const std::vector<ImageObservationRecord>& records,
+template <class Lazy = void>
+std::string format_image_observations(const std::vector<ImageObservationRecord>& records,
                                              const std::string& unit = "mm") {
   bool sig = !records.empty();
   for (const auto& r : records) sig = sig && r.has_sigma();
@@ -122,7 +127,8 @@ inline std::string format_image_observations(const std::vector<ImageObservationR
   return format_table({"iso image observations, unit " + unit}, cols, rows);
 }
 
-inline core::Status write_image_observations(const std::filesystem::path& file,
+template <class Lazy = void>
+core::Status write_image_observations(const std::filesystem::path& file,
                                              const std::vector<ImageObservationRecord>& records,
                                              const std::string& unit = "mm") {
   return detail::write_file(file, format_image_observations(records, unit));

@@ -107,16 +107,19 @@ struct IgnCamera {
 };
 
 namespace micmac_detail {
-inline std::string trim(std::string_view s) {
+template <class Lazy = void>
+std::string trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return std::string(s);
 }
-inline core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
+template <class Lazy = void>
+core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
                         const std::string& what) {
   return core::input_error(source, line, col, field, std::string(value), what).to_status();
 }
-inline int line_of(std::string_view text, std::size_t offset) {
+template <class Lazy = void>
+int line_of(std::string_view text, std::size_t offset) {
   int n = 1;
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) n += text[i] == '\n' ? 1 : 0;
   return n;
@@ -124,7 +127,8 @@ inline int line_of(std::string_view text, std::size_t offset) {
 }  // namespace micmac_detail
 
 /// Parses an IGN OPK list (see the file comment). Errors name file:line:column, the field and text.
-inline core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& source) {
   using micmac_detail::err;
   OpkList out;
   bool data_started = false;
@@ -178,7 +182,8 @@ inline core::Result<OpkList> parse_ign_opk(std::string_view text, const std::str
   return out;
 }
 
-inline core::Result<OpkList> read_ign_opk(const std::string& path) {
+template <class Lazy = void>
+core::Result<OpkList> read_ign_opk(const std::string& path) {
   auto t = text_detail::read_text_file(path, "OPK list");
   if (!t.ok()) return t.status();
   return parse_ign_opk(*t, path);
@@ -186,7 +191,8 @@ inline core::Result<OpkList> read_ign_opk(const std::string& path) {
 
 /// Parses MicMac image measurements `point image x y` (tie points .mes, GCP measurements .MES).
 /// A point measured twice in one image is an error naming both lines.
-inline core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::string_view text,
+template <class Lazy = void>
+core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::string_view text,
                                                                              const std::string& source) {
   using micmac_detail::err;
   std::vector<MicmacMeasurement> out;
@@ -214,14 +220,16 @@ inline core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(st
   return out;
 }
 
-inline core::Result<std::vector<MicmacMeasurement>> read_micmac_measurements(const std::string& path) {
+template <class Lazy = void>
+core::Result<std::vector<MicmacMeasurement>> read_micmac_measurements(const std::string& path) {
   auto t = text_detail::read_text_file(path, "MicMac measurement file");
   if (!t.ok()) return t.status();
   return parse_micmac_measurements(*t, path);
 }
 
 /// Parses a MicMac ground-point file `name code X Y Z` (.APP, "NAXYZ").
-inline core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::string_view text,
+template <class Lazy = void>
+core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::string_view text,
                                                                               const std::string& source) {
   using micmac_detail::err;
   std::vector<MicmacGroundPoint> out;
@@ -250,7 +258,8 @@ inline core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(s
   return out;
 }
 
-inline core::Result<std::vector<MicmacGroundPoint>> read_micmac_ground_points(const std::string& path) {
+template <class Lazy = void>
+core::Result<std::vector<MicmacGroundPoint>> read_micmac_ground_points(const std::string& path) {
   auto t = text_detail::read_text_file(path, "MicMac ground-point file");
   if (!t.ok()) return t.status();
   return parse_micmac_ground_points(*t, path);
@@ -258,7 +267,8 @@ inline core::Result<std::vector<MicmacGroundPoint>> read_micmac_ground_points(co
 
 /// Parses the values of an IGN camera XML (`<sensor>`): name, focal/PP (pixels), pixel size (m),
 /// format (pixels). Missing or non-numeric elements are named with their line.
-inline core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const std::string& source) {
   using micmac_detail::err;
   // Content of the first <tag> at or after `from` (and before `until`), with its offset.
   auto element = [&](std::string_view tag, std::size_t from, std::size_t until, std::size_t* at) -> std::string_view {
@@ -304,14 +314,16 @@ inline core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const
   return cam;
 }
 
-inline core::Result<IgnCamera> read_ign_camera_xml(const std::string& path) {
+template <class Lazy = void>
+core::Result<IgnCamera> read_ign_camera_xml(const std::string& path) {
   auto t = text_detail::read_text_file(path, "IGN camera file");
   if (!t.ok()) return t.status();
   return parse_ign_camera_xml(*t, path);
 }
 
 /// Image names of an MMVII set file (`<el>"name"</el>`), quotes removed.
-inline core::Result<std::vector<std::string>> parse_mmvii_image_set(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<std::vector<std::string>> parse_mmvii_image_set(std::string_view text, const std::string& source) {
   std::vector<std::string> out;
   std::size_t pos = 0;
   while ((pos = text.find("<el>", pos)) != std::string_view::npos) {
@@ -328,7 +340,8 @@ inline core::Result<std::vector<std::string>> parse_mmvii_image_set(std::string_
   return out;
 }
 
-inline core::Result<std::vector<std::string>> read_mmvii_image_set(const std::string& path) {
+template <class Lazy = void>
+core::Result<std::vector<std::string>> read_mmvii_image_set(const std::string& path) {
   auto t = text_detail::read_text_file(path, "MMVII image set");
   if (!t.ok()) return t.status();
   return parse_mmvii_image_set(*t, path);
@@ -354,7 +367,8 @@ struct IgnBlockReport {
 /// Builds the block of `images` (names as in the image set, suffix removed). Every image must be in
 /// the OPK list (not_found names it). Tie points become kTie points; ground points with their
 /// measurements become `options.gcp_role` points with reference coordinates.
-inline core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkList& opk,
+template <class Lazy = void>
+core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkList& opk,
                                                        const std::vector<std::string>& images,
                                                        const std::vector<MicmacMeasurement>& ties,
                                                        const std::vector<MicmacGroundPoint>& ground,

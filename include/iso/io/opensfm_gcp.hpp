@@ -56,7 +56,8 @@ struct OpenSfmGcpList {
 };
 
 /// Parses gcp_list.txt text; `source` names it in messages.
-inline core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const std::string& source) {
+template <class Lazy = void>
+core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const std::string& source) {
   using text_detail::Field;
   OpenSfmGcpList out;
   bool have_header = false;
@@ -144,7 +145,8 @@ inline core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text
 }
 
 /// Reads gcp_list.txt (see parse_opensfm_gcp_list).
-inline core::Result<OpenSfmGcpList> read_opensfm_gcp_list(const std::string& path) {
+template <class Lazy = void>
+core::Result<OpenSfmGcpList> read_opensfm_gcp_list(const std::string& path) {
   auto text = text_detail::read_text_file(path, "OpenSfM GCP list");
   if (!text.ok()) return text.status();
   return parse_opensfm_gcp_list(*text, path);

@@ -82,14 +82,16 @@ inline constexpr std::array<std::pair<const char*, BackendKind>, 6> kBackendName
     {"lm-dense", BackendKind::kLmDense},
 }};
 
-inline const char* to_string(BackendKind b) {
+template <class Lazy = void>
+const char* to_string(BackendKind b) {
   for (const auto& [n, k] : kBackendNames)
     if (k == b) return n;
   return "lm-schur-dense";
 }
 
 /// Name -> backend; not_found listing the valid names.
-inline core::Result<BackendKind> parse_backend(std::string_view name) {
+template <class Lazy = void>
+core::Result<BackendKind> parse_backend(std::string_view name) {
   std::string valid;
   for (const auto& [n, k] : kBackendNames) {
     if (name == n) return k;
@@ -99,7 +101,8 @@ inline core::Result<BackendKind> parse_backend(std::string_view name) {
 }
 
 /// The canonical name when `name` is a valid backend name, else not_found listing the valid names.
-inline core::Result<std::string> backend_name_check(const std::string& name) {
+template <class Lazy = void>
+core::Result<std::string> backend_name_check(const std::string& name) {
   auto b = parse_backend(name);
   if (!b.ok()) return b.status();
   return std::string(to_string(*b));
@@ -113,7 +116,8 @@ inline constexpr std::array<const char*, 7> kPresetNames{"indirect_so",         
                                                          "spatio_temporal"};
 
 /// The OrientationConfig preset called `name`; not_found listing the presets.
-inline core::Result<method::OrientationConfig> preset_config(std::string_view name) {
+template <class Lazy = void>
+core::Result<method::OrientationConfig> preset_config(std::string_view name) {
   using C = method::OrientationConfig;
   if (name == "indirect_so") return C::indirect_so();
   if (name == "iso_absolute_position") return C::iso_absolute_position();
@@ -162,7 +166,8 @@ struct Project {
 namespace detail {
 
 /// R_NED^m at a point of the mapping frame (numerically from the CRS; exact axes up to ~1e-10 rad).
-inline core::Result<Eigen::Matrix3d> m_from_ned_at(const std::optional<geodesy::Crs>& mapping, const Eigen::Vector3d& x) {
+template <class Lazy = void>
+core::Result<Eigen::Matrix3d> m_from_ned_at(const std::optional<geodesy::Crs>& mapping, const Eigen::Vector3d& x) {
   if (!mapping) return (Eigen::Matrix3d() << 0, 1, 0, 1, 0, 0, 0, 0, -1).finished();
   auto g = mapping->to_wgs84(x);
   if (!g.ok()) return g.status();
@@ -206,11 +211,13 @@ struct DoubleKey {
   double method::OrientationConfig::*member;
   JsonReader::Domain domain;
 };
-inline const std::array<BoolKey, 12>& bool_keys() {
+template <class Lazy = void>
+const std::array<BoolKey, 13>& bool_keys() {
   using C = method::OrientationConfig;
-  static const std::array<BoolKey, 12> k{{{"use_tie_points", &C::use_tie_points},
+  static const std::array<BoolKey, 13> k{{{"use_tie_points", &C::use_tie_points},
                                           {"use_control_points", &C::use_control_points},
                                           {"gnss_shift_per_strip", &C::gnss_shift_per_strip},
+                                          {"gnss_drift_per_strip", &C::gnss_drift_per_strip},
                                           {"estimate_delay", &C::estimate_delay},
                                           {"use_velocity", &C::use_velocity},
                                           {"use_angular_rate", &C::use_angular_rate},
@@ -222,7 +229,8 @@ inline const std::array<BoolKey, 12>& bool_keys() {
                                           {"snooping_multiple", &C::snooping_multiple}}};
   return k;
 }
-inline const std::array<DoubleKey, 4>& double_keys() {
+template <class Lazy = void>
+const std::array<DoubleKey, 4>& double_keys() {
   using C = method::OrientationConfig;
   using D = JsonReader::Domain;
   static const std::array<DoubleKey, 4> k{{{"lever_arm_prior_sigma_m", &C::lever_arm_prior_sigma_m, D::kNonNegative},
@@ -231,11 +239,13 @@ inline const std::array<DoubleKey, 4>& double_keys() {
                                            {"snooping_critical_value", &C::snooping_critical_value, D::kPositive}}};
   return k;
 }
-inline const char* mode_name(method::ControlMode m) {
+template <class Lazy = void>
+const char* mode_name(method::ControlMode m) {
   return m == method::ControlMode::kAbsolute ? "absolute" : m == method::ControlMode::kRelative ? "relative" : "none";
 }
 
-inline std::vector<std::string> override_keys() {
+template <class Lazy = void>
+std::vector<std::string> override_keys() {
   std::vector<std::string> keys{"position", "attitude", "gyro"};
   for (const auto& b : bool_keys()) keys.push_back(b.key);
   for (const auto& d : double_keys()) keys.push_back(d.key);
@@ -245,7 +255,8 @@ inline std::vector<std::string> override_keys() {
 }
 
 /// method.overrides -> config.
-inline core::Status apply_overrides(const JsonReader& jr, const Json& o, const std::string& path,
+template <class Lazy = void>
+core::Status apply_overrides(const JsonReader& jr, const Json& o, const std::string& path,
                                     method::OrientationConfig* c) {
   if (auto s = jr.object(o, path, override_keys()); !s.ok()) return s;
   for (const auto& b : bool_keys())
@@ -278,7 +289,8 @@ inline core::Status apply_overrides(const JsonReader& jr, const Json& o, const s
 }
 
 /// Overrides that turn preset `base` into `c` (for write_project).
-inline Json overrides_between(const method::OrientationConfig& base, const method::OrientationConfig& c) {
+template <class Lazy = void>
+Json overrides_between(const method::OrientationConfig& base, const method::OrientationConfig& c) {
   Json o = Json::object();
   for (const auto& b : bool_keys())
     if (base.*b.member != c.*b.member) o[b.key] = c.*b.member;
@@ -298,7 +310,8 @@ inline Json overrides_between(const method::OrientationConfig& base, const metho
 }
 
 /// "frame": string or object -> Crs (nullopt for "none") and its description.
-inline core::Status parse_frame(const JsonReader& jr, const Json& root, std::optional<geodesy::Crs>* crs, FrameInfo* info) {
+template <class Lazy = void>
+core::Status parse_frame(const JsonReader& jr, const Json& root, std::optional<geodesy::Crs>* crs, FrameInfo* info) {
   if (!root.contains("frame")) return jr.error("frame", nullptr, "required key is missing (use \"none\" for data in a local metric frame)");
   const Json& f = root.at("frame");
   std::string text;
@@ -358,7 +371,8 @@ inline core::Status parse_frame(const JsonReader& jr, const Json& root, std::opt
 }
 
 /// Resolves a table's optional "crs" against the mapping frame: nullopt = no conversion.
-inline core::Status table_crs(const JsonReader& jr, const Json& o, const std::string& path,
+template <class Lazy = void>
+core::Status table_crs(const JsonReader& jr, const Json& o, const std::string& path,
                               const std::optional<geodesy::Crs>& mapping, std::optional<geodesy::Crs>* out) {
   out->reset();
   std::string text;
@@ -372,18 +386,21 @@ inline core::Status table_crs(const JsonReader& jr, const Json& o, const std::st
   return {};
 }
 
-inline core::Result<Eigen::Vector3d> to_mapping(const std::optional<geodesy::Crs>& from, const std::optional<geodesy::Crs>& mapping,
+template <class Lazy = void>
+core::Result<Eigen::Vector3d> to_mapping(const std::optional<geodesy::Crs>& from, const std::optional<geodesy::Crs>& mapping,
                                                 const Eigen::Vector3d& x) {
   if (!from) return x;
   return geodesy::convert(*from, *mapping, x);
 }
 
-inline core::Status at_line(const std::string& file, int line, const std::string& message,
+template <class Lazy = void>
+core::Status at_line(const std::string& file, int line, const std::string& message,
                             core::StatusCode code = core::StatusCode::kInvalidArgument) {
   return core::input_error(file, line, 0, "", "", message, code).to_status();
 }
 
-inline core::Status load_project_impl(const std::filesystem::path& project_json, Project* P) {
+template <class Lazy = void>
+core::Status load_project_impl(const std::filesystem::path& project_json, Project* P) {
   P->file = project_json;
   P->dir = project_json.has_parent_path() ? project_json.parent_path() : std::filesystem::path(".");
   const std::string src = project_json.string();
@@ -784,7 +801,8 @@ inline core::Status load_project_impl(const std::filesystem::path& project_json,
   method::OrientationConfig& C = P->config;
   if (root.contains("parameters")) {
     const Json& pa = root.at("parameters");
-    if (auto s = jr.object(pa, "parameters", {"interior", "lever_arm", "boresight", "delay", "gnss_shift_per_strip"}); !s.ok()) return s;
+    if (auto s = jr.object(pa, "parameters", {"interior", "lever_arm", "boresight", "delay", "gnss_shift_per_strip",
+                                                   "gnss_drift_per_strip"}); !s.ok()) return s;
     if (pa.contains("interior")) {
       const Json& in = pa.at("interior");
       auto apply = [&](const Json& list, const std::string& path, method::CameraIo& cam) -> core::Status {
@@ -823,6 +841,7 @@ inline core::Status load_project_impl(const std::filesystem::path& project_json,
     if (auto s = jr.boolean(pa, "parameters", "boresight", &C.free_boresight); !s.ok()) return s;
     if (auto s = jr.boolean(pa, "parameters", "delay", &C.estimate_delay); !s.ok()) return s;
     if (auto s = jr.boolean(pa, "parameters", "gnss_shift_per_strip", &C.gnss_shift_per_strip); !s.ok()) return s;
+    if (auto s = jr.boolean(pa, "parameters", "gnss_drift_per_strip", &C.gnss_drift_per_strip); !s.ok()) return s;
   }
   if (root.contains("data_snooping")) {
     const Json& d = root.at("data_snooping");
@@ -859,7 +878,8 @@ inline core::Status load_project_impl(const std::filesystem::path& project_json,
 
 /// Reads the project file and everything it names into a validated block (see the file comment).
 /// Never throws; every error names its file (and line/column or key path).
-inline core::Result<Project> load_project(const std::filesystem::path& project_json) {
+template <class Lazy = void>
+core::Result<Project> load_project(const std::filesystem::path& project_json) {
   Project p;
   try {
     if (core::Status s = detail::load_project_impl(project_json, &p); !s.ok()) return s;
@@ -878,7 +898,8 @@ inline core::Result<Project> load_project(const std::filesystem::path& project_j
 /// Limits: images without an aerial observation are written to the EO table only when no image
 /// has one (use_as approximate); per-image EO that differs from the GNSS/IMU-derived approximation
 /// is not kept. `p.config.name` must be a preset name (the config is written as preset + overrides).
-inline core::Status write_project(const std::filesystem::path& dir, const Project& p) {
+template <class Lazy = void>
+core::Status write_project(const std::filesystem::path& dir, const Project& p) {
   using detail::Json;
   try {
     const method::ImageBlock& B = p.block;

@@ -29,7 +29,8 @@
 
 namespace iso::io {
 
-inline const TableSchema& trajectory_schema() {
+template <class Lazy = void>
+const TableSchema& trajectory_schema() {
   static const TableSchema kSchema = [] {
     TableSchema s{"trajectory", {{"time", true}}};
     for (auto& c : detail::nav_columns()) s.columns.push_back(c);
@@ -39,11 +40,13 @@ inline const TableSchema& trajectory_schema() {
 }
 
 /// The table's attitude convention (kNone when it has no attitude columns).
-inline AttitudeConvention attitude_convention(const Table& t) {
+template <class Lazy = void>
+AttitudeConvention attitude_convention(const Table& t) {
   return t.has("omega") ? AttitudeConvention::kOpk : t.has("roll") ? AttitudeConvention::kRpyNed : AttitudeConvention::kNone;
 }
 
-inline core::Result<std::vector<trajectory::NavSample>> trajectory_from_table(const Table& t, core::AngleUnit unit) {
+template <class Lazy = void>
+core::Result<std::vector<trajectory::NavSample>> trajectory_from_table(const Table& t, core::AngleUnit unit) {
   if (auto s = detail::check_nav_header(t); !s.ok()) return s;
   std::vector<trajectory::NavSample> out;
   out.reserve(t.num_rows());
@@ -76,14 +79,16 @@ inline core::Result<std::vector<trajectory::NavSample>> trajectory_from_table(co
   return out;
 }
 
-inline core::Result<std::vector<trajectory::NavSample>> parse_trajectory(std::string_view text, const std::string& source,
+template <class Lazy = void>
+core::Result<std::vector<trajectory::NavSample>> parse_trajectory(std::string_view text, const std::string& source,
                                                                          core::AngleUnit unit) {
   auto t = parse_table(text, source, trajectory_schema());
   if (!t.ok()) return t.status();
   return trajectory_from_table(*t, unit);
 }
 
-inline core::Result<std::vector<trajectory::NavSample>> read_trajectory(const std::filesystem::path& file,
+template <class Lazy = void>
+core::Result<std::vector<trajectory::NavSample>> read_trajectory(const std::filesystem::path& file,
                                                                         core::AngleUnit unit) {
   auto t = read_table(file, trajectory_schema());
   if (!t.ok()) return t.status();
@@ -92,7 +97,8 @@ inline core::Result<std::vector<trajectory::NavSample>> read_trajectory(const st
 
 /// Writes samples with attitude as `convention` (kRpyNed: n is NED; kOpk: n is the mapping frame)
 /// in `unit`. Optional groups are written when every sample has them. Fails on a non-finite value.
-inline core::Result<std::string> format_trajectory(const std::vector<trajectory::NavSample>& samples,
+template <class Lazy = void>
+core::Result<std::string> format_trajectory(const std::vector<trajectory::NavSample>& samples,
                                                    AttitudeConvention convention, core::AngleUnit unit) {
   detail::NavWriter w;
   w.unit = unit;

@@ -23,7 +23,8 @@ struct DirectResult {
 
 /// Uses the first aerial observation (set 0) with position and attitude of every image; images
 /// without one keep no EO (has_eo = false) and are listed in `notes`.
-inline core::Result<DirectResult> direct_georeferencing(const ImageBlock& input) {
+template <class Lazy = void>
+core::Result<DirectResult> direct_georeferencing(const ImageBlock& input) {
   if (core::Status s = input.validate(); !s.ok()) return s.with_context("direct_georeferencing");
   DirectResult r;
   r.block = input;

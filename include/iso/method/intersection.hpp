@@ -31,7 +31,8 @@ struct IntersectionResult {
 /// Intersects one point from the measurements `meas` (indices into block.measurements) using the
 /// block's current EO/IO. Errors: fewer than 2 rays, images without EO, rays (nearly) parallel
 /// (max angle < min_angle_rad), or a point behind a camera.
-inline core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const std::vector<int>& meas,
+template <class Lazy = void>
+core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const std::vector<int>& meas,
                                                         double min_angle_rad = 1e-3) {
   if (meas.size() < 2)
     return core::Status::invalid_argument("forward intersection needs >= 2 rays (got " + std::to_string(meas.size()) + ")");

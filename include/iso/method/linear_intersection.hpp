@@ -52,7 +52,8 @@ struct LinearIntersectionResult {
 namespace detail {
 
 /// Mapping-frame unit direction of the ray of measurement `m` (ideal image point, Brown-corrected).
-inline core::Result<Eigen::Vector3d> ray_direction_in_m(const ImageBlock& block, const ImageMeasurement& m) {
+template <class Lazy = void>
+core::Result<Eigen::Vector3d> ray_direction_in_m(const ImageBlock& block, const ImageMeasurement& m) {
   const Image& im = block.images[static_cast<std::size_t>(m.image)];
   const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
   const double red[2] = {m.xy_mm.x() - cam.io[1], m.xy_mm.y() - cam.io[2]};
@@ -67,7 +68,8 @@ inline core::Result<Eigen::Vector3d> ray_direction_in_m(const ImageBlock& block,
 
 /// Linear intersection of one point from the measurements `meas` (indices into block.measurements,
 /// all of the same point) with the block's EO/IO. Messages name the point (see file comment).
-inline core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& block, const std::vector<int>& meas,
+template <class Lazy = void>
+core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& block, const std::vector<int>& meas,
                                                                      double min_angle_rad = 1e-3) {
   for (int k : meas)
     if (k < 0 || k >= static_cast<int>(block.measurements.size()))
@@ -147,7 +149,8 @@ inline core::Result<LinearIntersectionResult> intersect_point_linear(const Image
 
 /// Linear intersection of point `point` (index into block.points) from all its measurements in
 /// images with EO.
-inline core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& block, int point,
+template <class Lazy = void>
+core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& block, int point,
                                                                      double min_angle_rad = 1e-3) {
   if (point < 0 || point >= static_cast<int>(block.points.size()))
     return core::Status::invalid_argument("linear intersection: point index " + std::to_string(point) +

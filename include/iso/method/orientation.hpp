@@ -75,6 +75,10 @@ struct OrientationConfig {
   ControlMode position = ControlMode::kNone;
   ControlMode attitude = ControlMode::kNone;
   bool gnss_shift_per_strip = false;  ///< S^m per strip (eq 4.5.1)
+  /// S^m + D^m (t - t_ref) per strip (eq 4.5.1; implies the shift). t_ref is the time of the strip's
+  /// first image with a GNSS position; D^m in m/s. Not combined with the spatio-temporal position
+  /// model (dt), which keeps the shift only.
+  bool gnss_drift_per_strip = false;
   bool estimate_delay = false;        ///< spatio-temporal models with dt (eqs 4.7.1-4.7.4)
   bool use_velocity = true;           ///< with estimate_delay: position model with V (methods II, IV)
   bool use_angular_rate = true;       ///< with estimate_delay: attitude model with rates (III, IV)
@@ -153,7 +157,8 @@ struct OrientationConfig {
 /// Check-point statistics of a block whose EO/IO are final: each check point measured in >= 2 images
 /// is intersected and compared with its reference coordinates. Points that fail to intersect are
 /// listed in `notes` (when given).
-inline CheckPointStats check_point_stats(const ImageBlock& block, std::vector<std::string>* notes = nullptr,
+template <class Lazy = void>
+CheckPointStats check_point_stats(const ImageBlock& block, std::vector<std::string>* notes = nullptr,
                                          std::vector<CheckPointResidual>* residuals = nullptr) {
   std::vector<std::vector<int>> rays(block.points.size());
   for (std::size_t k = 0; k < block.measurements.size(); ++k)
@@ -220,7 +225,8 @@ core::Status add_tagged(solve::Problem& problem, std::vector<ResidualTag>& tags,
 
 /// Residual RMS per observation type in the type's units, the image and GNSS position residuals
 /// per observation, and the redundancy-number sums (when statistics are given).
-inline void residual_groups(const solve::Problem& problem, const std::vector<ResidualTag>& tags,
+template <class Lazy = void>
+void residual_groups(const solve::Problem& problem, const std::vector<ResidualTag>& tags,
                             const solve::Statistics* stats, const ImageBlock& block, OrientationResult& res) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   res.image_residuals_mm.assign(block.measurements.size(), Eigen::Vector2d::Constant(nan));
@@ -268,11 +274,12 @@ inline void residual_groups(const solve::Problem& problem, const std::vector<Res
 
 /// Named parameters with a-posteriori sigmas and significant correlations (joint covariance of the
 /// small calibration blocks), and EO / object-point precision (marginal covariances).
-inline core::Status precision(const solve::Problem& problem, const ImageBlock& block, const std::vector<V3>& x0,
+template <class Lazy = void>
+core::Status precision(const solve::Problem& problem, const ImageBlock& block, const std::vector<V3>& x0,
                               const std::vector<V3>& w, const std::vector<V3>& X,
                               const std::vector<std::array<double, 8>>& io, const V3& lever, const V3& bore,
                               const std::array<double, 1>& dt, const std::vector<V3>& shift, bool use_shift,
-                              const OrientationConfig& config, OrientationResult& res) {
+                              const std::vector<V3>& drift, const OrientationConfig& config, OrientationResult& res) {
   const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
   struct Named {
     const double* block;
@@ -303,6 +310,10 @@ inline core::Status precision(const solve::Problem& problem, const ImageBlock& b
       if (in_problem(shift[st].data()))
         for (int k = 0; k < 3; ++k)
           add("gnss_shift_strip" + std::to_string(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true);
+  for (std::size_t st = 0; st < drift.size(); ++st)
+    if (in_problem(drift[st].data()))
+      for (int k = 0; k < 3; ++k)
+        add("gnss_drift_strip" + std::to_string(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true);
   std::vector<const double*> blocks;
   for (std::size_t q = 0; q < where.size(); ++q)
     if (res.parameters[q].free && std::find(blocks.begin(), blocks.end(), where[q].block) == blocks.end())
@@ -473,6 +484,15 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   int num_strips = 0;
   for (const auto& im : block.images) num_strips = std::max(num_strips, im.strip + 1);
   std::vector<V3> shift(static_cast<std::size_t>(std::max(1, num_strips)), V3{0, 0, 0});
+  std::vector<V3> drift(shift.size(), V3{0, 0, 0});
+  // Drift reference time per strip: its first image with a GNSS position.
+  std::vector<double> drift_t0(shift.size(), std::numeric_limits<double>::infinity());
+  for (const auto& a : block.aerial)
+    if (a.has_position) {
+      const auto& im = block.images[static_cast<std::size_t>(a.image)];
+      auto& t0 = drift_t0[static_cast<std::size_t>(std::max(0, im.strip))];
+      t0 = std::min(t0, im.time_s);
+    }
   std::vector<V3> vel(block.aerial.size()), rate(block.aerial.size());
   const Eigen::Matrix3d M = block.system.nominal_c_from_b;
 
@@ -503,8 +523,31 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         !s.ok())
       return s;
   }
-  // Aerial control.
-  const bool use_shift = config.gnss_shift_per_strip;
+  // Aerial control. Velocity and body-rate pseudo-observations (their own sigmas) are added once per
+  // aerial observation, by the first model that needs them (absolute or relative spatio-temporal).
+  std::vector<char> vel_on(block.aerial.size(), 0), rate_on(block.aerial.size(), 0);
+  auto add_velocity = [&](std::size_t k) -> core::Status {
+    if (vel_on[k]) return {};
+    vel_on[k] = 1;
+    const AerialObservation& a = block.aerial[k];
+    vel[k] = detail::to_arr(a.velocity_in_m);
+    observation::VelocityObservation v;
+    v.observed = vel[k];
+    return detail::add_tagged(problem, tags, {ObservationType::kVelocity, static_cast<int>(k), a.image, -1, {}}, v,
+                              Sig3(a.sigma_velocity_mps), vel[k].data());
+  };
+  auto add_rate = [&](std::size_t k) -> core::Status {
+    if (rate_on[k]) return {};
+    rate_on[k] = 1;
+    const AerialObservation& a = block.aerial[k];
+    rate[k] = detail::to_arr(M * a.angular_rate_in_b);  // rates in the camera-aligned axes
+    observation::AngularRateObservation r;
+    r.observed = rate[k];
+    return detail::add_tagged(problem, tags, {ObservationType::kAngularRate, static_cast<int>(k), a.image, -1, {}}, r,
+                              Sig3(a.sigma_angular_rate_radps), rate[k].data());
+  };
+  const bool use_drift = config.gnss_drift_per_strip;
+  const bool use_shift = config.gnss_shift_per_strip || use_drift;
   for (std::size_t k = 0; k < block.aerial.size(); ++k) {
     const AerialObservation& a = block.aerial[k];
     const int ik = static_cast<int>(k);
@@ -514,15 +557,18 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       if (config.estimate_delay && config.use_velocity && a.has_velocity) {
         observation::SpatioTemporalPosition o;
         o.observed_in_m = detail::to_arr(a.position_in_m);
-        vel[k] = detail::to_arr(a.velocity_in_m);
+        if (auto s = add_velocity(k); !s.ok()) return s;
         if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalPosition, ik, a.image, -1, {}}, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
                                           shift[strip].data(), vel[k].data(), dt.data());
             !s.ok())
           return s;
-        observation::VelocityObservation v;
-        v.observed = vel[k];
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kVelocity, ik, a.image, -1, {}}, v, Sig3(a.sigma_velocity_mps),
-                                      vel[k].data());
+      } else if (use_drift) {
+        observation::AbsolutePosition<observation::GnssBias::kShiftDrift> o;
+        o.observed_in_m = detail::to_arr(a.position_in_m);
+        o.time_since_reference_s = block.images[i].time_s - drift_t0[strip];
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
+                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(), shift[strip].data(),
+                                        drift[strip].data());
             !s.ok())
           return s;
       } else if (use_shift) {
@@ -546,15 +592,9 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       if (config.estimate_delay && config.use_angular_rate && a.has_angular_rate) {
         observation::SpatioTemporalAttitude o;
         o.observed_m_from_b = detail::row_major(obs_aligned);
-        rate[k] = detail::to_arr(M * a.angular_rate_in_b);  // rates in the camera-aligned axes
+        if (auto s = add_rate(k); !s.ok()) return s;
         if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalAttitude, ik, a.image, -1, {}}, o,
                                         Sig3(a.sigma_attitude_rad), w[i].data(), bore.data(), rate[k].data(), dt.data());
-            !s.ok())
-          return s;
-        observation::AngularRateObservation r;
-        r.observed = rate[k];
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAngularRate, ik, a.image, -1, {}}, r,
-                                        Sig3(a.sigma_angular_rate_radps), rate[k].data());
             !s.ok())
           return s;
       } else {
@@ -587,7 +627,23 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       if (a.set != b.set || block.images[ia].strip < 0 || block.images[ia].strip != block.images[ib].strip) continue;
       const double sep = time_of(order[q]) - time_of(order[q - 1]);
       if (!(sep > 0) || sep > config.max_pair_separation_s) continue;
-      if (config.position == ControlMode::kRelative && a.has_position && b.has_position) {
+      const std::size_t ka = order[q - 1], kb = order[q];
+      if (config.position == ControlMode::kRelative && a.has_position && b.has_position && config.estimate_delay &&
+          config.use_velocity && a.has_velocity && b.has_velocity) {
+        // eq 4.8.1: dt is observed through the change of velocity between the two events
+        if (auto s = add_velocity(ka); !s.ok()) return s;
+        if (auto s = add_velocity(kb); !s.ok()) return s;
+        observation::RelativeSpatioTemporalPosition o;
+        o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
+        const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
+                                                             detail::to_arr(b.sigma_position_m));
+        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeSpatioTemporalPosition, static_cast<int>(kb), b.image, -1, {}},
+                                        o, Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(), x0[ib].data(), w[ib].data(),
+                                        lever.data(), vel[ka].data(), vel[kb].data(), dt.data());
+            !s.ok())
+          return s;
+        ++pairs;
+      } else if (config.position == ControlMode::kRelative && a.has_position && b.has_position) {
         observation::RelativePosition o;
         o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
         const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
@@ -600,6 +656,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         ++pairs;
       }
       if (config.attitude == ControlMode::kRelative && a.has_attitude && b.has_attitude) {
+        const bool with_rates = config.estimate_delay && config.use_angular_rate && a.has_angular_rate && b.has_angular_rate;
         const auto o = observation::RelativeAttitude::from_imu(detail::row_major(a.m_from_b), detail::row_major(b.m_from_b));
         Sig3 sg;
         if (config.gyro.angle_random_walk_rad_per_sqrt_s > 0 || config.gyro.residual_drift_rad_per_s > 0) {
@@ -609,10 +666,22 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         } else {
           sg = (a.sigma_attitude_rad.cwiseProduct(a.sigma_attitude_rad) + b.sigma_attitude_rad.cwiseProduct(b.sigma_attitude_rad)).cwiseSqrt();
         }
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o, sg,
-                                        w[ia].data(), w[ib].data());
-            !s.ok())
+        if (with_rates) {
+          // eq 4.8.2: the boresight no longer cancels (it rotates the body rates), dt enters through the rates
+          if (auto s = add_rate(ka); !s.ok()) return s;
+          if (auto s = add_rate(kb); !s.ok()) return s;
+          observation::RelativeSpatioTemporalAttitude ro;
+          const Eigen::Matrix3d rel = b.m_from_b * a.m_from_b.transpose();
+          ro.observed_rel_in_m = detail::row_major(rel);
+          if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeSpatioTemporalAttitude, static_cast<int>(kb), b.image, -1, {}},
+                                          ro, sg, w[ia].data(), w[ib].data(), bore.data(), rate[ka].data(), rate[kb].data(), dt.data());
+              !s.ok())
+            return s;
+        } else if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o, sg,
+                                               w[ia].data(), w[ib].data());
+                   !s.ok()) {
           return s;
+        }
         ++pairs;
       }
     }
@@ -725,7 +794,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   }
   detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, res);
   if (config.covariance) {
-    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, dt, shift, use_shift, config, res);
+    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, dt, shift, use_shift, drift, config, res);
     if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
   }
 

@@ -58,6 +58,8 @@ enum class ObservationType {
   kRelativeAttitude,      ///< eq 4.6.2 (rad)
   kSpatioTemporalPosition,  ///< eq 4.7.1 with velocity and dt (m)
   kSpatioTemporalAttitude,  ///< eq 4.7.2-4.7.4 with body rates and dt (rad)
+  kRelativeSpatioTemporalPosition,  ///< eq 4.8.1: relative position with velocities and dt (m)
+  kRelativeSpatioTemporalAttitude,  ///< eq 4.8.2: relative attitude with body rates and dt (rad)
   kVelocity,              ///< velocity pseudo-observation (m/s)
   kAngularRate,           ///< body-rate pseudo-observation (rad/s)
   kPrior,                 ///< parameter priors (lever-arm, IO): units of the parameter
@@ -73,6 +75,8 @@ inline const char* to_string(ObservationType t) {
     case ObservationType::kRelativeAttitude: return "relative_attitude";
     case ObservationType::kSpatioTemporalPosition: return "spatio_temporal_position";
     case ObservationType::kSpatioTemporalAttitude: return "spatio_temporal_attitude";
+    case ObservationType::kRelativeSpatioTemporalPosition: return "relative_spatio_temporal_position";
+    case ObservationType::kRelativeSpatioTemporalAttitude: return "relative_spatio_temporal_attitude";
     case ObservationType::kVelocity: return "velocity";
     case ObservationType::kAngularRate: return "angular_rate";
     case ObservationType::kPrior: return "prior";
@@ -87,10 +91,12 @@ inline const char* unit_of(ObservationType t) {
     case ObservationType::kControlPoint:
     case ObservationType::kAbsolutePosition:
     case ObservationType::kRelativePosition:
-    case ObservationType::kSpatioTemporalPosition: return "m";
+    case ObservationType::kSpatioTemporalPosition:
+    case ObservationType::kRelativeSpatioTemporalPosition: return "m";
     case ObservationType::kAbsoluteAttitude:
     case ObservationType::kRelativeAttitude:
-    case ObservationType::kSpatioTemporalAttitude: return "rad";
+    case ObservationType::kSpatioTemporalAttitude:
+    case ObservationType::kRelativeSpatioTemporalAttitude: return "rad";
     case ObservationType::kVelocity: return "m/s";
     case ObservationType::kAngularRate: return "rad/s";
     case ObservationType::kPrior: return "";

@@ -76,7 +76,8 @@ struct ResectionObs {
   int point;
 };
 
-inline Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& A) {
+template <class Lazy = void>
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& A) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
@@ -86,7 +87,8 @@ inline Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& A) {
 }  // namespace detail
 
 /// Resection of image `image` (index into block.images); see the file comment.
-inline core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, const ResectionOptions& opt = {}) {
+template <class Lazy = void>
+core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, const ResectionOptions& opt = {}) {
   if (image < 0 || image >= static_cast<int>(block.images.size()))
     return core::Status::invalid_argument("resection: image index " + std::to_string(image) + " out of range [0, " +
                                           std::to_string(block.images.size()) + ")");

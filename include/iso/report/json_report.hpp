@@ -26,7 +26,8 @@
 namespace iso::report {
 
 namespace detail {
-inline nlohmann::ordered_json number(double v) {
+template <class Lazy = void>
+nlohmann::ordered_json number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 template <class Vec>
@@ -35,7 +36,8 @@ nlohmann::ordered_json array(const Vec& v) {
   for (Eigen::Index k = 0; k < v.size(); ++k) a.push_back(number(v[k]));
   return a;
 }
-inline const char* termination_key(solve::Termination t) {
+template <class Lazy = void>
+const char* termination_key(solve::Termination t) {
   switch (t) {
     case solve::Termination::kConvergence: return "convergence";
     case solve::Termination::kNoConvergence: return "no_convergence";
@@ -43,13 +45,15 @@ inline const char* termination_key(solve::Termination t) {
   }
   return "unknown";
 }
-inline nlohmann::ordered_json precision_json(const PrecisionSummary& p) {
+template <class Lazy = void>
+nlohmann::ordered_json precision_json(const PrecisionSummary& p) {
   return {{"count", p.count}, {"mean_sigma_m", array(p.mean_sigma_m)}, {"max_sigma_m", array(p.max_sigma_m)}};
 }
 }  // namespace detail
 
 /// The report as a JSON value, keys in the documented order (see the file comment and docs/report.md).
-inline nlohmann::ordered_json to_json(const method::OrientationResult& r) {
+template <class Lazy = void>
+nlohmann::ordered_json to_json(const method::OrientationResult& r) {
   using detail::array;
   using detail::number;
   nlohmann::ordered_json j;
@@ -121,12 +125,14 @@ inline nlohmann::ordered_json to_json(const method::OrientationResult& r) {
 
 /// `to_json(r)` serialised (indent < 0: one line). Invalid UTF-8 in ids is replaced (U+FFFD), so
 /// the output is always valid JSON and nothing throws.
-inline std::string json_report(const method::OrientationResult& r, int indent = 2) {
+template <class Lazy = void>
+std::string json_report(const method::OrientationResult& r, int indent = 2) {
   return to_json(r).dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 /// Writes `json_report(r, indent)` to `path`. Errors: kIoError naming the path and the errno text.
-inline core::Status write_json_report(const method::OrientationResult& r, const std::string& path, int indent = 2) {
+template <class Lazy = void>
+core::Status write_json_report(const method::OrientationResult& r, const std::string& path, int indent = 2) {
   return write_file(path, json_report(r, indent));
 }
 

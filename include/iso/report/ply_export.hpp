@@ -46,7 +46,8 @@ struct ErrorEllipsoid {
 /// Eigen-decomposition of a symmetric positive semi-definite covariance (m^2), semi-axes scaled by
 /// `scale`. Eigenvalues down to -1e-12 max|l| are treated as 0 (round-off). Errors (kOutOfDomain):
 /// non-finite or non-symmetric covariance, a clearly negative eigenvalue, scale <= 0.
-inline core::Result<ErrorEllipsoid> error_ellipsoid(const Eigen::Matrix3d& covariance_m2, double scale = 1.0) {
+template <class Lazy = void>
+core::Result<ErrorEllipsoid> error_ellipsoid(const Eigen::Matrix3d& covariance_m2, double scale = 1.0) {
   if (!(scale > 0) || !std::isfinite(scale))
     return core::Status::out_of_domain("error_ellipsoid: scale " + std::to_string(scale) + " must be finite and > 0");
   if (!covariance_m2.allFinite()) return core::Status::out_of_domain("error_ellipsoid: non-finite covariance");
@@ -87,7 +88,8 @@ struct SphereMesh {
   std::vector<Eigen::Vector3d> v;
   std::vector<std::array<int, 3>> f;
 };
-inline SphereMesh unit_sphere(int subdivisions) {
+template <class Lazy = void>
+SphereMesh unit_sphere(int subdivisions) {
   SphereMesh m;
   m.v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   m.f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
@@ -119,7 +121,8 @@ struct PlyVertex {
   std::array<int, 3> rgb;
   Eigen::Matrix3d semi = Eigen::Matrix3d::Zero();  // columns a_i v_i
 };
-inline std::array<int, 3> strip_colour(int strip) {
+template <class Lazy = void>
+std::array<int, 3> strip_colour(int strip) {
   static constexpr std::array<std::array<int, 3>, 8> kPalette{{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
                                                                {214, 39, 40}, {148, 103, 189}, {140, 86, 75},
                                                                {227, 119, 194}, {188, 189, 34}}};
@@ -130,7 +133,8 @@ inline std::array<int, 3> strip_colour(int strip) {
 
 /// The PLY text. Errors: subdivisions outside 0..3, scale <= 0, a covariance that is not PSD (the
 /// message names the point).
-inline core::Result<std::string> ply_export(const method::OrientationResult& r, const PlyOptions& o = {}) {
+template <class Lazy = void>
+core::Result<std::string> ply_export(const method::OrientationResult& r, const PlyOptions& o = {}) {
   if (o.subdivisions < 0 || o.subdivisions > 3)
     return core::Status::out_of_domain("ply_export: subdivisions " + std::to_string(o.subdivisions) + " not in 0..3");
   if (!(o.ellipsoid_scale > 0) || !std::isfinite(o.ellipsoid_scale))
@@ -219,7 +223,8 @@ inline core::Result<std::string> ply_export(const method::OrientationResult& r, 
 }
 
 /// Writes `ply_export(r, o)` to `path`. Errors: those of ply_export, kIoError naming path and errno.
-inline core::Status write_ply(const method::OrientationResult& r, const std::string& path, const PlyOptions& o = {}) {
+template <class Lazy = void>
+core::Status write_ply(const method::OrientationResult& r, const std::string& path, const PlyOptions& o = {}) {
   auto s = ply_export(r, o);
   if (!s.ok()) return s.status();
   return write_file(path, *s);

@@ -69,7 +69,8 @@ struct CheckPointMapOptions {
 };
 
 namespace detail {
-inline PlotFrame inset_frame(const PlotOptions& o) {
+template <class Lazy = void>
+PlotFrame inset_frame(const PlotOptions& o) {
   PlotFrame f;
   f.left_px = o.margin_px;
   f.top_px = o.margin_px;
@@ -77,15 +78,18 @@ inline PlotFrame inset_frame(const PlotOptions& o) {
   f.height_px = std::max(1.0, o.height_px - 2 * o.margin_px);
   return f;
 }
-inline std::string length_label_mm(double mm) {
+template <class Lazy = void>
+std::string length_label_mm(double mm) {
   if (mm >= 1.0) return fmt("%g mm", mm);
   return fmt("%g µm", 1e3 * mm);
 }
-inline std::string scale_label(double s) { return fmt("vectors exaggerated %g x", s); }
+template <class Lazy = void>
+std::string scale_label(double s) { return fmt("vectors exaggerated %g x", s); }
 }  // namespace detail
 
 /// Residual vectors in sensor coordinates. Errors: image/camera index out of range, no finite residual.
-inline core::Result<std::string> image_residual_plot(const method::OrientationResult& r,
+template <class Lazy = void>
+core::Result<std::string> image_residual_plot(const method::OrientationResult& r,
                                                      const ImageResidualPlotOptions& o = {}) {
   const auto& b = r.adjusted;
   if (o.image >= static_cast<int>(b.images.size()))
@@ -155,7 +159,8 @@ inline core::Result<std::string> image_residual_plot(const method::OrientationRe
 
 /// Radial / tangential components against the radial distance (Fig. 6.17). Errors: camera index out
 /// of range, no finite residual.
-inline core::Result<std::string> radial_residual_plot(const method::OrientationResult& r,
+template <class Lazy = void>
+core::Result<std::string> radial_residual_plot(const method::OrientationResult& r,
                                                       const RadialPlotOptions& o = {}) {
   if (o.camera >= static_cast<int>(r.adjusted.cameras.size()))
     return core::Status::invalid_argument("radial_residual_plot: camera index " + std::to_string(o.camera) +
@@ -221,7 +226,8 @@ inline core::Result<std::string> radial_residual_plot(const method::OrientationR
 /// GNSS position residuals X, Y, Z (mm) per event, three panels, with the fitted line f = a0 x + a1
 /// (eq 7.5.1) and its slope stated per panel. Errors: no finite position residual (with a velocity
 /// for `kVelocity`).
-inline core::Result<std::string> position_residual_plot(const method::OrientationResult& r,
+template <class Lazy = void>
+core::Result<std::string> position_residual_plot(const method::OrientationResult& r,
                                                         const PositionPlotOptions& o = {}) {
   const auto& b = r.adjusted;
   const bool by_v = o.axis == PositionAxis::kVelocity;
@@ -288,7 +294,8 @@ inline core::Result<std::string> position_residual_plot(const method::Orientatio
 
 /// Check-point difference map in plan (mapping frame X east, Y north). Errors: no check-point
 /// residuals in the result.
-inline core::Result<std::string> checkpoint_map_plot(const method::OrientationResult& r,
+template <class Lazy = void>
+core::Result<std::string> checkpoint_map_plot(const method::OrientationResult& r,
                                                      const CheckPointMapOptions& o = {}) {
   const auto& pts = r.adjusted.points;
   std::vector<const method::CheckPointResidual*> cps;
@@ -363,7 +370,8 @@ inline core::Result<std::string> checkpoint_map_plot(const method::OrientationRe
 /// radial_residuals.svg, position_residuals.svg (and position_residuals_velocity.svg when
 /// velocities were observed), checkpoints.svg; plots without data are skipped. Returns the paths
 /// written. Errors: kIoError from the first file that cannot be written.
-inline core::Result<std::vector<std::string>> write_residual_plots(const method::OrientationResult& r,
+template <class Lazy = void>
+core::Result<std::vector<std::string>> write_residual_plots(const method::OrientationResult& r,
                                                                    const std::string& directory,
                                                                    const PlotOptions& plot = {}) {
   std::vector<std::string> written;

@@ -31,7 +31,8 @@ struct PrecisionSummary {
 
 /// Points with a finite, non-zero covariance in `r.point_precision` (aligned with `r.adjusted.points`) and
 /// the given role. count = 0 when the result carries no point covariances.
-inline PrecisionSummary point_precision_summary(const method::OrientationResult& r, method::PointRole role) {
+template <class Lazy = void>
+PrecisionSummary point_precision_summary(const method::OrientationResult& r, method::PointRole role) {
   PrecisionSummary s;
   const std::size_t n = std::min(r.point_precision.size(), r.adjusted.points.size());
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -56,7 +57,8 @@ struct VectorStats {
   Eigen::Vector3d max_abs = Eigen::Vector3d::Zero();
 };
 
-inline VectorStats vector_stats(const std::vector<Eigen::Vector3d>& v) {
+template <class Lazy = void>
+VectorStats vector_stats(const std::vector<Eigen::Vector3d>& v) {
   VectorStats s;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
   for (const auto& x : v) {
@@ -74,7 +76,8 @@ inline VectorStats vector_stats(const std::vector<Eigen::Vector3d>& v) {
 }
 
 /// GNSS position residuals (Tab. 7.10 "RMS / maximum of aerial position residuals"), m.
-inline VectorStats position_residual_stats(const method::OrientationResult& r) {
+template <class Lazy = void>
+VectorStats position_residual_stats(const method::OrientationResult& r) {
   return vector_stats(r.position_residuals_m);
 }
 
@@ -86,7 +89,8 @@ struct ImageResidualStats {
   Eigen::Vector2d max_abs_mm = Eigen::Vector2d::Zero();
 };
 
-inline ImageResidualStats image_residual_stats(const method::OrientationResult& r) {
+template <class Lazy = void>
+ImageResidualStats image_residual_stats(const method::OrientationResult& r) {
   ImageResidualStats s;
   Eigen::Vector2d sum2 = Eigen::Vector2d::Zero();
   for (const auto& v : r.image_residuals_mm) {
@@ -115,7 +119,8 @@ struct PlacedResidual {
 
 /// The finite image residuals with their sensor positions; `image` >= 0 keeps one image,
 /// `camera` >= 0 one camera. Indices out of range simply select nothing.
-inline std::vector<PlacedResidual> placed_image_residuals(const method::OrientationResult& r, int image = -1,
+template <class Lazy = void>
+std::vector<PlacedResidual> placed_image_residuals(const method::OrientationResult& r, int image = -1,
                                                           int camera = -1) {
   std::vector<PlacedResidual> out;
   const auto& b = r.adjusted;
@@ -159,7 +164,8 @@ struct LinearFit {
 };
 
 /// Errors: fewer than 2 finite pairs, sizes differ, or all x equal (slope undefined).
-inline core::Result<LinearFit> fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+template <class Lazy = void>
+core::Result<LinearFit> fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size())
     return core::Status::invalid_argument("fit_line: " + std::to_string(x.size()) + " x values but " +
                                           std::to_string(y.size()) + " y values");
@@ -207,7 +213,8 @@ struct DelayFit {
 };
 
 /// Errors: no event with both a finite position residual and a velocity, or zero velocities.
-inline core::Result<DelayFit> delay_from_position_residuals(const method::OrientationResult& r) {
+template <class Lazy = void>
+core::Result<DelayFit> delay_from_position_residuals(const method::OrientationResult& r) {
   const auto& aerial = r.adjusted.aerial;
   const std::size_t n = std::min(aerial.size(), r.position_residuals_m.size());
   double svv = 0, svr = 0;

@@ -54,7 +54,8 @@ struct ParameterDisplay {
   std::string value, sigma, unit;
 };
 
-inline ParameterDisplay display_parameter(const method::ParameterEstimate& p) {
+template <class Lazy = void>
+ParameterDisplay display_parameter(const method::ParameterEstimate& p) {
   constexpr double kPi = 3.14159265358979323846;
   double f = 1.0;
   ParameterDisplay d;
@@ -85,7 +86,8 @@ inline ParameterDisplay display_parameter(const method::ParameterEstimate& p) {
   return d;
 }
 
-inline const char* to_string(solve::Termination t) {
+template <class Lazy = void>
+const char* to_string(solve::Termination t) {
   switch (t) {
     case solve::Termination::kConvergence: return "converged";
     case solve::Termination::kNoConvergence: return "iteration limit (not converged)";
@@ -117,7 +119,8 @@ struct TextWriter {
 }  // namespace detail
 
 /// The report as one string (UTF-8; Markdown tables with right-aligned numeric columns).
-inline std::string text_report(const method::OrientationResult& r, const TextReportOptions& o = {}) {
+template <class Lazy = void>
+std::string text_report(const method::OrientationResult& r, const TextReportOptions& o = {}) {
   using detail::fmt;
   using detail::Table;
   constexpr double kRadToDeg = 57.29577951308232;
@@ -154,7 +157,8 @@ inline std::string text_report(const method::OrientationResult& r, const TextRep
         w.para(line);
       }
       if ((g.type == method::ObservationType::kAbsoluteAttitude || g.type == method::ObservationType::kRelativeAttitude ||
-           g.type == method::ObservationType::kSpatioTemporalAttitude) &&
+           g.type == method::ObservationType::kSpatioTemporalAttitude ||
+           g.type == method::ObservationType::kRelativeSpatioTemporalAttitude) &&
           g.rms.size() >= 3)
         w.para(fmt("%s residuals RMS = %.4f / %.4f / %.4f deg", method::to_string(g.type), kRadToDeg * g.rms[0],
                    kRadToDeg * g.rms[1], kRadToDeg * g.rms[2]));
@@ -283,7 +287,8 @@ inline std::string text_report(const method::OrientationResult& r, const TextRep
 }
 
 /// Writes `text_report(r, o)` to `path`. Errors: kIoError naming the path and the errno text.
-inline core::Status write_text_report(const method::OrientationResult& r, const std::string& path,
+template <class Lazy = void>
+core::Status write_text_report(const method::OrientationResult& r, const std::string& path,
                                       const TextReportOptions& o = {}) {
   return write_file(path, text_report(r, o));
 }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 #include <string_view>
@@ -61,6 +62,15 @@ struct ScenarioOptions {
   Eigen::Vector3d gnss_sigma_m{0.02, 0.02, 0.04};
   Eigen::Vector3d gnss_bias_m = Eigen::Vector3d::Zero();  ///< added on the bias strips
   std::vector<int> gnss_bias_strips;                     ///< empty + nonzero bias: all strips
+  /// GNSS drift D^m (m/s) on the bias strips: D^m (t - t0) with t0 the strip's first image (eq 4.5.1).
+  Eigen::Vector3d gnss_drift_mps = Eigen::Vector3d::Zero();
+  /// Float-ambiguity periods: a constant offset on every GNSS position with t_begin_s <= t < t_end_s
+  /// (image time marks, s), added to the strip bias and drift.
+  struct BiasSegment {
+    double t_begin_s = 0.0, t_end_s = 0.0;
+    Eigen::Vector3d bias_m = Eigen::Vector3d::Zero();
+  };
+  std::vector<BiasSegment> gnss_bias_segments;
   double imu_attitude_sigma_rad = 2.5e-4;                ///< about 0.014 deg
   Eigen::Vector3d lever_arm_in_c{-0.433, -0.031, 0.147};  ///< thesis §7.3.2
   Eigen::Vector3d boresight_delta_rad{-0.021 * 0.017453292519943295, 0.635 * 0.017453292519943295,
@@ -142,6 +152,13 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   if (o.speed_variation_mps >= o.speed_mps)
     return core::Status::invalid_argument("scenario '" + o.name + "': speed variation " +
                                           std::to_string(o.speed_variation_mps) + " m/s >= speed");
+  for (std::size_t k = 0; k < o.gnss_bias_segments.size(); ++k) {
+    const auto& seg = o.gnss_bias_segments[k];
+    if (!(seg.t_end_s > seg.t_begin_s) || !seg.bias_m.allFinite())
+      return core::Status::invalid_argument("scenario '" + o.name + "': GNSS bias segment " + std::to_string(k) +
+                                            " needs t_end_s > t_begin_s and a finite bias (t " +
+                                            std::to_string(seg.t_begin_s) + " .. " + std::to_string(seg.t_end_s) + " s)");
+  }
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
@@ -361,13 +378,21 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       if (p.role == method::PointRole::kCheck) p.has_estimate = false;
     }
   }
+  std::map<int, double> strip_t0;
+  for (const auto& im : sim.block.images) {
+    auto it = strip_t0.find(im.strip);
+    if (it == strip_t0.end() || im.time_s < it->second) strip_t0[im.strip] = im.time_s;
+  }
   for (auto& a : sim.block.aerial) {
-    const bool biased = o.gnss_bias_m.norm() > 0 &&
+    const auto& image = sim.block.images[static_cast<std::size_t>(a.image)];
+    const bool biased = (o.gnss_bias_m.norm() > 0 || o.gnss_drift_mps.norm() > 0) &&
                         (o.gnss_bias_strips.empty() ||
                          std::find(o.gnss_bias_strips.begin(), o.gnss_bias_strips.end(),
                                    sim.block.images[static_cast<std::size_t>(a.image)].strip) != o.gnss_bias_strips.end());
     a.position_in_m += o.gnss_sigma_m.cwiseProduct(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
-    if (biased) a.position_in_m += o.gnss_bias_m;
+    if (biased) a.position_in_m += o.gnss_bias_m + o.gnss_drift_mps * (image.time_s - strip_t0[image.strip]);
+    for (const auto& seg : o.gnss_bias_segments)
+      if (image.time_s >= seg.t_begin_s && image.time_s < seg.t_end_s) a.position_in_m += seg.bias_m;
     a.m_from_b = a.m_from_b * detail::rot(o.imu_attitude_sigma_rad * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
     a.velocity_in_m += o.velocity_sigma_mps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
     a.angular_rate_in_b += o.angular_rate_sigma_radps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));

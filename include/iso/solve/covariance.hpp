@@ -57,24 +57,25 @@ struct Covariance {
 namespace detail {
 
 /// Undamped normal equations at the current values, Schur-reduced and factorised.
-struct NormalSystem {
+template <class Lazy = void>
+struct NormalSystemT {
   Structure st;
-  std::unique_ptr<Linearization> lin;
-  std::unique_ptr<ReducedSystem> rs;
+  std::unique_ptr<LinearizationT<Lazy>> lin;
+  std::unique_ptr<ReducedSystemT<Lazy>> rs;
   double cost = 0;
 
   core::Status setup(const Problem& problem, int threads, int dense_limit) {
-    core::Status s = build_structure(problem, true, true, st);
+    core::Status s = build_structure<Lazy>(problem, true, true, st);
     if (!s.ok()) return s;
     if (st.nf_dim > dense_limit) {
-      s = build_structure(problem, true, false, st);
+      s = build_structure<Lazy>(problem, true, false, st);
       if (!s.ok()) return s;
     }
-    lin = std::make_unique<Linearization>(problem, st);
+    lin = std::make_unique<LinearizationT<Lazy>>(problem, st);
     if (!lin->evaluate(true, threads, cost))
       return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
-    rs = std::make_unique<ReducedSystem>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
-    rs->build(*lin, fixed_diagonal(st), threads);
+    rs = std::make_unique<ReducedSystemT<Lazy>>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
+    rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
     if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
     s = rs->factorize();
     if (!s.ok()) {
@@ -130,12 +131,13 @@ namespace detail {
 
 /// The pieces shared by `covariance` and `marginal_covariances`: the vars of the requested blocks,
 /// the needed columns X = S⁻¹(:, cols), and Q(e_j, cols) for the requested eliminated blocks.
-struct CovarianceColumns {
+template <class Lazy = void>
+struct CovarianceColumnsT {
   std::vector<int> vars, sizes, col_off;
   Eigen::MatrixXd X;
   std::vector<Eigen::MatrixXd> qe;
 
-  core::Status compute(const Problem& problem, const NormalSystem& ns, const std::vector<const double*>& blocks) {
+  core::Status compute(const Problem& problem, const NormalSystemT<Lazy>& ns, const std::vector<const double*>& blocks) {
     const auto& st = ns.st;
     for (const double* b : blocks) {
       const int id = problem.block_id(b);
@@ -165,7 +167,7 @@ struct CovarianceColumns {
   }
 
   /// Q block of requested blocks i and k (request indices); zero rows/columns for fixed coordinates.
-  Eigen::MatrixXd pair(const NormalSystem& ns, std::size_t i, std::size_t k) const {
+  Eigen::MatrixXd pair(const NormalSystemT<Lazy>& ns, std::size_t i, std::size_t k) const {
     const auto& st = ns.st;
     const int vi = vars[i], vk = vars[k];
     if (vi < 0 || vk < 0) return Eigen::MatrixXd::Zero(sizes[i], sizes[k]);
@@ -200,12 +202,13 @@ struct CovarianceColumns {
 
 /// Q_xx of the requested blocks (joint, request order). Cost: one reduced solve per column of the
 /// requested kept blocks and of the kept blocks observing the requested eliminated blocks.
-inline core::Result<Covariance> covariance(const Problem& problem, const std::vector<const double*>& blocks,
-                                           const CovarianceOptions& options = {}) {
-  detail::NormalSystem ns;
+template <class Lazy = void>
+core::Result<Covariance> covariance(const Problem& problem, const std::vector<const double*>& blocks,
+                                    const CovarianceOptions& options = {}) {
+  detail::NormalSystemT<Lazy> ns;
   core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
   if (!s.ok()) return s.with_context("covariance");
-  detail::CovarianceColumns cc;
+  detail::CovarianceColumnsT<Lazy> cc;
   if (s = cc.compute(problem, ns, blocks); !s.ok()) return s;
   Covariance out;
   int n = 0;
@@ -228,13 +231,14 @@ inline core::Result<Covariance> covariance(const Problem& problem, const std::ve
 /// Marginal cofactor matrices Q_bb (tangent space, one per requested block, request order) sharing
 /// one factorisation: the per-point precision of a block with many object points without the joint
 /// matrix. Memory: nf_dim x (columns of the kept blocks observing the requested ones).
-inline core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances(const Problem& problem,
-                                                                       const std::vector<const double*>& blocks,
-                                                                       const CovarianceOptions& options = {}) {
-  detail::NormalSystem ns;
+template <class Lazy = void>
+core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances(const Problem& problem,
+                                                                const std::vector<const double*>& blocks,
+                                                                const CovarianceOptions& options = {}) {
+  detail::NormalSystemT<Lazy> ns;
   core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
   if (!s.ok()) return s.with_context("marginal_covariances");
-  detail::CovarianceColumns cc;
+  detail::CovarianceColumnsT<Lazy> cc;
   if (s = cc.compute(problem, ns, blocks); !s.ok()) return s;
   std::vector<Eigen::MatrixXd> out;
   out.reserve(blocks.size());

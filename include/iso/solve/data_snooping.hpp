@@ -36,7 +36,8 @@ namespace iso::solve {
 
 namespace detail {
 /// Largest normalised residual of an excluded residual block r: v / (s0 sqrt(I + A Q_xx Aᵀ)).
-inline double excluded_w(const Problem& problem, ResidualId r, double s0) {
+template <class Lazy = void>
+double excluded_w(const Problem& problem, ResidualId r, double s0) {
   const auto& rb = problem.residual_block(r);
   std::vector<const double*> blocks;
   std::vector<std::vector<double>> amb(static_cast<std::size_t>(rb.num_blocks));
@@ -49,7 +50,7 @@ inline double excluded_w(const Problem& problem, ResidualId r, double s0) {
   }
   std::vector<double> v(static_cast<std::size_t>(rb.num_residuals));
   if (!problem.evaluate_residual_block(r, v.data(), ptr.data())) return std::numeric_limits<double>::infinity();
-  auto cov = covariance(problem, blocks);
+  auto cov = covariance<Lazy>(problem, blocks);
   if (!cov.ok()) return std::numeric_limits<double>::infinity();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rb.num_residuals, cov->q.rows());
   for (int k = 0; k < rb.num_blocks; ++k) {

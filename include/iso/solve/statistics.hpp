@@ -50,8 +50,9 @@ struct Statistics {
   std::vector<ResidualStatistics> residuals;  ///< active residuals, in residual-block order
 };
 
-inline core::Result<Statistics> statistics(const Problem& problem, const StatisticsOptions& options = {}) {
-  detail::NormalSystem ns;
+template <class Lazy = void>
+core::Result<Statistics> statistics(const Problem& problem, const StatisticsOptions& options = {}) {
+  detail::NormalSystemT<Lazy> ns;
   core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
   if (!s.ok()) return s.with_context("statistics");
   const auto& st = ns.st;

@@ -35,7 +35,8 @@ struct LmResult {
 
 using LmFunctor = std::function<bool(const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd* J)>;
 
-inline bool lm_evaluate(const LmFunctor& f, const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd* J,
+template <class Lazy = void>
+bool lm_evaluate(const LmFunctor& f, const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd* J,
                         bool numeric) {
   if (!numeric || J == nullptr) return f(p, r, J);
   if (!f(p, r, nullptr)) return false;
@@ -52,7 +53,8 @@ inline bool lm_evaluate(const LmFunctor& f, const Eigen::VectorXd& p, Eigen::Vec
   return true;
 }
 
-inline core::Result<LmResult> levenberg_marquardt(const LmFunctor& f, Eigen::VectorXd p, const LmOptions& opt,
+template <class Lazy = void>
+core::Result<LmResult> levenberg_marquardt(const LmFunctor& f, Eigen::VectorXd p, const LmOptions& opt,
                                                   const std::string& what) {
   Eigen::VectorXd r;
   Eigen::MatrixXd J;

@@ -23,7 +23,8 @@ namespace iso::io::detail {
 using Json = nlohmann::json;
 
 /// Parses JSON text (comments allowed). Errors: parse_error at line:column of `source`.
-inline core::Result<Json> parse_json(const std::string& text, const std::string& source) {
+template <class Lazy = void>
+core::Result<Json> parse_json(const std::string& text, const std::string& source) {
   try {
     Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
     if (!j.is_discarded()) return j;
@@ -59,7 +60,8 @@ inline std::string join(const std::string& path, std::string_view key) {
 }
 
 /// Short text of a value for messages (at most 60 characters).
-inline std::string short_dump(const Json& v) {
+template <class Lazy = void>
+std::string short_dump(const Json& v) {
   std::string s;
   try {
     s = v.is_string() ? v.get<std::string>() : v.dump();
@@ -81,7 +83,8 @@ inline const char* type_name(const Json& v) {
 }
 
 /// Builds located errors for one JSON source (a file).
-struct JsonReader {
+template <class Lazy = void>
+struct JsonReaderT {
   std::string source;
 
   core::Status error(const std::string& path, const Json* v, const std::string& message,
@@ -174,5 +177,7 @@ struct JsonReader {
 
 /// JSON number that reads back exactly (nlohmann writes doubles with max_digits10 round trip).
 inline Json json_vec3(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
+
+using JsonReader = JsonReaderT<>;
 
 }  // namespace iso::io::detail

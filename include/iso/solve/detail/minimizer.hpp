@@ -24,9 +24,10 @@ inline double seconds_since(Clock::time_point t0) {
 }
 
 /// Saved values of the variable blocks; apply x <- x ⊞ dx.
-class State {
+template <class Lazy = void>
+class StateT {
  public:
-  State(const Problem& p, const Structure& st) : p_(p), st_(st) {
+  StateT(const Problem& p, const Structure& st) : p_(p), st_(st) {
     for (int v = 0; v < st.num_vars; ++v) {
       off_.push_back(static_cast<int>(n_));
       n_ += static_cast<std::size_t>(st.asize[static_cast<std::size_t>(v)]);
@@ -72,7 +73,8 @@ class State {
 };
 
 /// Rank analysis of the normal equations at the current linearisation (undamped). ok when regular.
-inline core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystem& rs) {
+template <class Lazy>
+core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystemT<Lazy>& rs) {
   const int bad = rs.bad_e_block();
   if (bad >= 0) {
     const int b = st.block_of_var[static_cast<std::size_t>(st.num_f + bad)];
@@ -113,14 +115,16 @@ inline core::Status datum_status(const Problem& p, const Structure& st, const Re
   return core::Status::rank_deficient(os.str());
 }
 
-inline Vec fixed_diagonal(const Structure& st) {
+template <class Lazy = void>
+Vec fixed_diagonal(const Structure& st) {
   Vec D = Vec::Zero(st.n_dim);
   for (Idx i = 0; i < st.n_dim; ++i)
     if (st.fixed[static_cast<std::size_t>(i)]) D[i] = 1.0;
   return D;
 }
 
-struct Minimizer {
+template <class Lazy = void>
+struct MinimizerT {
   enum class Kind { kGaussNewton, kLevenbergMarquardt };
 
   static Summary run(Problem& problem, const SolverOptions& o, Kind kind, bool schur, linear::ReducedSolver solver) {
@@ -128,7 +132,7 @@ struct Minimizer {
     const auto t0 = Clock::now();
     const int threads = std::max(1, o.num_threads);
     Structure st;
-    core::Status s = build_structure(problem, schur, solver == linear::ReducedSolver::kDense, st);
+    core::Status s = build_structure<Lazy>(problem, schur, solver == linear::ReducedSolver::kDense, st);
     if (!s.ok()) {
       sum.status = s;
       sum.message = s.message();
@@ -138,9 +142,9 @@ struct Minimizer {
     int nfixed = 0;
     for (char c : st.fixed) nfixed += c ? 1 : 0;
     sum.num_parameters = st.n_dim - nfixed;
-    Linearization lin(problem, st);
-    ReducedSystem rs(st, solver);
-    State state(problem, st);
+    LinearizationT<Lazy> lin(problem, st);
+    ReducedSystemT<Lazy> rs(st, solver);
+    StateT<Lazy> state(problem, st);
     double cost = 0;
     auto tl = Clock::now();
     if (!lin.evaluate(true, threads, cost)) {
@@ -155,7 +159,7 @@ struct Minimizer {
     l0.seconds_total = seconds_since(t0);
     sum.log.push_back(l0);
     if (o.iteration_callback) o.iteration_callback(sum.log.back());
-    const Vec dfix = fixed_diagonal(st);
+    const Vec dfix = fixed_diagonal<Lazy>(st);
     if (st.n_dim == 0) {
       sum.termination = Termination::kConvergence;
       sum.message = "no variable parameters";
@@ -338,5 +342,7 @@ struct Minimizer {
     return sum;
   }
 };
+
+using Minimizer = MinimizerT<>;
 
 }  // namespace iso::solve::detail

@@ -67,7 +67,8 @@ struct Structure {
   Idx stride(int b) const { return dense ? nf_dim : tsize[static_cast<std::size_t>(b)]; }
 };
 
-inline core::Status build_structure(const Problem& problem, bool schur, bool dense, Structure& st) {
+template <class Lazy = void>
+core::Status build_structure(const Problem& problem, bool schur, bool dense, Structure& st) {
   const auto& blocks = problem.parameter_blocks();
   const auto& res = problem.residual_blocks();
   const auto& ids = problem.block_ids();
@@ -257,9 +258,10 @@ inline core::Status build_structure(const Problem& problem, bool schur, bool den
 }
 
 /// Per-linearisation numeric state.
-class Linearization {
+template <class Lazy = void>
+class LinearizationT {
  public:
-  Linearization(const Problem& p, const Structure& st) : p_(p), st_(st) {
+  LinearizationT(const Problem& p, const Structure& st) : p_(p), st_(st) {
     r_.resize(static_cast<std::size_t>(st.num_rows));
     jac_.resize(static_cast<std::size_t>(st.jac_size));
     scale_ = Vec::Ones(st.n_dim);
@@ -510,5 +512,7 @@ class Linearization {
   Vec col_norm2_, scale_;
   bool jacobi_applied_ = false;
 };
+
+using Linearization = LinearizationT<>;
 
 }  // namespace iso::solve::detail

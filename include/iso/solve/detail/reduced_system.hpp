@@ -18,9 +18,10 @@
 
 namespace iso::solve::detail {
 
-class ReducedSystem {
+template <class Lazy = void>
+class ReducedSystemT {
  public:
-  ReducedSystem(const Structure& st, linear::ReducedSolver solver) : st_(st), solver_(solver) {
+  ReducedSystemT(const Structure& st, linear::ReducedSolver solver) : st_(st), solver_(solver) {
     s_.assign(static_cast<std::size_t>(st.s_size), 0.0);
     w_.assign(static_cast<std::size_t>(st.w_size), 0.0);
     const int ne = st.num_vars - st.num_f;
@@ -397,5 +398,7 @@ class ReducedSystem {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
   bool sparse_ready_ = false;
 };
+
+using ReducedSystem = ReducedSystemT<>;
 
 }  // namespace iso::solve::detail
