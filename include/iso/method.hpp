@@ -9,6 +9,12 @@
 ///   position and attitude control, Fast AT and spatio-temporal ISO as `OrientationConfig` presets,
 ///   with any `solve` backend chosen at compile time; check-point statistics as in the thesis tables.
 /// - `direct_georeferencing` (`direct.hpp`): DiSO, EO from GNSS/IMU and the system calibration.
+/// - System calibration (ch. 6, §7.3.2, §7.5), each taking the adjustment as a callable
+///   `orient(block, config) -> Result<OrientationResult>` (never instantiating `orient` itself):
+///   `lever_arm_calibration.hpp` (static pseudo-measurements eqs 6.2.2-6.2.4; in-flight cases I-III of
+///   Tab. 7.6 with the correlations of Tab. 7.7), `boresight_calibration.hpp` (indirect robust SO(3)
+///   mean, self-calibrating eq 4.5.2, one boresight per IMU set), `delay_calibration.hpp` (the four
+///   delay methods of §7.5.2 with the re-extraction loop of Fig. 7.23 and an observability report).
 ///
 /// Example:
 /// \code
@@ -18,9 +24,12 @@
 ///   if (r.ok()) std::printf("ChP RMS Z %.3f m\n", r->checkpoints.rms_m.z());
 /// \endcode
 
+#include "iso/method/boresight_calibration.hpp"
+#include "iso/method/delay_calibration.hpp"
 #include "iso/method/direct.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/intersection.hpp"
+#include "iso/method/lever_arm_calibration.hpp"
 #include "iso/method/linear_intersection.hpp"
 #include "iso/method/orientation.hpp"
 #include "iso/method/resection.hpp"

@@ -3,7 +3,9 @@
 /// Module `simulation`: photogrammetric blocks with known truth for tests, examples, benchmarks and
 /// accuracy prediction. `simulate(options)` returns the observed block (noisy image and GNSS/IMU
 /// observations, approximate EO) and the truth; `preset("cr1" | "fw1" | "fw2" | "fw1-corridor")`
-/// gives options mirroring the thesis data sets (Tab. 6.1) at reduced size.
+/// gives options mirroring the thesis data sets (Tab. 6.1) at reduced size. With
+/// `navigation_rate_hz > 0` the result also holds the navigation solution (`navigation`, samples for
+/// `trajectory::Trajectory`) to re-interpolate the events at t_mark + dt (delay calibration).
 ///
 /// Example:
 /// \code

@@ -26,6 +26,7 @@
 #include "iso/core/status.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
+#include "iso/trajectory/nav_sample.hpp"
 
 namespace iso::simulation {
 
@@ -68,11 +69,24 @@ struct ScenarioOptions {
   double delay_s = 0.0;
   double velocity_sigma_mps = 0.02;
   double angular_rate_sigma_radps = 5e-4;
+  /// > 0: also output the GNSS/IMU navigation solution sampled at this rate (Hz) over every strip
+  /// (+- `navigation_margin_s`), for re-interpolation at t_mark + dt (Fig. 7.23). Its errors have the
+  /// sigmas of the event observations and are first-order Gauss-Markov in time with correlation time
+  /// `navigation_correlation_s` (a filtered trajectory is smooth, not white per sample); they come
+  /// from their own generator, so turning the output on does not change the block's noise.
+  double navigation_rate_hz = 0.0;
+  double navigation_margin_s = 2.0;
+  double navigation_correlation_s = 1.0;
 };
 
 struct SimulatedBlock {
   method::ImageBlock block;  ///< what an adjustment sees: noisy observations, approximate EO
   method::ImageBlock truth;  ///< true EO, points and system calibration (same indexing)
+  /// With `navigation_rate_hz > 0`: the navigation solution (set 0) in the mapping frame, time-ordered,
+  /// one segment per strip: antenna position (the point of eq 4.5.1), its velocity, attitude R_b^m
+  /// and body rates at the true times (trajectory::Trajectory::create takes it as is). Events at
+  /// t_mark + dt of every image lie inside. Empty otherwise.
+  std::vector<trajectory::NavSample> navigation;
 };
 
 /// Presets mirroring the thesis data sets at reduced size (documented per preset): "cr1" (small
@@ -139,11 +153,17 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0))
     return core::Status::invalid_argument("scenario '" + o.name + "': heights, sizes, speed and spacing must be > 0, "
                                           "overlaps in (0, 1)");
+  if (!(o.navigation_rate_hz >= 0) || !std::isfinite(o.navigation_rate_hz) || !(o.navigation_margin_s >= 0) ||
+      !(o.navigation_margin_s <= 25.0) || !(o.navigation_correlation_s > 0))
+    return core::Status::invalid_argument("scenario '" + o.name + "': navigation_rate_hz = " +
+                                          std::to_string(o.navigation_rate_hz) + " must be >= 0 and navigation_margin_s = " +
+                                          std::to_string(o.navigation_margin_s) + " in [0, 25] s (strips are 60 s apart), navigation_correlation_s > 0");
   if (o.speed_variation_mps >= o.speed_mps)
     return core::Status::invalid_argument("scenario '" + o.name + "': speed variation " +
                                           std::to_string(o.speed_variation_mps) + " m/s >= speed");
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
+  std::mt19937_64 nav_rng(o.seed ^ 0x9e3779b97f4a7c15ULL);  // navigation noise (own stream)
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   const double c = o.io[0];
   SimulatedBlock sim;
@@ -272,6 +292,42 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     if (std::abs(s.accel) > 1e-12) {
       const double disc = s.speed * s.speed + 2 * s.accel * s.length;
       duration = disc > 0 ? (-s.speed + std::sqrt(disc)) / s.accel : s.length / s.speed;
+    }
+    if (o.navigation_rate_hz > 0) {
+      // the navigation solution over the strip: true motion + white noise from its own generator
+      const double step = 1.0 / o.navigation_rate_hz;
+      const int n_nav = static_cast<int>(std::floor((duration + 2 * o.navigation_margin_s) / step)) + 1;
+      // Gauss-Markov errors e_{k+1} = phi e_k + sqrt(1 - phi^2) sigma w_k (stationary sigma), unit-variance states
+      const double phi = std::exp(-step / o.navigation_correlation_s), kick = std::sqrt(1 - phi * phi);
+      Eigen::Matrix<double, 12, 1> e;
+      for (int j = 0; j < 12; ++j) e[j] = gauss(nav_rng);
+      for (int q = 0; q < n_nav; ++q) {
+        if (q > 0)
+          for (int j = 0; j < 12; ++j) e[j] = phi * e[j] + kick * gauss(nav_rng);
+        const double tau = -o.navigation_margin_s + q * step;
+        Eigen::Vector3d xm, xp, xq;
+        Eigen::Matrix3d bm, bp, bq;
+        const double hdt = 1e-3;
+        pose_at(s, tau, xm, bm);
+        pose_at(s, tau + hdt, xp, bp);
+        pose_at(s, tau - hdt, xq, bq);
+        const Eigen::Vector3d ant = xm + bm * c_from_b.transpose() * sys.lever_arm_in_c;
+        const Eigen::Vector3d antp = xp + bp * c_from_b.transpose() * sys.lever_arm_in_c;
+        const Eigen::Vector3d antq = xq + bq * c_from_b.transpose() * sys.lever_arm_in_c;
+        trajectory::NavSample n;
+        n.time_s = t_start + tau;
+        n.position_in_n = ant + o.gnss_sigma_m.cwiseProduct(e.segment<3>(0));
+        n.velocity_in_n = (antp - antq) / (2 * hdt) + o.velocity_sigma_mps * e.segment<3>(3);
+        n.n_from_b = bm * detail::rot(Eigen::Vector3d(o.imu_attitude_sigma_rad * e.segment<3>(6)));
+        n.angular_rate_in_b = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(bq.transpose() * bp)) / (2 * hdt) +
+                              o.angular_rate_sigma_radps * e.segment<3>(9);
+        n.has_velocity = n.has_attitude = n.has_angular_rate = true;
+        n.sigma_position_m = o.gnss_sigma_m;
+        n.sigma_velocity_mps = Eigen::Vector3d::Constant(o.velocity_sigma_mps);
+        n.sigma_attitude_rad = Eigen::Vector3d::Constant(o.imu_attitude_sigma_rad);
+        n.sigma_angular_rate_radps = Eigen::Vector3d::Constant(o.angular_rate_sigma_radps);
+        sim.navigation.push_back(n);
+      }
     }
     t_start += duration + 60.0;
   }
