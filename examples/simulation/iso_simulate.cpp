@@ -1,0 +1,165 @@
+// iso_simulate: writes a simulated block with known truth as an iso project (io::write_project).
+//
+//   iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]
+//                [--boresight-deg R P Y] [--lever-arm-m X Y Z]
+//
+// What the written project estimates: the EO of every image, the tie points, the boresight
+// misalignment (free) with absolute GNSS position and IMU attitude control and the GCPs
+// (method preset iso_full_aerial_control); with --delay-ms the spatio_temporal preset (method IV:
+// absolute position with velocity + attitude with angular rates, eqs 4.7.1-4.7.4) so that
+// iso_adjust on the project reports the recovered delay_s. Fixed: the camera IO (thesis Tab. 7.9),
+// the nominal camera mounting and the lever-arm (written as 0: its true value is not known to the
+// adjustment). Observations: noisy image points of ties, GCPs and check points, GCP coordinates,
+// GNSS positions, IMU attitudes, velocities and body rates per exposure. Backend: lm-schur-dense.
+// The truth (delay, lever-arm, boresight, GNSS bias) is printed to stdout.
+//
+// Scenario options (iso::simulation::ScenarioOptions): --delay-ms -> delay_s (|X| <= 1000 ms);
+// --gnss-bias-m -> gnss_bias_m = (0, 0, X) on all strips (a vertical bias as in a float-ambiguity
+// period, |X| <= 100 m); --boresight-deg -> boresight_delta_rad, the misalignment delta as an
+// angle-axis in the camera frame given in degrees (for these small angles the rotations about the
+// camera x, y, z axes; |.| <= 10 deg each, default Tab. 7.9); --lever-arm-m -> lever_arm_in_c (m,
+// camera frame, |.| <= 100 m each). --seed -> seed (0 .. 4294967295).
+// Every bad argument prints one line naming the option and the value and exits with code 1.
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "iso/io/project.hpp"
+#include "iso/simulation/block_simulator.hpp"
+
+namespace {
+
+constexpr double kDegToRad = 0.017453292519943295;
+
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "iso_simulate: %s\n", message.c_str());
+  std::exit(1);
+}
+
+void usage(std::FILE* f) {
+  std::fprintf(f,
+               "usage: iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]\n"
+               "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z]\n"
+               "scenarios: cr1, fw1, fw2, fw1-corridor\n");
+}
+
+/// A finite number with |value| <= max_abs; `range` is the domain for the message.
+double parse_double(const std::string& option, const char* text, double max_abs, const char* range) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+    fail("option " + option + ": value '" + s + "' is not a finite number");
+  if (std::abs(v) > max_abs) fail("option " + option + ": value '" + s + "' out of range " + range);
+  return v;
+}
+
+unsigned parse_seed(const std::string& option, const char* text) {
+  const std::string_view s(text);
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
+    fail("option " + option + ": value '" + std::string(s) + "' is not an integer");
+  if (v < 0 || v > static_cast<long long>(std::numeric_limits<unsigned>::max()))
+    fail("option " + option + ": value '" + std::string(s) + "' out of range [0, " +
+         std::to_string(std::numeric_limits<unsigned>::max()) + "]");
+  return static_cast<unsigned>(v);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::optional<std::string> scenario, out;
+  std::optional<unsigned> seed;
+  std::optional<double> delay_ms, bias_m;
+  std::optional<Eigen::Vector3d> boresight_deg, lever_arm_m;
+  std::set<std::string> seen;
+  for (int i = 1; i < argc; ++i) {
+    const std::string opt = argv[i];
+    if (opt == "--help" || opt == "-h") {
+      usage(stdout);
+      return 0;
+    }
+    int values = 0;
+    if (opt == "--scenario" || opt == "--out" || opt == "--seed" || opt == "--delay-ms" || opt == "--gnss-bias-m")
+      values = 1;
+    else if (opt == "--boresight-deg" || opt == "--lever-arm-m")
+      values = 3;
+    else
+      fail("unknown option '" + opt + "' (see --help)");
+    if (!seen.insert(opt).second) fail("option " + opt + " given twice");
+    if (i + values >= argc)
+      fail("option " + opt + " needs " + std::to_string(values) + (values == 1 ? " value" : " values"));
+    for (int k = 1; k <= values; ++k)
+      if (std::string_view(argv[i + k]).rfind("--", 0) == 0)  // numbers never start with "--"
+        fail("option " + opt + " needs " + std::to_string(values) + (values == 1 ? " value" : " values") +
+             " (got option '" + argv[i + k] + "')");
+    const char* v = argv[i + 1];
+    if (opt == "--scenario") {
+      if (*v == '\0') fail("option --scenario: empty value");
+      scenario = v;
+    } else if (opt == "--out") {
+      if (*v == '\0') fail("option --out: empty value");
+      out = v;
+    } else if (opt == "--seed") {
+      seed = parse_seed(opt, v);
+    } else if (opt == "--delay-ms") {
+      delay_ms = parse_double(opt, v, 1000.0, "[-1000, 1000] ms");
+    } else if (opt == "--gnss-bias-m") {
+      bias_m = parse_double(opt, v, 100.0, "[-100, 100] m");
+    } else if (opt == "--boresight-deg") {
+      boresight_deg = Eigen::Vector3d(parse_double(opt, argv[i + 1], 10.0, "[-10, 10] deg"), parse_double(opt, argv[i + 2], 10.0, "[-10, 10] deg"),
+                                      parse_double(opt, argv[i + 3], 10.0, "[-10, 10] deg"));
+    } else {
+      lever_arm_m = Eigen::Vector3d(parse_double(opt, argv[i + 1], 100.0, "[-100, 100] m"), parse_double(opt, argv[i + 2], 100.0, "[-100, 100] m"),
+                                    parse_double(opt, argv[i + 3], 100.0, "[-100, 100] m"));
+    }
+    i += values;
+  }
+  if (!scenario) fail("missing required option --scenario NAME (cr1, fw1, fw2, fw1-corridor)");
+  if (!out) fail("missing required option --out DIR");
+
+  auto preset = iso::simulation::preset(*scenario);
+  if (!preset.ok()) fail("option --scenario: " + preset.status().message());
+  iso::simulation::ScenarioOptions o = *preset;
+  if (seed) o.seed = *seed;
+  if (delay_ms) o.delay_s = *delay_ms * 1e-3;
+  if (bias_m) {
+    o.gnss_bias_m = Eigen::Vector3d(0, 0, *bias_m);
+    o.gnss_bias_strips.clear();  // all strips
+  }
+  if (boresight_deg) o.boresight_delta_rad = *boresight_deg * kDegToRad;
+  if (lever_arm_m) o.lever_arm_in_c = *lever_arm_m;
+
+  auto sim = iso::simulation::simulate(o);
+  if (!sim.ok()) fail("simulation of scenario '" + *scenario + "' failed: " + sim.status().to_string());
+
+  iso::io::Project p;
+  p.block = sim->block;
+  p.config = delay_ms ? iso::method::OrientationConfig::spatio_temporal()
+                      : iso::method::OrientationConfig::iso_full_aerial_control();
+  p.backend = "lm-schur-dense";
+  p.name = "simulated " + *scenario + " (seed " + std::to_string(o.seed) + ")";
+  if (auto s = iso::io::write_project(*out, p); !s.ok()) fail("writing the project to '" + *out + "': " + s.to_string());
+
+  const auto& t = sim->truth.system;
+  std::printf("iso_simulate: scenario %s, seed %u: %zu images, %zu points, %zu image observations, %zu aerial events\n",
+              scenario->c_str(), o.seed, p.block.images.size(), p.block.points.size(), p.block.measurements.size(),
+              p.block.aerial.size());
+  std::printf("  method %s, backend %s, written to %s/project.json\n", p.config.name.c_str(), p.backend.c_str(),
+              out->c_str());
+  std::printf("  truth: delay_s %.6f, lever_arm_m %.4f %.4f %.4f, boresight_deg %.4f %.4f %.4f, gnss_bias_m %.3f %.3f %.3f\n",
+              t.delay_s, t.lever_arm_in_c.x(), t.lever_arm_in_c.y(), t.lever_arm_in_c.z(),
+              t.boresight_delta.x() / kDegToRad, t.boresight_delta.y() / kDegToRad, t.boresight_delta.z() / kDegToRad,
+              o.gnss_bias_m.x(), o.gnss_bias_m.y(), o.gnss_bias_m.z());
+  return 0;
+}
