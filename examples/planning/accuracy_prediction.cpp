@@ -1,26 +1,25 @@
 // Accuracy prediction before the flight (thesis §8.3, Fig. 2.18, Tab. 7.11): a single-strip corridor
-// (simulation preset "fw1-corridor", shortened to 600 m) with 4 GCPs at its ends.
+// (simulation preset "fw1-corridor", shortened to 600 m) with 4 GCPs, two across the strip at each end.
 // Estimated: EO of every image and the tie/control points, in one noise-free bundle adjustment per
 // configuration; the object-point precision (sigma X, Y, Z and a precision map) comes from its
 // cofactor matrix. Fixed: camera IO, lever-arm (calibrated system); the boresight is estimated where
 // the preset frees it. Observations: image points (1 px), GCPs (1 cm), and, per configuration, GNSS
 // positions (2/2/4 cm) and IMU attitudes (0.014 deg). Backend: Levenberg-Marquardt, dense Schur.
 // A 10-run Monte Carlo of noisy adjustments checks the GCP-only prediction.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "iso/method/orientation.hpp"
 #include "iso/planning/accuracy_prediction.hpp"
 #include "iso/simulation/block_simulator.hpp"
-#include "iso/solve/levenberg_marquardt.hpp"
-#include "iso/solve/linear.hpp"
+#include "orient_backends.hpp"
 
 namespace pl = iso::planning;
 namespace m = iso::method;
 
-// The one instantiation of method::orient of this program (any backend would do).
+// The adjustment: method::orient with LM + dense Schur, instantiated once in iso_example_orient.
 iso::core::Result<m::OrientationResult> adjust(const m::ImageBlock& b, const m::OrientationConfig& c) {
-  return m::orient(b, c, iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{});
+  return iso_examples::orient("lm-schur-dense", b, c);
 }
 
 int main() {
@@ -34,7 +33,18 @@ int main() {
     std::fprintf(stderr, "%s\n", sim.status().to_string().c_str());
     return 1;
   }
-  const m::ImageBlock nf = pl::noise_free_block(*sim);
+  m::ImageBlock nf = pl::noise_free_block(*sim);
+  // GCP layout of Fig. 2.18: two GCPs across the strip at each end (corners of the tie points' extent).
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& p : nf.points)
+    if (p.role == m::PointRole::kTie)
+      x0 = std::min(x0, p.x_in_m.x()), x1 = std::max(x1, p.x_in_m.x()), y0 = std::min(y0, p.x_in_m.y()),
+      y1 = std::max(y1, p.x_in_m.y());
+  if (auto s = pl::set_control_layout(nf, {{x0, y0}, {x0, y1}, {x1, y0}, {x1, y1}}, Eigen::Vector3d::Constant(0.01), 40);
+      !s.ok()) {
+    std::fprintf(stderr, "%s\n", s.to_string().c_str());
+    return 1;
+  }
   std::printf("corridor: %zu images, %zu points, %zu image measurements\n\n", nf.images.size(), nf.points.size(),
               nf.measurements.size());
   std::printf("%-26s  RMS sigma X/Y/Z [mm]    max sigma X/Y/Z [mm]\n", "configuration");

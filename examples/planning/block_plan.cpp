@@ -4,7 +4,12 @@
 // count, the overlap/GSD statistics on a flat ground grid and the mission split by endurance.
 #include <cstdio>
 
-#include "iso/planning.hpp"
+#include "iso/frames/elevation_grid.hpp"
+#include "iso/planning/flight_pattern.hpp"
+#include "iso/planning/mission.hpp"
+#include "iso/planning/photo_geometry.hpp"
+#include "iso/planning/quality_map.hpp"
+// (the planning headers, not the facade iso/planning.hpp: that one also pulls the adjustment in)
 
 namespace pl = iso::planning;
 

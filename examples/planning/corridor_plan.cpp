@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <string>
 
-#include "iso/planning.hpp"
+#include "iso/planning/corridor.hpp"
+#include "iso/planning/export.hpp"
+#include "iso/planning/photo_geometry.hpp"
+// (the planning headers, not the facade iso/planning.hpp: that one also pulls the adjustment in)
 
 namespace pl = iso::planning;
 

@@ -8,11 +8,13 @@
 // The configuration is documented in docs/planning.md. Everything is built in memory first; files are
 // written only when the whole plan succeeded. Exit codes: 0 ok, 1 input error (config, a value beyond
 // a limit: the message names the value and the limit), 2 an output file cannot be written.
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -20,7 +22,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "iso/planning.hpp"
+#include "iso/planning/corridor.hpp"
+#include "iso/planning/export.hpp"
+#include "iso/planning/flight_pattern.hpp"
+#include "iso/planning/mission.hpp"
+#include "iso/planning/photo_geometry.hpp"
+#include "iso/planning/quality_map.hpp"
+// (the planning headers, not the facade iso/planning.hpp: that one also pulls the adjustment in)
 
 namespace pl = iso::planning;
 namespace fs = std::filesystem;
@@ -70,7 +78,7 @@ iso::frames::ElevationGrid read_asc(const std::string& path) {
   if (!in) fail("dem: cannot open '" + path + "'");
   int cols = 0, rows = 0;
   double xll = 0, yll = 0, cell = 0, nodata = -9999;
-  bool centre = false;
+  bool x_centre = false, y_centre = false;
   std::vector<double> h;
   std::string line;
   int line_no = 0;
@@ -96,14 +104,14 @@ iso::frames::ElevationGrid read_asc(const std::string& path) {
     if (key == "ncols") cols = static_cast<int>(v);
     else if (key == "nrows") rows = static_cast<int>(v);
     else if (key == "xllcorner") xll = v;
-    else if (key == "xllcenter") xll = v, centre = true;
+    else if (key == "xllcenter") xll = v, x_centre = true;
     else if (key == "yllcorner") yll = v;
-    else if (key == "yllcenter") yll = v;
+    else if (key == "yllcenter") yll = v, y_centre = true;
     else if (key == "cellsize") cell = v;
     else if (key == "nodata_value") nodata = v;
     else fail("dem: " + path + ":" + std::to_string(line_no) + ": unknown header '" + key + "'");
   }
-  const double x0 = centre ? xll : xll + 0.5 * cell, ys = centre ? yll : yll + 0.5 * cell;
+  const double x0 = x_centre ? xll : xll + 0.5 * cell, ys = y_centre ? yll : yll + 0.5 * cell;
   return need(iso::frames::ElevationGrid::create(x0, ys + (rows - 1) * cell, cell, -cell, cols, rows, std::move(h)), "dem " + path);
 }
 

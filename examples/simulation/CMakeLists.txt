@@ -1,22 +1,36 @@
 # iso_simulate: a simulated block with known truth written as an iso project (module simulation +
-# io::write_project). CTest: the cr1 scenario with a 6.2 ms delay, and bad arguments (exit code 1,
-# one-line message naming the option and the value).
+# io::write_project). CTest: the cr1 scenario with a 6.2 ms delay; fw1 with a 10 ms delay adjusted by
+# iso_adjust (method IV), which must recover delay_s within 1 ms (Tab. 7.18: method IV recovers the
+# injected delay to about 1 ms); bad arguments (exit code 1, one line naming the option and the value).
 iso_add_example(iso_simulate iso_simulate.cpp LIBS iso::io iso::simulation
   ARGS --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/cr1_project --delay-ms 6.2)
 if(ISO_BUILD_TESTS)
-  add_test(NAME "example: iso_simulate rejects non-numeric --delay-ms"
-    COMMAND iso_simulate --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_project --delay-ms 6.2ms)
-  set_tests_properties("example: iso_simulate rejects non-numeric --delay-ms" PROPERTIES
-    PASS_REGULAR_EXPRESSION "iso_simulate: option --delay-ms: value '6\\.2ms' is not a finite number")
-  add_test(NAME "example: iso_simulate rejects a negative --seed"
-    COMMAND iso_simulate --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_project --seed -3)
-  set_tests_properties("example: iso_simulate rejects a negative --seed" PROPERTIES
-    PASS_REGULAR_EXPRESSION "iso_simulate: option --seed: value '-3' out of range \\[0, 4294967295\\]")
-  add_test(NAME "example: iso_simulate rejects an unknown option"
-    COMMAND iso_simulate --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_project --wind 3)
-  set_tests_properties("example: iso_simulate rejects an unknown option" PROPERTIES
-    PASS_REGULAR_EXPRESSION "iso_simulate: unknown option '--wind'")
-  add_test(NAME "example: iso_simulate fails with exit code 1 on |delay| > 1000 ms"
-    COMMAND iso_simulate --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_project --delay-ms 1500)
-  set_tests_properties("example: iso_simulate fails with exit code 1 on |delay| > 1000 ms" PROPERTIES WILL_FAIL ON)
+  add_test(NAME "example: iso_adjust recovers the 10 ms delay of iso_simulate fw1"
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:iso_simulate> -DADJUST=$<TARGET_FILE:iso_adjust>
+            -DSCENARIO=fw1 -DDELAY_MS=10 -DLOW=0.009 -DHIGH=0.011 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw1_delay
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.cmake)
+  set_tests_properties("example: iso_adjust recovers the 10 ms delay of iso_simulate fw1" PROPERTIES TIMEOUT 300)
+  # Each bad argument: exit code 1 (checked by the driver) and the message (checked by the regex).
+  function(iso_simulate_bad name regex)
+    add_test(NAME "example: iso_simulate ${name}"
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:iso_simulate> -DEXPECT_RC=1
+              "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    set_tests_properties("example: iso_simulate ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  endfunction()
+  set(_bad ${CMAKE_CURRENT_BINARY_DIR}/bad_project)
+  iso_simulate_bad("rejects a non-numeric --delay-ms"
+    "exit code 1: iso_simulate: option --delay-ms: value '6\\.2ms' is not a finite number"
+    --scenario cr1 --out ${_bad} --delay-ms 6.2ms)
+  iso_simulate_bad("rejects a negative --seed"
+    "exit code 1: iso_simulate: option --seed: value '-3' out of range \\[0, 4294967295\\]"
+    --scenario cr1 --out ${_bad} --seed -3)
+  iso_simulate_bad("rejects an unknown option"
+    "exit code 1: iso_simulate: unknown option '--wind'" --scenario cr1 --out ${_bad} --wind 3)
+  iso_simulate_bad("rejects |--delay-ms| above 1000 ms"
+    "exit code 1: iso_simulate: option --delay-ms: value '1500' out of range \\[-1000, 1000\\] ms"
+    --scenario cr1 --out ${_bad} --delay-ms 1500)
+  iso_simulate_bad("rejects an unknown scenario"
+    "exit code 1: iso_simulate: option --scenario: unknown scenario 'fw3'" --scenario fw3 --out ${_bad})
+  iso_simulate_bad("rejects --lever-arm-m with two values"
+    "exit code 1: iso_simulate: option --lever-arm-m needs 3 values" --scenario cr1 --out ${_bad} --lever-arm-m 0.1 0.2)
 endif()

@@ -8,8 +8,9 @@
 // (method preset iso_full_aerial_control); with --delay-ms the spatio_temporal preset (method IV:
 // absolute position with velocity + attitude with angular rates, eqs 4.7.1-4.7.4) so that
 // iso_adjust on the project reports the recovered delay_s. Fixed: the camera IO (thesis Tab. 7.9),
-// the nominal camera mounting and the lever-arm (written as 0: its true value is not known to the
-// adjustment). Observations: noisy image points of ties, GCPs and check points, GCP coordinates,
+// the nominal camera mounting and the lever-arm, written with its true value as if measured by
+// tachymetry (§6.2, eqs 6.2.1-6.2.4); the boresight misalignment and the delay are written as 0 and
+// estimated. Observations: noisy image points of ties, GCPs and check points, GCP coordinates,
 // GNSS positions, IMU attitudes, velocities and body rates per exposure. Backend: lm-schur-dense.
 // The truth (delay, lever-arm, boresight, GNSS bias) is printed to stdout.
 //
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
 
   iso::io::Project p;
   p.block = sim->block;
+  p.block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;  // measured lever-arm (§6.2), fixed
   p.config = delay_ms ? iso::method::OrientationConfig::spatio_temporal()
                       : iso::method::OrientationConfig::iso_full_aerial_control();
   p.backend = "lm-schur-dense";

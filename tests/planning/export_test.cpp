@@ -148,7 +148,7 @@ TEST_CASE("QGC WPL 110 text has the header, a home row and twelve tab-separated 
   CHECK(home[3] == "16");
   auto g = f.mission.frame->geodetic_from_local(f.mission.home);
   CHECK(std::stod(home[8]) == doctest::Approx(rad_to_deg(g->lat)).epsilon(1e-10));
-  CHECK(std::stod(home[10]) == doctest::Approx(g->h).epsilon(1e-9));
+  CHECK(std::abs(std::stod(home[10]) - g->h) <= 5e-7);  // written with 6 decimals (half a unit of the last digit)
 }
 
 TEST_CASE("SVG of the plan and of a quality map") {

@@ -90,9 +90,12 @@ TEST_CASE("ground errors of attitude and synchronisation errors match Figs 2.22,
   CHECK(pl::position_error_from_sync(5e-3, 10) == doctest::Approx(0.05));
   CHECK(pl::position_error_from_sync(5e-3, 20) == doctest::Approx(0.10));
   // Tab. 6.5 and text: max roll rate 57.6 deg/s with 1 ms gives 0.058 deg; mean 7.9 deg/s with 1-2 ms about 0.01 deg.
-  CHECK(iso::core::rad_to_deg(deg_to_rad(57.6) * 1e-3) == doctest::Approx(0.0576));
-  CHECK(iso::core::rad_to_deg(deg_to_rad(7.9) * 1.5e-3) == doctest::Approx(0.01).epsilon(0.2));
+  // (the thesis' attitude errors, projected from 100 m by h tan(error))
   CHECK(pl::ground_error_from_sync_rate(1e-3, deg_to_rad(57.6), 100) == doctest::Approx(100 * std::tan(deg_to_rad(0.0576))));
+  CHECK(pl::ground_error_from_sync_rate(1.5e-3, deg_to_rad(7.9), 100) ==
+        doctest::Approx(100 * std::tan(deg_to_rad(0.01))).epsilon(0.2));
+  CHECK(pl::ground_error_from_sync_rate(-1e-3, deg_to_rad(57.6), 100) ==
+        doctest::Approx(-pl::ground_error_from_sync_rate(1e-3, deg_to_rad(57.6), 100)));  // sign follows dt
 }
 
 TEST_CASE("turning radius of a coordinated turn is v squared over g tan bank") {

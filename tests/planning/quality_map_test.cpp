@@ -2,6 +2,7 @@
 // GSD on flat ground and of a tilted image, and a terrain-following block on the Olinda DEM.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "asc_grid.hpp"
@@ -122,10 +123,33 @@ TEST_CASE("terrain-following block on the Olinda DEM: overlap and GSD statistics
   CHECK(st.uncovered == 0);
   CHECK(st.min_count >= 3);  // floor(L / base) = 4 on flat ground; slopes may cost one image at a strip edge
   CHECK(q->fraction_at_least(4) > 0.95);
-  // Heights in the AOI vary by tens of metres: the GSD stays within +-20 % of the target.
+  // Bounds in closed form. For a pinhole the area GSD of a surface element is
+  // p d / c sqrt(cos(alpha) / cos(theta)) (d depth along the axis, alpha the ray's off-axis angle,
+  // theta its incidence angle on the surface). With terrain following, d lies in [H - relief, H + relief]
+  // (relief = max - min terrain height of the AOI's cells); alpha <= alpha_max (the sensor's
+  // half-diagonal field angle) and theta <= alpha_max + slope_max. Hence
+  //   p (H - relief) / c sqrt(cos alpha_max) <= GSD <= p (H + relief) / c / sqrt(cos(alpha_max + slope_max)).
+  double h_min = 1e300, h_max = -1e300, slope_max = 0;
+  for (int i = 0; i < q->rows; ++i)
+    for (int j = 0; j < q->cols; ++j) {
+      if (!q->evaluated[q->index(j, i)]) continue;
+      const double h00 = dem->node(j, i), h10 = dem->node(j + 1, i), h01 = dem->node(j, i + 1), h11 = dem->node(j + 1, i + 1);
+      h_min = std::min({h_min, h00, h10, h01, h11}), h_max = std::max({h_max, h00, h10, h01, h11});
+      const double gx = 0.5 * (h10 - h00 + h11 - h01) / dem->dx(), gy = 0.5 * (h01 - h00 + h11 - h10) / dem->dy();
+      slope_max = std::max(slope_max, std::atan(std::hypot(gx, gy)));
+    }
+  const double relief = h_max - h_min;
+  const double alpha_max = std::atan(0.5 * std::hypot(cam.sensor_width(), cam.sensor_height()) / cam.principal_distance);
+  const double g_lo = cam.pixel_size * (fp->height - relief) / cam.principal_distance * std::sqrt(std::cos(alpha_max));
+  const double g_hi =
+      cam.pixel_size * (fp->height + relief) / cam.principal_distance / std::sqrt(std::cos(alpha_max + slope_max));
+  MESSAGE("Olinda AOI: relief " << relief << " m, max slope " << iso::core::rad_to_deg(slope_max) << " deg, GSD bounds ["
+                                << g_lo << ", " << g_hi << "] m");
+  CHECK(relief > 10);  // the test needs real terrain
+  CHECK(st.gsd_min >= 0.99 * g_lo);  // 1 %: finite 20 m cells instead of surface elements
+  CHECK(st.gsd_max <= 1.01 * g_hi);
+  // The mean over the AOI stays at the planned GSD (terrain following, mostly gentle slopes).
   CHECK(st.gsd_mean == doctest::Approx(0.03).epsilon(0.05));
-  CHECK(st.gsd_min > 0.024);
-  CHECK(st.gsd_max < 0.036);
   // The same AOI with a DEM that stops short: the plan is refused.
   auto small = pl::resample_dem(*src, *crs, area->frame, -900, -700, 300, 700, 20);
   REQUIRE(small.ok());

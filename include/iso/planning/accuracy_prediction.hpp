@@ -5,7 +5,7 @@
 /// orientation method (GCP layout and aerial-control quality = an `method::OrientationConfig` preset
 /// of Tab. 4.1 and the observation sigmas stored in the block), and the object-point precision is read
 /// from the adjustment's cofactor matrix (eq 4.10.10, sigma = sigma0 sqrt(q_ii) with the a-priori
-/// sigma0 = 1 of whitened observations):
+/// sigma0 = 1 of whitened observations) [m, m^2]:
 ///   C_xx = sigma0^2 Q_xx,  Q_xx = (A^T P A)^-1 evaluated at the true geometry.
 /// The adjustment is any callable `orient_fn(const ImageBlock&, const OrientationConfig&) ->
 /// Result<OrientationResult>`, typically `[&](const auto& b, const auto& c) { return
@@ -14,15 +14,18 @@
 /// of the same block (noise drawn from the same sigmas) and measuring the realised errors, and the
 /// precision map bins the predicted sigmas of the points on a grid.
 ///
-/// `orient` returns a-posteriori covariances s0_hat^2 Q; on the noise-free block s0_hat is the tiny
-/// rounding-level residual, and the prediction rescales by 1 / s0_hat^2 to obtain Q (exact to
-/// rounding; an exactly zero s0_hat is reported as an error).
+/// The adjustment runs with `OrientationConfig::sigmas_from_a_priori`, so `orient` returns the
+/// covariances with the a-priori sigma0 = 1 (C = Q_xx) instead of the a-posteriori s0_hat^2 Q_xx,
+/// which on a noise-free block would be ~0. The a-posteriori s0_hat is still checked: a block whose
+/// s0_hat exceeds 1e-3 is not noise free (the prediction would be evaluated at a wrong geometry).
 ///
 /// Typical use (the corridor lesson of Fig. 2.18 / Tab. 7.11):
 /// \code
 ///   auto o = iso::simulation::preset("fw1-corridor");
 ///   auto sim = iso::simulation::simulate(*o);
 ///   auto nf = iso::planning::noise_free_block(*sim);
+///   iso::planning::set_control_layout(nf, {{x0, y0}, {x0, y1}, {x1, y0}, {x1, y1}},  // GCP pairs at both ends
+///                                     Eigen::Vector3d::Constant(0.01), 40.0);
 ///   auto adjust = [](const auto& b, const auto& c) {
 ///     return iso::method::orient(b, c, iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{}); };
 ///   auto gcp_only = iso::planning::predict_accuracy(nf, iso::method::OrientationConfig::indirect_so(), adjust);
@@ -62,6 +65,59 @@ inline method::ImageBlock noise_free_block(const simulation::SimulatedBlock& sim
   }
   for (auto& im : b.images) im.has_eo = true;
   return b;
+}
+
+/// The GCP layout of a prediction (Fig. 2.18: e.g. pairs across the strip at both corridor ends).
+/// For each wanted horizontal position `wanted_xy` (mission frame [m]) the nearest object point of
+/// `block` measured in >= 2 images becomes a control point at its coordinates `x_in_m` (the truth in
+/// a `noise_free_block`) with the survey sigmas `sigma_m` (X, Y, Z [m]); every other control point
+/// of the block becomes an unknown tie point. Errors (block unchanged): an empty layout, a sigma that
+/// is not finite and > 0, a wanted position with no such point within `max_distance_m` (names the
+/// position and the distance of the nearest candidate), two positions choosing the same point.
+inline core::Status set_control_layout(method::ImageBlock& block, const std::vector<Eigen::Vector2d>& wanted_xy,
+                                       const Eigen::Vector3d& sigma_m, double max_distance_m) {
+  if (wanted_xy.empty()) return core::Status::invalid_argument("control layout: no GCP position given");
+  if (!sigma_m.allFinite() || !(sigma_m.minCoeff() > 0))
+    return core::Status::invalid_argument("control layout: GCP sigmas (" + std::to_string(sigma_m.x()) + ", " +
+                                          std::to_string(sigma_m.y()) + ", " + std::to_string(sigma_m.z()) +
+                                          ") m must be finite and > 0");
+  std::vector<int> rays(block.points.size(), 0);
+  for (const auto& m : block.measurements)
+    if (m.point >= 0 && static_cast<std::size_t>(m.point) < rays.size()) ++rays[static_cast<std::size_t>(m.point)];
+  std::vector<int> chosen;
+  for (std::size_t k = 0; k < wanted_xy.size(); ++k) {
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < block.points.size(); ++p) {
+      if (rays[p] < 2 || block.points[p].role == method::PointRole::kCheck) continue;
+      const double d = (block.points[p].x_in_m.head<2>() - wanted_xy[k]).norm();
+      if (d < best_d) best_d = d, best = static_cast<int>(p);
+    }
+    if (best < 0 || !(best_d <= max_distance_m))
+      return core::Status::out_of_domain(
+          "control layout: GCP " + std::to_string(k) + " wanted at (" + std::to_string(wanted_xy[k].x()) + ", " +
+          std::to_string(wanted_xy[k].y()) + ") m: nearest point measured in >= 2 images is " +
+          (best < 0 ? std::string("none") : std::to_string(best_d) + " m away") + " (limit " +
+          std::to_string(max_distance_m) + " m)");
+    if (std::find(chosen.begin(), chosen.end(), best) != chosen.end())
+      return core::Status::invalid_argument("control layout: GCPs " + std::to_string(k) + " and an earlier one choose the same point '" +
+                                            block.points[static_cast<std::size_t>(best)].id + "'");
+    chosen.push_back(best);
+  }
+  for (std::size_t p = 0; p < block.points.size(); ++p) {
+    auto& pt = block.points[p];
+    const bool gcp = std::find(chosen.begin(), chosen.end(), static_cast<int>(p)) != chosen.end();
+    if (gcp) {
+      pt.role = method::PointRole::kControl;
+      pt.reference_in_m = pt.x_in_m;
+      pt.sigma_m = sigma_m;
+      pt.has_estimate = true;
+    } else if (pt.role == method::PointRole::kControl) {
+      pt.role = method::PointRole::kTie;
+      pt.has_estimate = false;
+    }
+  }
+  return {};
 }
 
 /// A copy of `noise_free` with Gaussian noise of each observation's own sigma on the image
@@ -156,6 +212,7 @@ template <class OrientFn>
 core::Result<AccuracyPrediction> predict_accuracy(const method::ImageBlock& noise_free, method::OrientationConfig config,
                                                   OrientFn&& orient_fn, double map_cell_m = 0) {
   config.covariance = true;
+  config.sigmas_from_a_priori = true;
   config.data_snooping = false;
   core::Result<method::OrientationResult> r = orient_fn(noise_free, config);
   if (!r.ok()) return r.status().with_context("accuracy prediction");
@@ -165,10 +222,10 @@ core::Result<AccuracyPrediction> predict_accuracy(const method::ImageBlock& nois
       if (n.rfind("covariances not computed", 0) == 0) why = ": " + n;
     return core::Status::unsupported("accuracy prediction (" + config.name + "): the adjustment returned no point covariances" + why);
   }
-  const double s0 = r->redundancy > 0 ? r->sigma0 : 1.0;
-  if (!(s0 > 0) || !std::isfinite(s0))
+  const double s0 = r->sigma0;
+  if (!std::isfinite(s0))
     return core::Status::numerical_failure("accuracy prediction (" + config.name + "): a-posteriori sigma0 = " +
-                                           std::to_string(s0) + " cannot be rescaled to the a-priori sigma0 = 1");
+                                           std::to_string(s0) + " is not finite");
   if (s0 > 1e-3)
     return core::Status::invalid_argument("accuracy prediction (" + config.name + "): sigma0 = " + std::to_string(s0) +
                                           " (expected ~0): the block is not noise free (use noise_free_block)");
@@ -179,7 +236,7 @@ core::Result<AccuracyPrediction> predict_accuracy(const method::ImageBlock& nois
   for (std::size_t p = 0; p < noise_free.points.size(); ++p) {
     const auto& pt = noise_free.points[p];
     if (pt.role == method::PointRole::kCheck || !r->adjusted.points[p].has_estimate) continue;
-    const Eigen::Matrix3d c = r->point_precision[p].covariance_m2 / (s0 * s0);
+    const Eigen::Matrix3d c = r->point_precision[p].covariance_m2;  // sigma0 = 1 (a priori)
     if (c.isZero(0.0)) continue;  // not in the adjustment
     PointPrediction pp;
     pp.point = static_cast<int>(p);

@@ -4,6 +4,7 @@
 /// straight for a lateral offset d >= 2r, "bulb" turn of three tangent circles of radius r for
 /// d < 2r (Fig. 3.7, smoothed). Canonical frame: start (0, 0) heading +y, end (d, 0) heading -y.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
