@@ -9,6 +9,13 @@
 ///   position and attitude control, Fast AT and spatio-temporal ISO as `OrientationConfig` presets,
 ///   with any `solve` backend chosen at compile time; check-point statistics as in the thesis tables.
 /// - `direct_georeferencing` (`direct.hpp`): DiSO, EO from GNSS/IMU and the system calibration.
+/// - `calibrate_planar(observations, options, backend)` (`planar_calibration.hpp`): OpenCV-style
+///   target calibration (fx fy cx cy, k1 k2 p1 p2 k3 [k4 k5 k6], view poses) with Zhang's closed-form
+///   start from homographies (3D targets: DLT), rms / per-view RMS, sigmas and correlations.
+/// - `self_calibrate_stepwise(block, config, options, orient)` (`self_calibration.hpp`): the thesis'
+///   CR2 procedure (§6.5.1): Brown parameters added group by group with a significance report.
+/// - `compare_calibrations(a, b)` (`calibration_comparison.hpp`): differences in units of the
+///   combined sigmas (Tab. 7.20).
 ///
 /// Example:
 /// \code
@@ -18,9 +25,12 @@
 ///   if (r.ok()) std::printf("ChP RMS Z %.3f m\n", r->checkpoints.rms_m.z());
 /// \endcode
 
+#include "iso/method/calibration_comparison.hpp"
 #include "iso/method/direct.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/intersection.hpp"
 #include "iso/method/linear_intersection.hpp"
 #include "iso/method/orientation.hpp"
+#include "iso/method/planar_calibration.hpp"
 #include "iso/method/resection.hpp"
+#include "iso/method/self_calibration.hpp"

@@ -1,0 +1,294 @@
+// Target calibration (method/planar_calibration.hpp) on simulated chessboard views with known K,
+// OpenCV distortion and poses: closed-form initialisation exact on noise-free data, recovery within
+// 3 sigma at 0.3 px noise, sigmas against a small Monte-Carlo, the OpenCV options, a 3D target, and
+// the degenerate inputs. The one LM instantiation of this TU: Backend below.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "iso/camera/distortion/open_cv.hpp"
+#include "iso/lie/so3.hpp"
+#include "iso/method/planar_calibration.hpp"
+#include "iso/solve/levenberg_marquardt.hpp"
+#include "iso/solve/linear.hpp"
+
+namespace m = iso::method;
+
+namespace {
+
+using Backend = iso::solve::LevenbergMarquardt<iso::solve::linear::DenseLdlt>;
+Backend backend() {
+  Backend b;
+  b.options.max_iterations = 100;
+  b.options.function_tolerance = 1e-12;
+  b.options.parameter_tolerance = 1e-12;
+  return b;
+}
+
+struct Truth {
+  std::array<double, 4> k{820.0, 810.0, 322.0, 236.0};
+  std::array<double, 12> d{-0.25, 0.08, 1.2e-3, -8e-4, 0.0, 0, 0, 0, 0, 0, 0, 0};
+  std::vector<Eigen::Matrix3d> r;
+  std::vector<Eigen::Vector3d> t;
+};
+
+Eigen::Matrix3d rot(double ax_deg, double ay_deg, double az_deg) {
+  const double d = 3.14159265358979323846 / 180.0;
+  return (Eigen::AngleAxisd(ax_deg * d, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(ay_deg * d, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(az_deg * d, Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+/// 9 x 6 inner corners, 30 mm squares (Z = 0), views tilted by the given angles at ~0.5 m.
+void add_views(Truth& tr, const std::vector<std::array<double, 4>>& views) {
+  const Eigen::Vector3d centre(0.12, 0.075, 0.0);
+  for (const auto& v : views) {
+    const Eigen::Matrix3d r = rot(v[0], v[1], v[2]);
+    tr.r.push_back(r);
+    tr.t.push_back(Eigen::Vector3d(0.01, -0.01, v[3]) - r * centre);
+  }
+}
+Truth standard_truth() {
+  Truth tr;
+  add_views(tr, {{25, 0, 0, 0.50}, {-25, 5, 10, 0.55}, {0, 30, -5, 0.50}, {5, -30, 5, 0.52}, {20, 20, 30, 0.60},
+                 {-20, -20, -20, 0.58}, {15, -15, 80, 0.55}, {-10, 25, -60, 0.50}, {30, 10, 0, 0.65},
+                 {-5, -10, 45, 0.45}});
+  return tr;
+}
+
+std::vector<m::TargetObservation> observe(const Truth& tr, double noise_px, unsigned seed, bool planar = true) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<m::TargetObservation> obs;
+  for (std::size_t j = 0; j < tr.r.size(); ++j)
+    for (int a = 0; a < 9; ++a)
+      for (int b = 0; b < 6; ++b) {
+        const double z = planar ? 0.0 : 0.04 * ((a * 7 + b * 3) % 5) / 4.0;  // 3D: steps up to 4 cm
+        const Eigen::Vector3d x(0.03 * a, 0.03 * b, z);
+        const Eigen::Vector3d xc = tr.r[j] * x + tr.t[j];
+        const double n[2] = {xc.x() / xc.z(), xc.y() / xc.z()};
+        double dd[2] = {0.0, 0.0};
+        REQUIRE(iso::camera::distortion::OpenCv::closed_form(n, tr.d.data(), dd).ok());
+        const Eigen::Vector2d uv(tr.k[0] * dd[0] + tr.k[2], tr.k[1] * dd[1] + tr.k[3]);
+        if (uv.x() < 0 || uv.x() > 639 || uv.y() < 0 || uv.y() > 479) continue;
+        m::TargetObservation o;
+        o.image = "view" + std::to_string(j);
+        o.point = std::to_string(a) + "_" + std::to_string(b);
+        o.x_in_target = x;
+        o.uv_px = uv + noise_px * Eigen::Vector2d(g(rng), g(rng));
+        obs.push_back(o);
+      }
+  return obs;
+}
+
+Eigen::Matrix3d rot_of(const Eigen::Vector3d& w) {
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r;
+  iso::lie::so3_exp(w.data(), r.data());
+  return r;
+}
+
+double truth_of(const Truth& tr, const std::string& name) {
+  const char* names[12] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
+  for (int i = 0; i < 12; ++i)
+    if (name == names[i]) return i < 4 ? tr.k[static_cast<std::size_t>(i)] : tr.d[static_cast<std::size_t>(i - 4)];
+  return NAN;
+}
+
+bool contains(const std::string& s, const char* what) { return s.find(what) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("planar calibration: homography initialisation is exact on noise-free undistorted views") {
+  Truth tr = standard_truth();
+  tr.d.fill(0.0);
+  const auto obs = observe(tr, 0.0, 1);
+  auto init = m::initialise_planar_calibration(obs);
+  REQUIRE(init.ok());
+  CHECK(init->planar_target);
+  for (int i = 0; i < 4; ++i) CHECK(init->focal_centre[static_cast<std::size_t>(i)] == doctest::Approx(tr.k[static_cast<std::size_t>(i)]).epsilon(1e-7));
+  REQUIRE(init->views.size() == tr.r.size());
+  for (std::size_t j = 0; j < tr.r.size(); ++j) {
+    CHECK((rot_of(init->views[j].w_cam_from_target) - tr.r[j]).norm() < 1e-7);
+    CHECK((init->views[j].t_cam_from_target - tr.t[j]).norm() < 1e-7);
+  }
+}
+
+TEST_CASE("planar calibration: recovers K and distortion within 3 sigma at 0.3 px noise") {
+  const Truth tr = standard_truth();
+  const auto obs = observe(tr, 0.3, 7);
+  m::PlanarCalibrationOptions o;
+  auto r = m::calibrate_planar(obs, o, backend());
+  REQUIRE(r.ok());
+  REQUIRE(r->parameters.size() == 9);
+  for (const auto& p : r->parameters) {
+    INFO(p.name, " = ", p.value, " +- ", p.sigma, " truth ", truth_of(tr, p.name));
+    REQUIRE(p.free);
+    CHECK(p.sigma > 0);
+    CHECK(std::abs(p.value - truth_of(tr, p.name)) < 3.0 * p.sigma);
+  }
+  // a-posteriori sigma0 ~ the simulated 0.3 px; rms over points = sqrt(2) x that (two components)
+  CHECK(r->sigma0 == doctest::Approx(0.3).epsilon(0.1));
+  CHECK(r->rms_px == doctest::Approx(0.3 * std::sqrt(2.0)).epsilon(0.12));
+  REQUIRE(r->views.size() == 10);
+  for (const auto& v : r->views) CHECK(v.rms_px < 0.7);
+  // OpenCV's rms: sqrt(Σ N_j rms_j² / N)
+  double s = 0;
+  for (const auto& v : r->views) s += v.num_points * v.rms_px * v.rms_px;
+  CHECK(std::sqrt(s / r->num_points) == doctest::Approx(r->rms_px).epsilon(1e-12));
+  // k1-k2-k3 are strongly correlated: the report names them
+  bool k2k3 = false;
+  for (const auto& c : r->correlations) k2k3 = k2k3 || (c.a == "k2" && c.b == "k3");
+  CHECK(k2k3);
+  for (std::size_t j = 0; j < tr.r.size(); ++j) CHECK((r->views[j].t_cam_from_target - tr.t[j]).norm() < 2e-3);
+}
+
+TEST_CASE("planar calibration: sigmas agree with a small Monte-Carlo") {
+  const Truth tr = standard_truth();
+  m::PlanarCalibrationOptions o;
+  o.fix_k3 = true;
+  o.zero_tangential = true;
+  Truth tr2 = tr;
+  tr2.d[2] = tr2.d[3] = 0.0;
+  const int runs = 16;
+  std::array<double, 5> sum{}, sum2{}, sig{};
+  for (int k = 0; k < runs; ++k) {
+    auto r = m::calibrate_planar(observe(tr2, 0.3, 100u + static_cast<unsigned>(k)), o, backend());
+    REQUIRE(r.ok());
+    const int ids[5] = {0, 1, 2, 3, 4};  // fx fy cx cy k1
+    for (int i = 0; i < 5; ++i) {
+      const auto& p = r->parameters[static_cast<std::size_t>(ids[i])];
+      const double e = p.value - truth_of(tr2, p.name);
+      sum[static_cast<std::size_t>(i)] += e;
+      sum2[static_cast<std::size_t>(i)] += e * e;
+      sig[static_cast<std::size_t>(i)] += p.sigma / runs;
+    }
+  }
+  for (int i = 0; i < 5; ++i) {
+    const double rmse = std::sqrt(sum2[static_cast<std::size_t>(i)] / runs);
+    INFO("parameter ", i, ": Monte-Carlo RMS error ", rmse, ", mean sigma ", sig[static_cast<std::size_t>(i)]);
+    CHECK(rmse > 0.55 * sig[static_cast<std::size_t>(i)]);  // chi-square(16) bounds, ~99 %
+    CHECK(rmse < 1.5 * sig[static_cast<std::size_t>(i)]);
+  }
+}
+
+TEST_CASE("planar calibration: OpenCV options fix what they name") {
+  Truth tr = standard_truth();
+  tr.k[1] = tr.k[0];
+  tr.d[2] = tr.d[3] = 0.0;
+  const auto obs = observe(tr, 0.3, 11);
+  m::PlanarCalibrationOptions o;
+  o.fix_aspect_ratio = true;
+  o.zero_tangential = true;
+  o.fix_principal_point = true;
+  o.initial_intrinsics = std::array<double, 4>{800.0, 800.0, 322.0, 236.0};
+  auto r = m::calibrate_planar(obs, o, backend());
+  REQUIRE(r.ok());
+  CHECK(r->focal_centre[1] == doctest::Approx(r->focal_centre[0]).epsilon(1e-14));
+  CHECK(r->focal_centre[2] == 322.0);
+  CHECK(r->focal_centre[3] == 236.0);
+  CHECK(r->distortion[2] == 0.0);
+  CHECK(r->distortion[3] == 0.0);
+  CHECK_FALSE(r->parameters[2].free);
+  CHECK_FALSE(r->parameters[6].free);
+  CHECK(r->parameters[1].sigma == doctest::Approx(r->parameters[0].sigma));
+  CHECK(std::abs(r->focal_centre[0] - tr.k[0]) < 3 * r->parameters[0].sigma);
+
+  m::PlanarCalibrationOptions rat;
+  rat.rational_model = true;
+  rat.fix_k3 = true;
+  // k1 k2 / k4 k5 k6 of a moderate lens are nearly inseparable: either estimated with sigmas or a
+  // rank defect naming the cause, never a silent result
+  auto rr = m::calibrate_planar(obs, rat, backend());
+  if (rr.ok()) {
+    CHECK(rr->parameters.size() == 12);
+    CHECK(rr->parameters[9].free);        // k4
+    CHECK_FALSE(rr->parameters[8].free);  // k3
+    CHECK(rr->rms_px < 0.5);
+  } else {
+    MESSAGE(rr.status().to_string());
+    CHECK(rr.status().code() == iso::core::StatusCode::kRankDeficient);
+    CHECK(contains(rr.status().message(), "not separable"));
+  }
+}
+
+TEST_CASE("planar calibration: a non-planar target is initialised by the 3D DLT") {
+  const Truth tr = standard_truth();
+  const auto obs = observe(tr, 0.3, 5, false);
+  auto r = m::calibrate_planar(obs, {}, backend());
+  REQUIRE(r.ok());
+  CHECK_FALSE(r->initial.planar_target);
+  CHECK(std::abs(r->initial.focal_centre[0] - tr.k[0]) < 0.1 * tr.k[0]);
+  for (const auto& p : r->parameters) {
+    INFO(p.name, " = ", p.value, " +- ", p.sigma);
+    CHECK(std::abs(p.value - truth_of(tr, p.name)) < 3.0 * p.sigma);
+  }
+}
+
+TEST_CASE("planar calibration: degenerate inputs give errors naming the cause") {
+  const Truth tr = standard_truth();
+  const auto obs = observe(tr, 0.3, 3);
+  SUBCASE("no observations") {
+    auto r = m::calibrate_planar({}, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "no observations"));
+  }
+  SUBCASE("two views for the full model") {
+    std::vector<m::TargetObservation> two;
+    for (const auto& x : obs)
+      if (x.image == "view0" || x.image == "view1") two.push_back(x);
+    auto r = m::calibrate_planar(two, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "2 view(s), at least 3"));
+  }
+  SUBCASE("all views parallel to the board") {
+    Truth fp;
+    add_views(fp, {{0, 0, 0, 0.5}, {0, 0, 30, 0.6}, {0, 0, -20, 0.55}, {0, 0, 90, 0.7}});
+    fp.d.fill(0.0);
+    for (double noise : {0.0, 0.3}) {
+      auto r = m::calibrate_planar(observe(fp, noise, 9), {}, backend());
+      REQUIRE_FALSE(r.ok());
+      CHECK(contains(r.status().message(), "parallel to the target plane"));
+    }
+  }
+  SUBCASE("too few points in a view") {
+    auto few = obs;
+    int kept = 0;
+    few.erase(std::remove_if(few.begin(), few.end(), [&](const m::TargetObservation& x) {
+                return x.image == "view3" && ++kept > 3;
+              }),
+              few.end());
+    auto r = m::calibrate_planar(few, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "image 'view3' has 3 points, at least 4"));
+  }
+  SUBCASE("collinear points in a view") {
+    auto col = obs;
+    col.erase(std::remove_if(col.begin(), col.end(), [&](const m::TargetObservation& x) {
+                return x.image == "view2" && x.x_in_target.y() > 0.001;
+              }),
+              col.end());
+    auto r = m::calibrate_planar(col, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "image 'view2' are collinear"));
+  }
+  SUBCASE("duplicate point") {
+    auto dup = obs;
+    dup.push_back(obs.front());
+    auto r = m::calibrate_planar(dup, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "observed twice"));
+  }
+  SUBCASE("non-finite pixel") {
+    auto bad = obs;
+    bad[5].uv_px.x() = NAN;
+    auto r = m::calibrate_planar(bad, {}, backend());
+    REQUIRE_FALSE(r.ok());
+    CHECK(contains(r.status().message(), "non-finite"));
+  }
+}
