@@ -15,6 +15,13 @@
 ///   Tab. 7.6 with the correlations of Tab. 7.7), `boresight_calibration.hpp` (indirect robust SO(3)
 ///   mean, self-calibrating eq 4.5.2, one boresight per IMU set), `delay_calibration.hpp` (the four
 ///   delay methods of §7.5.2 with the re-extraction loop of Fig. 7.23 and an observability report).
+/// - `calibrate_planar(observations, options, backend)` (`planar_calibration.hpp`): OpenCV-style
+///   target calibration (fx fy cx cy, k1 k2 p1 p2 k3 [k4 k5 k6], view poses) with Zhang's closed-form
+///   start from homographies (3D targets: DLT), rms / per-view RMS, sigmas and correlations.
+/// - `self_calibrate_stepwise(block, config, options, orient)` (`self_calibration.hpp`): the thesis'
+///   CR2 procedure (§6.5.1): Brown parameters added group by group with a significance report.
+/// - `compare_calibrations(a, b)` (`calibration_comparison.hpp`): differences in units of the
+///   combined sigmas (Tab. 7.20).
 ///
 /// Example:
 /// \code
@@ -25,6 +32,7 @@
 /// \endcode
 
 #include "iso/method/boresight_calibration.hpp"
+#include "iso/method/calibration_comparison.hpp"
 #include "iso/method/delay_calibration.hpp"
 #include "iso/method/direct.hpp"
 #include "iso/method/image_block.hpp"
@@ -32,4 +40,6 @@
 #include "iso/method/lever_arm_calibration.hpp"
 #include "iso/method/linear_intersection.hpp"
 #include "iso/method/orientation.hpp"
+#include "iso/method/planar_calibration.hpp"
 #include "iso/method/resection.hpp"
+#include "iso/method/self_calibration.hpp"
