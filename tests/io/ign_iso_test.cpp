@@ -11,11 +11,10 @@
 // horizontal scale k with vertical scale 1 looks, for near-vertical images, like a change of depth),
 // but heights absorb it. At the GCP (45.216 N, 0.727 E) Lambert-93 has k = 0.999307, so horizontal
 // bases are k times the true ones and intersected depths shrink by the same factor: the ground comes
-// out (1 - k) H = 6.9e-4 x 6.5 km = +4.5 m too high. The golden check point misses by +6.3 m in
-// height: the projection scale explains 4.5 m of it; earth curvature (d^2 / 2R, ~0.5 m at 2.5 km)
-// and atmospheric refraction at 6.5 km (not modelled) are of the order of the remaining 1.8 m.
-// Adjust such blocks in a local Cartesian frame (ENU/ECEF) or correct the scale; the golden values
-// below are regression values of this (deliberately uncorrected) set-up, not an accuracy claim.
+// out (1 - k) H = 6.9e-4 x 6.5 km = +4.5 m too high; the ignored earth curvature adds the rest of
+// the +6.3 m height miss. In a local Cartesian frame the same block misses the GCP by 0.12 / -0.15 /
+// -0.52 m (tests/io/ign_local_frame_test.cpp). The golden values below are regression values of
+// this (deliberately uncorrected) set-up, not an accuracy claim.
 //
 // Golden summary: tests/io/data/ign_golden.txt ("name value tolerance" per line, '#' comments; how
 // the values were obtained and why the tolerances are what they are is written in the file). Every

@@ -38,6 +38,7 @@
 
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
+#include "iso/method/detail/nearest_rotation.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/observation/image_point.hpp"
@@ -75,14 +76,6 @@ struct ResectionObs {
   const ImageMeasurement* m;
   int point;
 };
-
-template <class Lazy = void>
-Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& A) {
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * D * svd.matrixV().transpose();
-}
 
 }  // namespace detail
 

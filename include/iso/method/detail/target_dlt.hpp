@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/method/detail/nearest_rotation.hpp"
 
 namespace iso::method::detail {
 
@@ -30,15 +31,6 @@ Eigen::Matrix<double, kDim + 1, kDim + 1> normalising_similarity(const std::vect
   n.template topLeftCorner<kDim, kDim>() *= s;
   n.template topRightCorner<kDim, 1>() = -s * c;
   return n;
-}
-
-/// Nearest rotation (Frobenius) to M: U diag(1, 1, det(U Vᵀ)) Vᵀ.
-template <class Lazy = void>
-Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * d * svd.matrixV().transpose();
 }
 
 /// Homography H (image ~ H [x; y; 1]) from >= 4 point pairs, normalised DLT; H scaled to |H|_F = 1.
