@@ -23,8 +23,8 @@ namespace {
 const iso::method::ImageBlock& fw1_block() {
   static const iso::method::ImageBlock block = [] {
     auto o = *iso::simulation::preset("fw1");
-    o.area_length_m = 1500;  // FW1 size: about 470 images (Tab. 6.1: 467)
-    o.area_width_m = 800;
+    o.area_length_m = 800;  // FW1 size: 461 images, 12023 image observations (Tab. 6.1: 467 images)
+    o.area_width_m = 430;
     o.seed = 2017;
     auto s = iso::simulation::simulate(o);
     return s.ok() ? s->block : iso::method::ImageBlock{};
