@@ -30,8 +30,8 @@ TEST_CASE("time: UTC to GPS with leap seconds (independent reference instants)")
   auto r2 = core::from_utc({2019, 4, 6, 23, 59, 42.0});
   REQUIRE(r2.ok());
   CHECK(r2->s == doctest::Approx(2048 * 604800.0).epsilon(1e-15));
-  CHECK(core::gps_minus_utc_seconds(core::detail::days_from_civil(2016, 12, 31)) == 17);
-  CHECK(core::gps_minus_utc_seconds(core::detail::days_from_civil(2017, 1, 1)) == 18);
+  CHECK(core::gps_minus_utc_seconds(core::days_from_civil(2016, 12, 31)) == 17);
+  CHECK(core::gps_minus_utc_seconds(core::days_from_civil(2017, 1, 1)) == 18);
 }
 
 TEST_CASE("time: invalid calendar fields are rejected with the value") {

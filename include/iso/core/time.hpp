@@ -51,8 +51,8 @@ struct UtcCalendar {
   double second = 0.0;
 };
 
-namespace detail {
-/// Days from 1970-01-01 to y-m-d (civil calendar), valid for all proleptic Gregorian dates.
+/// Days from 1970-01-01 to y-m-d (civil calendar), valid for all proleptic Gregorian dates
+/// (m in 1..12, d in 1..31; no validation).
 constexpr std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) noexcept {
   y -= m <= 2;
   const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
@@ -61,6 +61,8 @@ constexpr std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) n
   const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
   return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
 }
+
+namespace detail {
 struct LeapEntry {
   std::int64_t utc_day_since_1970;  ///< first UTC day the offset applies
   int gps_minus_utc;
@@ -94,8 +96,8 @@ inline Result<GpsSeconds> from_utc(const UtcCalendar& c) {
     return Status::invalid_argument("time of day out of range");
   const bool leap_year = (c.year % 4 == 0 && c.year % 100 != 0) || c.year % 400 == 0;
   if (c.month == 2 && c.day == 29 && !leap_year) return Status::invalid_argument("February 29 in a non-leap year " + std::to_string(c.year));
-  const std::int64_t day = detail::days_from_civil(c.year, static_cast<unsigned>(c.month), static_cast<unsigned>(c.day));
-  const std::int64_t gps_epoch_day = detail::days_from_civil(1980, 1, 6);
+  const std::int64_t day = days_from_civil(c.year, static_cast<unsigned>(c.month), static_cast<unsigned>(c.day));
+  const std::int64_t gps_epoch_day = days_from_civil(1980, 1, 6);
   if (day < gps_epoch_day) return Status::out_of_domain("UTC date before the GPS epoch 1980-01-06");
   const double s = static_cast<double>(day - gps_epoch_day) * kSecondsPerDay + c.hour * 3600.0 + c.minute * 60.0 +
                    c.second + gps_minus_utc_seconds(day);

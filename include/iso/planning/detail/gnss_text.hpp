@@ -11,6 +11,7 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/time.hpp"
 
 namespace iso::planning::detail {
 
@@ -61,19 +62,9 @@ inline core::Result<std::string> read_text_file(const std::string& path) {
   return ss.str();
 }
 
-/// Days since 1970-01-01 of a proleptic Gregorian date (Howard Hinnant's civil algorithm).
-constexpr std::int64_t civil_days(std::int64_t y, unsigned m, unsigned d) noexcept {
-  y -= m <= 2;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-}
-
 /// Seconds since the GPS epoch 1980-01-06 of a calendar date already in GPS time (no leap seconds).
 inline double gps_seconds_from_calendar(int y, int mo, int d, int h, int mi, double s) {
-  const std::int64_t day = civil_days(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) - civil_days(1980, 1, 6);
+  const std::int64_t day = core::days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) - core::days_from_civil(1980, 1, 6);
   return static_cast<double>(day) * 86400.0 + h * 3600.0 + mi * 60.0 + s;
 }
 
