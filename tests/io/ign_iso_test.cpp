@@ -30,6 +30,7 @@
 #include <string>
 
 #include "iso/io/micmac.hpp"
+#include "tests/io/ign_block.hpp"
 #include "iso/lie/opk.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/orientation.hpp"
@@ -77,18 +78,10 @@ void print(const char* what, const Stats& s, double scale, const char* unit) {
 }  // namespace
 
 TEST_CASE("IGN block: ISO with GNSS/IMU absolute control in Lambert-93 converges and matches the golden summary") {
-  const std::string dir = "micmac_ign_aerial_ucem3/";
-  auto cam = iso::io::read_ign_camera_xml(ISO_REQUIRE_DATA(dir + "ExternalData/s07_UC_Eagle_M3_120.xml"));
-  auto opk = iso::io::read_ign_opk(ISO_REQUIRE_DATA(dir + "ExternalData/trajectograhie.opk"));
-  auto set = iso::io::read_mmvii_image_set(ISO_REQUIRE_DATA(dir + "ImAerien.xml"));
-  auto ties = iso::io::read_micmac_measurements(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_all_liaisons.mes"));
-  auto app = iso::io::read_micmac_ground_points(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_Terrain.APP"));
-  auto mes = iso::io::read_micmac_measurements(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_Terrain.MES"));
-  REQUIRE((cam.ok() && opk.ok() && set.ok() && ties.ok() && app.ok() && mes.ok()));
-  iso::io::IgnBlockOptions bo;
-  bo.gcp_role = iso::method::PointRole::kCheck;
-  auto block = iso::io::to_image_block(*cam, *opk, *set, *ties, *app, *mes, bo);
-  REQUIRE(block.ok());
+  const iso::test::IgnBlock ign = iso::test::load_ign_block();
+  const auto* cam = &ign.camera;
+  const auto* opk = &ign.opk;
+  const auto* block = &ign.block;
 
   auto config = iso::method::OrientationConfig::iso_full_aerial_control();
   config.covariance = false;

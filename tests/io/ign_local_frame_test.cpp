@@ -19,6 +19,7 @@
 
 #include "iso/geodesy/crs.hpp"
 #include "iso/io/micmac.hpp"
+#include "tests/io/ign_block.hpp"
 #include "iso/io/project.hpp"
 #include "iso/method/orientation.hpp"
 #include "tests/support/data.hpp"
@@ -42,18 +43,8 @@ double scale_factor(const iso::geodesy::Crs& crs, const iso::geodesy::Geodetic<d
 }  // namespace
 
 TEST_CASE("IGN block: in a local Cartesian frame the check-point height changes by the Lambert-93 scale term (1 - k) H") {
-  const std::string dir = "micmac_ign_aerial_ucem3/";
-  auto cam = iso::io::read_ign_camera_xml(ISO_REQUIRE_DATA(dir + "ExternalData/s07_UC_Eagle_M3_120.xml"));
-  auto opk = iso::io::read_ign_opk(ISO_REQUIRE_DATA(dir + "ExternalData/trajectograhie.opk"));
-  auto set = iso::io::read_mmvii_image_set(ISO_REQUIRE_DATA(dir + "ImAerien.xml"));
-  auto ties = iso::io::read_micmac_measurements(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_all_liaisons.mes"));
-  auto app = iso::io::read_micmac_ground_points(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_Terrain.APP"));
-  auto mes = iso::io::read_micmac_measurements(ISO_REQUIRE_DATA(dir + "ExternalData/Filtered_Terrain.MES"));
-  REQUIRE((cam.ok() && opk.ok() && set.ok() && ties.ok() && app.ok() && mes.ok()));
-  iso::io::IgnBlockOptions bo;
-  bo.gcp_role = iso::method::PointRole::kCheck;
-  auto l93_block = iso::io::to_image_block(*cam, *opk, *set, *ties, *app, *mes, bo);
-  REQUIRE(l93_block.ok());
+  const iso::test::IgnBlock ign = iso::test::load_ign_block();
+  const auto* l93_block = &ign.block;
 
   const auto l93 = iso::geodesy::Crs::parse("EPSG:2154");
   REQUIRE(l93.ok());
