@@ -10,10 +10,10 @@ if(TARGET nlohmann_json::nlohmann_json)
     # Bad input: a GSD the camera cannot reach below the platform's 150 m limit: exit code 1, the
     # message names the GSD, the height, the limit and the reachable range; nothing is written.
     add_test(NAME "example: iso_plan names an unreachable GSD"
-      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:iso_plan> -DEXPECT_RC=1
-              "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/bad_gsd_config.json;--out;${CMAKE_CURRENT_BINARY_DIR}/iso_plan_bad"
-              -P ${PROJECT_SOURCE_DIR}/examples/simulation/expect_exit.cmake)
-    set_tests_properties("example: iso_plan names an unreachable GSD" PROPERTIES PASS_REGULAR_EXPRESSION
-      "exit code 1: iso_plan: gsd_m: GSD 0\\.05 m needs a height of 167\\.364 m above ground, above the platform's maximum 150 m")
+      COMMAND ${CMAKE_COMMAND}
+              "-DCMD=$<TARGET_FILE:iso_plan>|${CMAKE_CURRENT_SOURCE_DIR}/bad_gsd_config.json|--out|${CMAKE_CURRENT_BINARY_DIR}/iso_plan_bad"
+              -DEXPECT_RC=1
+              "-DEXPECT_REGEX=iso_plan: gsd_m: GSD 0\\.05 m needs a height of 167\\.364 m above ground, above the platform's maximum 150 m"
+              -P "${PROJECT_SOURCE_DIR}/cmake/expect_exit.cmake")
   endif()
 endif()
