@@ -24,6 +24,9 @@
 ///   correlations, Qvv diagonal and redundancy numbers (4.10.12), normalised residuals (4.10.14),
 ///   Baarda data snooping (4.10.15); rank defects are reported as kRankDeficient naming the
 ///   missing datum.
+/// - Free networks (datum.hpp): the datum of inner constraints on chosen datum points by Baarda's
+///   S-transformation of the cofactors of any minimal datum, and the similarity fit of the
+///   coordinates onto their approximations (the free-network result of AICON-like reports).
 ///
 /// Example:
 /// \code
@@ -47,6 +50,7 @@
 
 #include "iso/solve/covariance.hpp"
 #include "iso/solve/data_snooping.hpp"
+#include "iso/solve/datum.hpp"
 #include "iso/solve/gauss_newton.hpp"
 #include "iso/solve/levenberg_marquardt.hpp"
 #include "iso/solve/linear.hpp"

@@ -7,12 +7,12 @@
 // (AICON "fest") and R0. Observations: image points (sigma 0.0005 mm; 0.005 mm for the four that
 // the report lists with that a-priori sigma), the scale bar 506-507 = 1389.6880 +- 0.0100 mm.
 // Datum: AICON uses a free network with 6 inner conditions (translation, rotation; the scale comes
-// from the scale bar). iso's solve module has no inner constraints, so the datum is defined by
-// minimal constraints instead: X Y Z of 501, Y Z of 504, Y of 505 are held (the 3-2-1 frame of
+// from the scale bar). iso adjusts in a minimal datum: X Y Z of 501, Y Z of 504, Y of 505 are held (the 3-2-1 frame of
 // these targets: 501 ~ origin, 504 on the X axis, 505 in the XZ plane), the scale is free and set
 // by the scale bar. s0, the redundancy, the residuals and the IO with its covariance are invariant
 // under the choice of a minimal datum (the IO is invariant under similarity transformations of the
-// object frame), so they are comparable with AICON's free network; object-point sigmas are not.
+// object frame), so they are comparable with AICON's free network directly; the object-point sigmas
+// are taken to AICON's datum by the S-transformation (solve/datum.hpp).
 // Backend: LevenbergMarquardt<linear::SchurDense>, object points eliminated (but the two scale-bar points).
 // The adjustment starts from the .eor/.obc values with the IO moved away from AICON's estimate
 // (c 28.70 mm, x0 = y0 = A1 = A2 = B1 = B2 = 0), so the IO is recovered, not copied.
@@ -30,6 +30,7 @@
 #include "iso/lie/so3.hpp"
 #include "iso/observation/image_point.hpp"
 #include "iso/solve/covariance.hpp"
+#include "iso/solve/datum.hpp"
 #include "iso/solve/levenberg_marquardt.hpp"
 #include "iso/solve/problem.hpp"
 #include "iso/solve/solve.hpp"
@@ -236,4 +237,49 @@ TEST_CASE("aicon network: free-network adjustment reproduces AICON's s0, redunda
     MESSAGE("rho(" << c.a << "," << c.b << ") iso " << ours << ", AICON " << c.value);
     CHECK(std::abs(ours - c.value) < 0.002);
   }
+
+  // Object-point precision in AICON's datum: the free network's 6 conditions (translation, rotation;
+  // the report's "Bedingung Translation / Rotation", scale inactive) on all object points, reached
+  // from the minimal datum by the S-transformation Q_E = S Q Sᵀ. Reference: the sigmas of
+  // example.obc (the report's "Objektpunkte", 4 decimals of a mm: +-0.00005 mm rounding).
+  std::vector<const double*> pts;
+  std::vector<Eigen::Vector3d> xyz;
+  for (auto& p : n.point_m) {
+    pts.push_back(p.data());
+    xyz.emplace_back(p[0], p[1], p[2]);
+  }
+  auto qp = solve::covariance(problem, pts);
+  REQUIRE_MESSAGE(qp.ok(), qp.status().to_string());
+  auto g = solve::similarity_null_space(xyz, solve::DatumDefect{true, true, false});
+  REQUIRE(g.ok());
+  auto qe = solve::s_transform(qp->q, *g, Eigen::VectorXd::Ones(qp->q.rows()));
+  REQUIRE_MESSAGE(qe.ok(), qe.status().to_string());
+  // the inner conditions hold for Q_E: Gᵀ Q_E = 0
+  CHECK((g->transpose() * *qe).cwiseAbs().maxCoeff() < 1e-9 * qe->diagonal().maxCoeff());
+  std::map<std::string, const io::AiconObjectPoint*> ref;
+  for (const auto& o : n.project.object_points) ref[o.id] = &o;
+  double worst = 0, sum_ratio = 0, worst_minimal = 0;
+  int count = 0;
+  for (const auto& [id, slot] : n.point_slot) {
+    const io::AiconObjectPoint& o = *ref.at(id);
+    const double aicon[3] = {o.sigma_x_mm, o.sigma_y_mm, o.sigma_z_mm};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Index r = static_cast<Eigen::Index>(3 * slot) + k;
+      const double ours = 1e3 * st->sigma0 * std::sqrt((*qe)(r, r));
+      const double minimal = 1e3 * st->sigma0 * std::sqrt(std::max(0.0, qp->q(r, r)));
+      // 0.00005 mm rounding of the reference: compare within rounding + 2 % of the value
+      const double dev = std::abs(ours - aicon[k]) / (0.00005 + 0.02 * aicon[k]);
+      worst = std::max(worst, dev);
+      worst_minimal = std::max(worst_minimal, std::abs(minimal - aicon[k]) / (0.00005 + 0.02 * aicon[k]));
+      sum_ratio += ours / aicon[k];
+      ++count;
+    }
+  }
+  MESSAGE("object-point sigmas, inner datum vs AICON: mean ratio " << sum_ratio / count << ", worst deviation "
+                                                                    << worst << " (1 = rounding + 2 %); minimal datum: "
+                                                                    << worst_minimal);
+  CHECK(count == 3 * 150);
+  CHECK(std::abs(sum_ratio / count - 1) < 0.01);
+  CHECK(worst < 1.0);
+  CHECK(worst_minimal > 3.0);  // the minimal datum's sigmas are not AICON's (the test can tell them apart)
 }

@@ -211,6 +211,9 @@ class ReducedSystemT {
   }
 
  private:
+  // Every block product below is written lazyProduct: Eigen sends a product with rows + cols + depth
+  // >= 20 (9x3 * 3x9, 9x2 * 2x9) to its cache-blocked GEMM, which on these tiny blocks cost more
+  // than the arithmetic (measured: GEMM was half of a ladybug-49 iteration).
   template <int kF>
   using FBlock = Eigen::Map<Eigen::Matrix<double, kF, kF, Eigen::RowMajor>, 0, Eigen::OuterStride<>>;
 
@@ -237,10 +240,10 @@ class ReducedSystemT {
         const Idx off = st_.ff_off[static_cast<std::size_t>(pp)];
         if (!st_.ff_transposed[static_cast<std::size_t>(pp)]) {
           FBlock<kF> B(S + off, ta, tb, Eigen::OuterStride<>(st_.stride(vb)));
-          B.noalias() += Fa.transpose() * Fb;
+          B.noalias() += Fa.transpose().lazyProduct(Fb);
         } else {
           FBlock<kF> B(S + off, tb, ta, Eigen::OuterStride<>(st_.stride(va)));
-          B.noalias() += Fb.transpose() * Fa;
+          B.noalias() += Fb.transpose().lazyProduct(Fa);
         }
         ++pp;
       }
@@ -274,7 +277,7 @@ class ReducedSystemT {
         const int se = st_.res_e_slot[static_cast<std::size_t>(i)];
         Eigen::Map<const MatE> E(jac + st_.slot_jac[static_cast<std::size_t>(se)], m, te);
         Eigen::Map<const Eigen::Matrix<double, kR, 1>> r(res + st_.row[static_cast<std::size_t>(i)], m);
-        V.noalias() += E.transpose() * E;
+        V.noalias() += E.transpose().lazyProduct(E);
         g.noalias() += E.transpose() * r;
         for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
           const int va = st_.slot_var[static_cast<std::size_t>(s)];
@@ -282,7 +285,7 @@ class ReducedSystemT {
           const int ta = st_.tsize[static_cast<std::size_t>(va)];
           Eigen::Map<const MatF> F(jac + st_.slot_jac[static_cast<std::size_t>(s)], m, ta);
           Eigen::Map<MatW> Wp(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + st_.e_slot_pos[static_cast<std::size_t>(s)])], ta, te);
-          Wp.noalias() += F.transpose() * E;
+          Wp.noalias() += F.transpose().lazyProduct(E);
         }
         add_ff<kR, kF>(lin, i, S, gf);
       }
@@ -305,7 +308,7 @@ class ReducedSystemT {
         const int a = st_.e_nb[static_cast<std::size_t>(nb0 + p)], ta = st_.tsize[static_cast<std::size_t>(a)];
         Eigen::Map<const MatW> Wp(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + p)], ta, te);
         Eigen::Map<MatW> Tp(tbuf.data() + to, ta, te);
-        Tp.noalias() = Wp * Vi;
+        Tp.noalias() = Wp.lazyProduct(Vi);
         gred.segment(st_.offset[static_cast<std::size_t>(a)], ta).noalias() -= Tp * g;
         toff[static_cast<std::size_t>(p)] = to;
         to += static_cast<std::size_t>(ta * te);
@@ -318,7 +321,7 @@ class ReducedSystemT {
           const int b = st_.e_nb[static_cast<std::size_t>(nb0 + q)], tb = st_.tsize[static_cast<std::size_t>(b)];
           Eigen::Map<const MatW> Wq(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + q)], tb, te);
           FBlock<kF> B(S + st_.e_pair_off[static_cast<std::size_t>(pp)], ta, tb, Eigen::OuterStride<>(st_.stride(b)));
-          B.noalias() -= Tp * Wq.transpose();
+          B.noalias() -= Tp.lazyProduct(Wq.transpose());
           ++pp;
         }
       }
