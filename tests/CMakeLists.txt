@@ -27,6 +27,8 @@ else()
   target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support)
 endif()
 
+option(ISO_TEST_PCH "Precompile doctest, Eigen and the module facade for each test executable" ON)
+
 # iso_add_module_tests(<module>): builds tests/<module>/*.cpp into iso_<module>_tests.
 function(iso_add_module_tests m)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${m}/*.cpp")
@@ -36,6 +38,13 @@ function(iso_add_module_tests m)
   add_executable(iso_${m}_tests ${sources} $<TARGET_OBJECTS:iso_test_main>)
   # Tests may use any module (the layering rules bind headers, not tests).
   target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient)
+  if(ISO_TEST_PCH AND NOT m STREQUAL "ceres")
+    # Precompiled: doctest, Eigen and the module's facade. Every test TU of the module includes
+    # most of it; parsing it once per executable instead of once per TU saves about a third of the
+    # test build (the facades of method and io alone take ~10 s of parsing). Not for the ceres
+    # tests: glog's CHECK would follow doctest's in the wrong order.
+    target_precompile_headers(iso_${m}_tests PRIVATE <doctest/doctest.h> <Eigen/Dense> <iso/${m}.hpp>)
+  endif()
   doctest_discover_tests(iso_${m}_tests TEST_PREFIX "${m}/"
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${m}")
 endfunction()
