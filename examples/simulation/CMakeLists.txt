@@ -1,7 +1,8 @@
 # iso_simulate: a simulated block with known truth written as an iso project (module simulation +
 # io::write_project). CTest: the cr1 scenario with a 6.2 ms delay; fw1 with a 10 ms delay adjusted by
 # iso_adjust (method IV), which must recover delay_s within 1 ms (Tab. 7.18: method IV recovers the
-# injected delay to about 1 ms); bad arguments (exit code 1, one line naming the option and the value).
+# injected delay to about 1 ms); cr1 on the olinda DEM of ISO_DATA_DIR (SKIPPED without the data); bad
+# arguments (exit code 1, one line naming the option and the value).
 iso_add_example(iso_simulate iso_simulate.cpp LIBS iso::io iso::simulation
   ARGS --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/cr1_project --delay-ms 6.2)
 if(ISO_BUILD_TESTS)
@@ -16,6 +17,16 @@ if(ISO_BUILD_TESTS)
     add_test(NAME "example: iso_simulate ${name}"
       COMMAND ${CMAKE_COMMAND} "-DCMD=${_cmd}" -DEXPECT_RC=1 "-DEXPECT_REGEX=${regex}"
               -P "${PROJECT_SOURCE_DIR}/cmake/expect_exit.cmake")
+  endfunction()
+  # iso_simulate_dem(<name> <exit code> <regex> <args>...): a run on the olinda DEM of ISO_DATA_DIR,
+  # SKIPPED when the file is absent.
+  set(_olinda "${ISO_DATA_DIR}/dem_small/olinda_dem_utm25s.asc")
+  function(iso_simulate_dem name rc regex)
+    string(JOIN "|" _cmd "$<TARGET_FILE:iso_simulate>" ${ARGN})
+    add_test(NAME "example: iso_simulate ${name}"
+      COMMAND ${CMAKE_COMMAND} "-DCMD=${_cmd}" -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" "-DREQUIRE_FILE=${_olinda}"
+              -P "${PROJECT_SOURCE_DIR}/cmake/expect_exit.cmake")
+    set_tests_properties("example: iso_simulate ${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endfunction()
   set(_bad ${CMAKE_CURRENT_BINARY_DIR}/bad_project)
   iso_simulate_bad("rejects a non-numeric --delay-ms"
@@ -33,4 +44,19 @@ if(ISO_BUILD_TESTS)
     "iso_simulate: option --scenario: unknown scenario 'fw3'" --scenario fw3 --out ${_bad})
   iso_simulate_bad("rejects --lever-arm-m with two values"
     "iso_simulate: option --lever-arm-m needs 3 values" --scenario cr1 --out ${_bad} --lever-arm-m 0.1 0.2)
+  iso_simulate_bad("rejects a --dem file that does not exist"
+    "iso_simulate: option --dem: value '[^']*no_such_dem\\.asc': [^\n]*cannot open file"
+    --scenario cr1 --out ${_bad} --dem ${CMAKE_CURRENT_BINARY_DIR}/no_such_dem.asc)
+  iso_simulate_bad("rejects a non-numeric --dem-centre-m"
+    "iso_simulate: option --dem-centre-m: value '9117000N' is not a finite number"
+    --scenario cr1 --out ${_bad} --dem ${_olinda} --dem-centre-m 292000 9117000N)
+  iso_simulate_bad("rejects --dem-centre-m without --dem"
+    "iso_simulate: option --dem-centre-m: value '292000 9117000' needs --dem FILE\\.asc"
+    --scenario cr1 --out ${_bad} --dem-centre-m 292000 9117000)
+  iso_simulate_dem("writes cr1 on the olinda DEM" 0
+    "terrain: DEM [^\n]*olinda_dem_utm25s\\.asc, block centre at grid E 292000\\.000 N 9117000\\.000"
+    --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/cr1_olinda --dem ${_olinda} --dem-centre-m 292000 9117000)
+  iso_simulate_dem("rejects a --dem-centre-m that puts the block off the DEM" 1
+    "iso_simulate: option --dem-centre-m: value '288800 9117000': the block does not fit on the DEM: [^\n]*outside the grid"
+    --scenario cr1 --out ${_bad} --dem ${_olinda} --dem-centre-m 288800 9117000)
 endif()

@@ -1,7 +1,7 @@
 // iso_simulate: writes a simulated block with known truth as an iso project (io::write_project).
 //
 //   iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]
-//                [--boresight-deg R P Y] [--lever-arm-m X Y Z]
+//                [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]
 //
 // What the written project estimates: the EO of every image, the tie points, the boresight
 // misalignment (free) with absolute GNSS position and IMU attitude control and the GCPs
@@ -19,14 +19,19 @@
 // period, |X| <= 100 m); --boresight-deg -> boresight_delta_rad, the misalignment delta as an
 // angle-axis in the camera frame given in degrees (for these small angles the rotations about the
 // camera x, y, z axes; |.| <= 10 deg each, default Tab. 7.9); --lever-arm-m -> lever_arm_in_c (m,
-// camera frame, |.| <= 100 m each). --seed -> seed (0 .. 4294967295).
+// camera frame, |.| <= 100 m each). --seed -> seed (0 .. 4294967295). --dem -> the terrain is the DEM
+// of an ESRI ASCII grid in a metric (projected) CRS (io::read_esri_ascii_grid, Terrain::kGrid), with
+// the block centre at the grid point --dem-centre-m E N (grid coordinates, m; default the grid's
+// centre); the written points stay in the local frame (E - E0, N - N0, h - h(E0, N0)).
 // Every bad argument prints one line naming the option and the value and exits with code 1.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,6 +39,7 @@
 #include <system_error>
 #include <vector>
 
+#include "iso/io/elevation_grid.hpp"
 #include "iso/io/project.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
@@ -49,7 +55,7 @@ constexpr double kDegToRad = 0.017453292519943295;
 void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]\n"
-               "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z]\n"
+               "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]\n"
                "scenarios: cr1, fw1, fw2, fw1-corridor\n");
 }
 
@@ -79,7 +85,9 @@ unsigned parse_seed(const std::string& option, const char* text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::optional<std::string> scenario, out;
+  std::optional<std::string> scenario, out, dem;
+  std::optional<Eigen::Vector2d> dem_centre_m;
+  std::string dem_centre_text;
   std::optional<unsigned> seed;
   std::optional<double> delay_ms, bias_m;
   std::optional<Eigen::Vector3d> boresight_deg, lever_arm_m;
@@ -91,8 +99,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     int values = 0;
-    if (opt == "--scenario" || opt == "--out" || opt == "--seed" || opt == "--delay-ms" || opt == "--gnss-bias-m")
+    if (opt == "--scenario" || opt == "--out" || opt == "--seed" || opt == "--delay-ms" || opt == "--gnss-bias-m" ||
+        opt == "--dem")
       values = 1;
+    else if (opt == "--dem-centre-m")
+      values = 2;
     else if (opt == "--boresight-deg" || opt == "--lever-arm-m")
       values = 3;
     else
@@ -111,6 +122,13 @@ int main(int argc, char** argv) {
     } else if (opt == "--out") {
       if (*v == '\0') fail("option --out: empty value");
       out = v;
+    } else if (opt == "--dem") {
+      if (*v == '\0') fail("option --dem: empty value");
+      dem = v;
+    } else if (opt == "--dem-centre-m") {
+      dem_centre_m = Eigen::Vector2d(parse_double(opt, argv[i + 1], 1e8, "[-1e8, 1e8] m"),
+                                     parse_double(opt, argv[i + 2], 1e8, "[-1e8, 1e8] m"));
+      dem_centre_text = std::string(argv[i + 1]) + " " + argv[i + 2];
     } else if (opt == "--seed") {
       seed = parse_seed(opt, v);
     } else if (opt == "--delay-ms") {
@@ -128,6 +146,7 @@ int main(int argc, char** argv) {
   }
   if (!scenario) fail("missing required option --scenario NAME (cr1, fw1, fw2, fw1-corridor)");
   if (!out) fail("missing required option --out DIR");
+  if (dem_centre_m && !dem) fail("option --dem-centre-m: value '" + dem_centre_text + "' needs --dem FILE.asc");
 
   auto preset = iso::simulation::preset(*scenario);
   if (!preset.ok()) fail("option --scenario: " + preset.status().message());
@@ -140,8 +159,19 @@ int main(int argc, char** argv) {
   }
   if (boresight_deg) o.boresight_delta_rad = *boresight_deg * kDegToRad;
   if (lever_arm_m) o.lever_arm_in_c = *lever_arm_m;
+  if (dem) {
+    auto grid = iso::io::read_esri_ascii_grid(*dem);
+    if (!grid.ok()) fail("option --dem: value '" + *dem + "': " + grid.status().message());
+    o.terrain = iso::simulation::Terrain::kGrid;
+    o.terrain_grid = std::make_shared<const iso::frames::ElevationGrid>(*grid);
+    if (dem_centre_m) o.terrain_grid_origin = *dem_centre_m;
+  }
 
   auto sim = iso::simulation::simulate(o);
+  if (!sim.ok() && dem && sim.status().code() == iso::core::StatusCode::kOutOfDomain)
+    fail("option " + std::string(dem_centre_m ? "--dem-centre-m: value '" + dem_centre_text + "'"
+                                              : "--dem: value '" + *dem + "' (block at the grid centre)") +
+         ": the block does not fit on the DEM: " + sim.status().message());
   if (!sim.ok()) fail("simulation of scenario '" + *scenario + "' failed: " + sim.status().to_string());
 
   iso::io::Project p;
@@ -163,5 +193,12 @@ int main(int argc, char** argv) {
               t.delay_s, t.lever_arm_in_c.x(), t.lever_arm_in_c.y(), t.lever_arm_in_c.z(),
               t.boresight_delta.x() / kDegToRad, t.boresight_delta.y() / kDegToRad, t.boresight_delta.z() / kDegToRad,
               o.gnss_bias_m.x(), o.gnss_bias_m.y(), o.gnss_bias_m.z());
+  if (dem) {
+    const Eigen::Vector2d e0 = iso::simulation::terrain_grid_origin(o);
+    double zmin = 1e300, zmax = -1e300;
+    for (const auto& q : sim->truth.points) zmin = std::min(zmin, q.x_in_m.z()), zmax = std::max(zmax, q.x_in_m.z());
+    std::printf("  terrain: DEM %s, block centre at grid E %.3f N %.3f (height %.3f m), ground heights %.2f .. %.2f m\n",
+                dem->c_str(), e0.x(), e0.y(), *o.terrain_grid->height_at(e0.x(), e0.y()), zmin, zmax);
+  }
   return 0;
 }

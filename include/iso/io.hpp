@@ -13,6 +13,8 @@
 ///   exterior orientations / GNSS-IMU events (exterior_orientations.hpp), trajectories into
 ///   `trajectory::NavSample` (trajectory_table.hpp): readers (`read_*`, `parse_*`) and writers
 ///   (`format_*`, `write_*`) that round-trip exactly (shortest round-trip number text).
+/// - ESRI ASCII grids (elevation_grid.hpp): `parse_esri_ascii_grid`, `read_esri_ascii_grid` ->
+///   `frames::ElevationGrid` (DEM; row 0 = northern row, dy < 0; NODATA -> NaN).
 /// - Camera file (camera_file.hpp): JSON, registry model name + named parameters + sensor;
 ///   `to_camera_io` gives the thesis Brown `method::CameraIo` orient() uses.
 /// - Project file (project.hpp): `load_project` -> `Project` {block, config, backend, outputs,
@@ -40,6 +42,7 @@
 #include "iso/io/colmap.hpp"
 #include "iso/io/camera_file.hpp"
 #include "iso/io/control_points.hpp"
+#include "iso/io/elevation_grid.hpp"
 #include "iso/io/exterior_orientations.hpp"
 #include "iso/io/image_observations.hpp"
 #include "iso/io/micmac.hpp"

@@ -11,10 +11,21 @@
 /// rates for spatio-temporal control). The camera exposes at t_exp; the time mark is
 /// t_mark = t_exp - dt and every GNSS/IMU observation is taken at t_mark (delay convention of
 /// module trajectory). The approximate EO given to the adjustment comes from the (noisy) GNSS/IMU.
+///
+/// Terrain: a plane z = 0, analytic hills z = a sin(k x) cos(0.7 k y), or a DEM (`Terrain::kGrid`,
+/// a `frames::ElevationGrid`, e.g. read by io::read_esri_ascii_grid). With a DEM the local frame is
+/// the grid's (projected, metric) frame translated: local (x, y) = (E - E0, N - N0) with (E0, N0) =
+/// `terrain_grid_origin` (default the centre of the grid's node extent) under the block centre, x
+/// east and y north along the grid axes, and z = h_grid(E, N) - h_grid(E0, N0) (bilinear), so the
+/// flight heights stay relative to the terrain at the block centre. Every tie, control and check
+/// point must fall inside the grid in cells without no-data nodes (else out_of_domain naming the
+/// point), and below the lowest flight height.
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <string_view>
@@ -25,13 +36,16 @@
 #include "iso/camera/collinearity_brown.hpp"
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
+#include "iso/frames/elevation_grid.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/trajectory/nav_sample.hpp"
 
 namespace iso::simulation {
 
-enum class Terrain { kPlane, kHills };
+/// kPlane: z = 0; kHills: analytic hills (terrain_amplitude_m, terrain_wavelength_m); kGrid: a DEM
+/// (ScenarioOptions::terrain_grid, see the file comment for the frame).
+enum class Terrain { kPlane, kHills, kGrid };
 enum class Pattern { kBlock, kBlockWithCrossStrips, kCorridorSingle, kCorridorDouble };
 
 struct ScenarioOptions {
@@ -44,6 +58,10 @@ struct ScenarioOptions {
   Pattern pattern = Pattern::kBlock;
   Terrain terrain = Terrain::kHills;
   double terrain_amplitude_m = 8.0, terrain_wavelength_m = 150.0;
+  /// Terrain::kGrid: the DEM (metric grid frame, e.g. UTM) and the grid point (E0, N0) [m, grid
+  /// frame] that becomes the local origin under the block centre; NaN: the centre of the node extent.
+  std::shared_ptr<const frames::ElevationGrid> terrain_grid;
+  Eigen::Vector2d terrain_grid_origin = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double area_length_m = 400.0;  ///< along the flight lines
   double area_width_m = 250.0;   ///< across (ignored for corridors)
   double height_m = 120.0;       ///< above the mean terrain
@@ -142,9 +160,23 @@ inline core::Result<ScenarioOptions> preset(std::string_view name) {
   return o;
 }
 
+/// The grid point under the local origin: terrain_grid_origin, or the centre of the node extent.
+inline Eigen::Vector2d terrain_grid_origin(const ScenarioOptions& o) {
+  if (o.terrain_grid && !o.terrain_grid_origin.allFinite())
+    return {0.5 * (o.terrain_grid->x_min() + o.terrain_grid->x_max()), 0.5 * (o.terrain_grid->y_min() + o.terrain_grid->y_max())};
+  return o.terrain_grid_origin;
+}
+
 namespace detail {
-inline double terrain_height(const ScenarioOptions& o, double x, double y) {
+/// Terrain height at local (x, y); `h0` is the grid height at the origin (Terrain::kGrid).
+inline core::Result<double> terrain_height(const ScenarioOptions& o, double h0, double x, double y) {
   if (o.terrain == Terrain::kPlane) return 0.0;
+  if (o.terrain == Terrain::kGrid) {
+    const Eigen::Vector2d e0 = terrain_grid_origin(o);
+    auto h = o.terrain_grid->height_at(e0.x() + x, e0.y() + y);
+    if (!h.ok()) return h.status();
+    return *h - h0;
+  }
   const double k = 2 * 3.141592653589793 / o.terrain_wavelength_m;
   return o.terrain_amplitude_m * std::sin(k * x) * std::cos(0.7 * k * y);
 }
@@ -157,7 +189,9 @@ struct Strip {
 inline Eigen::Matrix3d rot(const Eigen::Vector3d& w) { return lie::rotation_from_angle_axis<double>(w); }
 }  // namespace detail
 
-/// Generates the block. Errors: non-positive sizes/overlaps out of (0, 1), a camera that sees nothing.
+/// Generates the block. Errors: non-positive sizes/overlaps out of (0, 1), a camera that sees nothing;
+/// with Terrain::kGrid no grid, an origin or a ground point outside the grid / in a no-data cell
+/// (out_of_domain), terrain at or above the flight height.
 inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   if (!(o.height_m > 0) || !(o.area_length_m > 0) || !(o.forward_overlap > 0 && o.forward_overlap < 1) ||
       !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0))
@@ -177,6 +211,19 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       return core::Status::invalid_argument("scenario '" + o.name + "': GNSS bias segment " + std::to_string(k) +
                                             " needs t_end_s > t_begin_s and a finite bias (t " +
                                             std::to_string(seg.t_begin_s) + " .. " + std::to_string(seg.t_end_s) + " s)");
+  }
+  double grid_h0 = 0.0;  // Terrain::kGrid: grid height at the local origin
+  if (o.terrain == Terrain::kGrid) {
+    if (!o.terrain_grid)
+      return core::Status::invalid_argument("scenario '" + o.name + "': terrain kGrid needs terrain_grid (a DEM)");
+    const Eigen::Vector2d e0 = terrain_grid_origin(o);
+    auto h0 = e0.allFinite() ? o.terrain_grid->height_at(e0.x(), e0.y())
+                             : core::Result<double>(core::Status::invalid_argument("not finite"));
+    if (!h0.ok())
+      return core::Status::out_of_domain("scenario '" + o.name + "': terrain grid origin (E, N) = (" +
+                                         std::to_string(e0.x()) + ", " + std::to_string(e0.y()) +
+                                         ") m under the block centre: " + h0.status().message());
+    grid_h0 = *h0;
   }
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -363,15 +410,31 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   xmax += margin;
   ymin -= margin;
   ymax += margin;
+  core::Status terrain_error;  // the first ground point off the terrain grid
+  double lowest_flight = std::numeric_limits<double>::infinity();
+  for (const auto& s : strips) lowest_flight = std::min(lowest_flight, s.start.z());
   auto add_point = [&](method::PointRole role, double x, double y) {
     method::ObjectPoint p;
     p.role = role;
-    p.x_in_m = Eigen::Vector3d(x, y, detail::terrain_height(o, x, y));
+    const char* prefix = role == method::PointRole::kTie ? "t" : role == method::PointRole::kControl ? "gcp" : "chp";
+    p.id = prefix + std::to_string(sim.truth.points.size());
+    auto z = detail::terrain_height(o, grid_h0, x, y);
+    if (!z.ok() || !(*z < lowest_flight)) {
+      if (terrain_error.ok()) {
+        const Eigen::Vector2d e0 = terrain_grid_origin(o);
+        terrain_error = core::Status::out_of_domain(
+            "scenario '" + o.name + "': " + (role == method::PointRole::kTie ? "tie" : role == method::PointRole::kControl ? "control" : "check") +
+            " point " + p.id + " at local (" + std::to_string(x) + ", " + std::to_string(y) + ") m" +
+            (o.terrain == Terrain::kGrid ? " = grid (" + std::to_string(e0.x() + x) + ", " + std::to_string(e0.y() + y) + ")" : std::string()) +
+            ": " + (z.ok() ? "terrain " + std::to_string(*z) + " m reaches the flight height " + std::to_string(lowest_flight) + " m"
+                           : z.status().message() + "; the block footprint must lie inside the grid (move the grid origin or shrink the area)"));
+      }
+      return;
+    }
+    p.x_in_m = Eigen::Vector3d(x, y, *z);
     p.has_estimate = true;
     p.reference_in_m = p.x_in_m;
     p.sigma_m = Eigen::Vector3d::Constant(o.control_sigma_m);
-    const char* prefix = role == method::PointRole::kTie ? "t" : role == method::PointRole::kControl ? "gcp" : "chp";
-    p.id = prefix + std::to_string(sim.truth.points.size());
     sim.truth.points.push_back(p);
   };
   for (double x = xmin + 0.5 * o.tie_spacing_m; x < xmax; x += o.tie_spacing_m)
@@ -390,6 +453,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   for (int k = 0; k < o.num_check; ++k)
     add_point(method::PointRole::kCheck, ix0 + (ix1 - ix0) * 0.5 * (1 + 0.9 * uni(rng)),
               iy0 + (iy1 - iy0) * 0.5 * (1 + 0.9 * uni(rng)));
+  if (!terrain_error.ok()) return terrain_error;
 
   // Image measurements: exact projection + noise. The thesis' Brown model corrects the measurement
   // (ideal = measured - delta(measured), eq 4.2.1 with 4.3.1), so the measurement of an ideal image
