@@ -7,13 +7,13 @@
 // usage: iso_bal FILE [--backend iso|ceres] [--linear dense-schur|sparse-schur|pcg-schur]
 //                     [--threads N] [--max-iterations N] [--json]
 // Without FILE a small simulated block is adjusted (smoke test).
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "bal_problem.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve.hpp"
 #ifdef ISO_EXAMPLE_HAVE_CERES
 #include "iso/ceres.hpp"
@@ -23,14 +23,13 @@ namespace {
 
 // A whole-string decimal integer in [lo, hi]; false (with a message naming the option) otherwise.
 bool parse_count(const std::string& option, const std::string& text, int lo, int hi, int* out) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < lo || v > hi) {
-    std::fprintf(stderr, "iso_bal: %s expects an integer in [%d, %d], got '%s'\n", option.c_str(), lo, hi, text.c_str());
+  const auto v = iso::core::parse_int(text, lo, hi);
+  if (!v) {
+    std::fprintf(stderr, "iso_bal: %s expects an integer in [%d, %d], got '%s' (%s)\n", option.c_str(), lo, hi,
+                 text.c_str(), v.status().message().c_str());
     return false;
   }
-  *out = static_cast<int>(v);
+  *out = *v;
   return true;
 }
 

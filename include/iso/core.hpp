@@ -14,6 +14,10 @@
 ///   read from observation types.
 /// - Units (`units.hpp`): SI and radians inside; deg/gon/mm/px only at the edges, with suffixes.
 /// - Time (`time.hpp`): `GpsSeconds` (continuous GPS scale), GPS week/SOW and UTC conversions.
+/// - Text (`text.hpp`): locale-independent number parsing (whole field, NaN/inf/range rejected,
+///   messages naming the reason) and shortest round-trip formatting, whitespace fields with
+///   1-based columns, a token stream and a line cursor with line/column, trim/iequals, whole-file
+///   read/write with io_error naming the path. Every reader of iso is built on it.
 ///
 /// Example:
 /// \code
@@ -28,5 +32,6 @@
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/core/units.hpp"

@@ -30,6 +30,13 @@ TEST_CASE("crs: parse the supported codes and reject unknown ones clearly") {
   CHECK(bad_local.status().code() == core::StatusCode::kParseError);
   CHECK(bad_local.status().message().find("'x'") != std::string::npos);
   CHECK_FALSE(geo::Crs::parse("local:47.3,8.5").ok());
+  // Locale-independent, whole-field numbers (core::parse_double): NaN and a decimal comma are named.
+  CHECK(geo::Crs::parse("local:47.3,nan,400").status().message() ==
+        "CRS 'local:47.3,nan,400': origin value 2 'nan': not a finite number (NaN and infinity are not accepted) "
+        "(expected local:LAT,LON,H in deg, deg, m)");
+  CHECK(geo::Crs::parse("local:47.3,8.5,4e2")->name() == "local:47.3,8.5,400");
+  CHECK(geo::Crs::parse("EPSG:4326x").status().code() == core::StatusCode::kParseError);
+  CHECK(geo::Crs::parse("EPSG:-4326").status().code() == core::StatusCode::kParseError);
   CHECK_FALSE(geo::Crs::parse("local:47.3,8.5,1,2").ok());
   auto lat_out = geo::Crs::parse("local:97,8,0");
   CHECK(lat_out.status().code() == core::StatusCode::kOutOfDomain);

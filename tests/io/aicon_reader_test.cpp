@@ -151,7 +151,7 @@ TEST_CASE("aicon reader: errors name file, line, field and the offending text") 
   {
     auto r = parse_aicon_eor("1 1 1606.2 -869.4 244.4 1.38 nan -2.97 0 307 3\n", "a.eor");
     REQUIRE_FALSE(r.ok());
-    CHECK(contains(r.status().message(), "a.eor:1:7: field 'phi': not a number (value 'nan')"));
+    CHECK(contains(r.status().message(), "a.eor:1:7: field 'phi': not a finite number (NaN and infinity are not accepted) (value 'nan')"));
   }
   {
     auto r = parse_aicon_phc("1 6 7.11 3.55 -0.0001 0.0001 0.0 0.0 1 1 1\n", "a.phc");
@@ -167,7 +167,7 @@ TEST_CASE("aicon reader: errors name file, line, field and the offending text") 
   {
     auto r = parse_aicon_phc("1.5 6 7.11 3.55 0.0001 0.0001 0.0 0.0 1 1 1\n", "a.phc");
     REQUIRE_FALSE(r.ok());
-    CHECK(r.status().message() == "a.phc:1:1: field 'image': not an integer (value '1.5')");
+    CHECK(r.status().message() == "a.phc:1:1: field 'image': not an integer (unexpected '.5' after '1') (value '1.5')");
   }
   {
     auto r = parse_aicon_obc("6 573.0 -49.4 -121.7\n6 1 2 3\n", "a.obc");

@@ -335,7 +335,7 @@ TEST_CASE("project: errors name the project file and the key path") {
   CHECK(load("{" + base + R"(, "units": {"angles": "grad", "image": "pixel"}, )" + obs + "}") ==
         pj + ": field 'units.image': expected mm or px (value 'pixel')");
   CHECK(load("{" + base + R"(, "observations": {"image": {"file": "missing.txt", "sigma_px": 1}}})") ==
-        (d / "missing.txt").string() + ": cannot open file for reading");
+        (d / "missing.txt").string() + ": cannot open file for reading (no such file)");
   CHECK(load("{" + base + R"(, "observations": {"image": {"file": "obs.txt"}}})") ==
         (d / "obs.txt").string() + ":2: no image sigma: add columns sigma_x sigma_y or set observations.image.sigma_px / "
                                    "sigma_mm in " + pj);

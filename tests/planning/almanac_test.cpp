@@ -147,6 +147,6 @@ TEST_CASE("almanac: a line that does not parse is an error naming file, line, fi
     auto a = pl::read_yuma("/nonexistent/x.alm");
     REQUIRE(!a.ok());
     CHECK(a.status().code() == core::StatusCode::kIoError);
-    CHECK(a.status().message() == "cannot open '/nonexistent/x.alm'");
+    CHECK(a.status().message() == "/nonexistent/x.alm: cannot open YUMA almanac for reading (no such file)");
   }
 }

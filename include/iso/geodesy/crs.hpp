@@ -15,9 +15,7 @@
 /// Heights are ellipsoidal (no geoid). Unknown codes give not_found listing the supported ones;
 /// malformed text gives parse_error; coordinates outside a CRS's domain give out_of_domain.
 
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -26,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/detail/format.hpp"
 #include "iso/geodesy/ellipsoid.hpp"
@@ -48,21 +47,14 @@ class Crs {
 
   /// Parse a CRS text (case-insensitive prefix). See the table in the file comment.
   static core::Result<Crs> parse(std::string_view text) {
-    const std::string t = trim(text);
-    auto starts = [&](const char* prefix) {
-      const std::string_view p(prefix);
-      if (t.size() < p.size()) return false;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(t[i])) != p[i]) return false;
-      return true;
-    };
-    if (starts("epsg:")) {
+    const std::string t(core::trim(text));
+    if (core::istarts_with(t, "epsg:")) {
       const std::string code = t.substr(5);
-      char* end = nullptr;
-      const long c = std::strtol(code.c_str(), &end, 10);
-      if (code.empty() || *end != '\0' || code[0] == '-' || code[0] == '+')
+      auto parsed = core::parse_int(code, 0);
+      if (!parsed || code[0] == '+')
         return core::Status::parse_error("CRS '" + t + "': EPSG code '" + code + "' is not a number (supported: " +
                                          kSupported + ")");
+      const int c = *parsed;
       if (c == 4326 || c == 4979) return Crs(CrsKind::kGeographic, "EPSG:" + code, Payload{});
       if (c == 4978) return Crs(CrsKind::kGeocentric, "EPSG:4978", Payload{});
       if (c == 2056) return Crs(CrsKind::kLv95, "EPSG:2056", Payload{Lv95{}});
@@ -74,17 +66,17 @@ class Crs {
       }
       return core::Status::not_found("unknown CRS '" + t + "' (supported: " + kSupported + ")");
     }
-    if (starts("local:")) {
+    if (core::istarts_with(t, "local:")) {
       double v[3];
       std::string rest = t.substr(6);
       for (int i = 0; i < 3; ++i) {
         const auto comma = rest.find(',');
-        const std::string item = trim(rest.substr(0, comma));
-        char* end = nullptr;
-        v[i] = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0')
-          return core::Status::parse_error("CRS '" + t + "': origin value " + std::to_string(i + 1) + " '" + item +
-                                           "' is not a number (expected local:LAT,LON,H in deg, deg, m)");
+        const std::string item(core::trim(std::string_view(rest).substr(0, comma)));
+        auto parsed = core::parse_double(item);
+        if (!parsed)
+          return core::Status::parse_error("CRS '" + t + "': origin value " + std::to_string(i + 1) + " '" + item + "': " +
+                                           parsed.status().message() + " (expected local:LAT,LON,H in deg, deg, m)");
+        v[i] = *parsed;
         if ((comma == std::string::npos) != (i == 2))
           return core::Status::parse_error("CRS '" + t + "': expected exactly three values local:LAT,LON,H");
         rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
@@ -174,13 +166,6 @@ class Crs {
   using Payload = std::variant<std::monostate, Lv95, LambertConformalConic, Utm, LocalCartesian>;
   Crs(CrsKind kind, std::string name, Payload payload)
       : kind_(kind), name_(std::move(name)), payload_(std::move(payload)) {}
-
-  static std::string trim(std::string_view s) {
-    std::size_t b = 0, e = s.size();
-    while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-    return std::string(s.substr(b, e - b));
-  }
 
   CrsKind kind_;
   std::string name_;

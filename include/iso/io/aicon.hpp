@@ -35,13 +35,9 @@
 /// \endcode
 
 #include <array>
-#include <charconv>
-#include <cmath>
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -54,6 +50,7 @@
 #include "iso/camera/projection/principal_distance.hpp"
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/opk.hpp"
 
 namespace iso::io {
@@ -161,53 +158,29 @@ struct AiconNetwork {
 
 namespace aicon_detail {
 
-struct Field {
-  std::string_view text;
-  int index = 0;  ///< 1-based field number
-};
-
-template <class Lazy = void>
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+using core::Field;
 
 template <class Lazy = void>
 std::vector<Field> split(std::string_view line) {
-  std::vector<Field> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_space(line[i])) ++i;
-    if (i >= line.size()) break;
-    const std::size_t b = i;
-    while (i < line.size() && !is_space(line[i])) ++i;
-    out.push_back({line.substr(b, i - b), static_cast<int>(out.size()) + 1});
-  }
-  return out;
+  return core::split_fields(line);
 }
 
 /// Line cursor over a text: non-empty, non-comment lines with their 1-based numbers.
 class Lines {
  public:
-  explicit Lines(std::string_view text) : text_(text) {}
+  explicit Lines(std::string_view text) : lines_(text) {}
   bool next(std::string_view* line, int* number) {
-    while (pos_ < text_.size()) {
-      std::size_t e = text_.find('\n', pos_);
-      if (e == std::string_view::npos) e = text_.size();
-      const std::string_view l = text_.substr(pos_, e - pos_);
-      pos_ = e < text_.size() ? e + 1 : e;
-      ++line_;
-      std::size_t b = 0;
-      while (b < l.size() && is_space(l[b])) ++b;
-      if (b == l.size() || l[b] == '#') continue;
-      *line = l;
-      *number = line_;
+    while (lines_.next(line)) {
+      const std::string_view t = core::trim(*line);
+      if (t.empty() || t[0] == '#') continue;
+      *number = lines_.number();
       return true;
     }
     return false;
   }
 
  private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  int line_ = 0;
+  core::Lines lines_;
 };
 
 /// Context of one line for error messages.
@@ -225,46 +198,25 @@ core::Status error(const Where& w, int field, std::string_view name, std::string
 
 template <class Lazy = void>
 core::Status parse_double(const Where& w, const Field& f, std::string_view name, double* out) {
-  std::string_view t = f.text;
-  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
-  for (char c : t)
-    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E'))
-      return error(w, f.index, name, f.text, "not a number");
-  double v = 0;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::general);
-  if (r.ec == std::errc::result_out_of_range)
-    return error(w, f.index, name, f.text, "number out of the range of double", core::StatusCode::kOutOfDomain);
-  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-    return error(w, f.index, name, f.text, "not a number");
-  if (!std::isfinite(v)) return error(w, f.index, name, f.text, "not a finite number");
-  *out = v;
+  auto v = core::parse_double(f.text);
+  if (!v) return error(w, f.index, name, f.text, v.status().message(), v.status().code());
+  *out = *v;
   return {};
 }
 
 template <class Lazy = void>
 core::Status parse_integer(const Where& w, const Field& f, std::string_view name, long long* out) {
-  std::string_view t = f.text;
-  bool neg = false;
-  if (!t.empty() && (t[0] == '-' || t[0] == '+')) {
-    neg = t[0] == '-';
-    t.remove_prefix(1);
-  }
-  if (t.empty() || t.size() > 18) return error(w, f.index, name, f.text, "not an integer (at most 18 digits)");
-  long long v = 0;
-  for (char c : t) {
-    if (c < '0' || c > '9') return error(w, f.index, name, f.text, "not an integer");
-    v = 10 * v + (c - '0');
-  }
-  *out = neg ? -v : v;
+  auto v = core::parse_int64(f.text);
+  if (!v) return error(w, f.index, name, f.text, v.status().message(), v.status().code());
+  *out = *v;
   return {};
 }
 
 template <class Lazy = void>
 core::Status parse_int(const Where& w, const Field& f, std::string_view name, int* out) {
-  long long v = 0;
-  if (core::Status s = parse_integer(w, f, name, &v); !s.ok()) return s;
-  if (v < -2147483647LL || v > 2147483647LL) return error(w, f.index, name, f.text, "integer out of range");
-  *out = static_cast<int>(v);
+  auto v = core::parse_int(f.text);
+  if (!v) return error(w, f.index, name, f.text, v.status().message(), v.status().code());
+  *out = *v;
   return {};
 }
 
@@ -283,16 +235,6 @@ template <class Lazy = void>
 core::Status non_negative(const Where& w, const Field& f, std::string_view name, double v) {
   if (v >= 0) return {};
   return error(w, f.index, name, f.text, "must be >= 0", core::StatusCode::kOutOfDomain);
-}
-
-template <class Lazy = void>
-core::Result<std::string> read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::Status::io_error(path.string() + ": cannot open for reading");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) return core::Status::io_error(path.string() + ": read error");
-  return os.str();
 }
 
 }  // namespace aicon_detail
@@ -528,7 +470,7 @@ core::Result<std::vector<AiconScaleBar>> parse_aicon_scale(std::string_view text
 namespace aicon_detail {
 template <class V, class P>
 core::Result<V> read_with(const std::filesystem::path& path, P parse) {
-  auto text = read_text(path);
+  auto text = core::read_file(path, "AICON file");
   if (!text) return text.status();
   return parse(*text, path.filename().string());
 }

@@ -44,7 +44,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <string>
 #include <string_view>
@@ -54,7 +53,8 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
-#include "iso/io/bal.hpp"
+#include "iso/core/text.hpp"
+#include "iso/io/detail/text.hpp"
 #include "iso/lie/quaternion.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -167,7 +167,7 @@ core::Status err(const std::string& source, int line, int col, const std::string
 }
 constexpr long long kMaxId = 2147483647LL;
 template <class Lazy = void>
-bool skip(const std::vector<text_detail::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
+bool skip(const std::vector<core::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
 }  // namespace colmap_detail
 
 template <class Lazy = void>
@@ -175,26 +175,26 @@ core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_view te
   using colmap_detail::err;
   std::vector<ColmapCamera> out;
   std::map<long long, int> seen;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (colmap_detail::skip(f)) return {};
     if (f.size() < 4) return err(source, n, f.back().column, "CAMERA_ID MODEL WIDTH HEIGHT", "", "expected at least 4 fields");
     ColmapCamera c;
-    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId, &c.id))
+    if (!detail::integer(f[0].text, 1, colmap_detail::kMaxId, &c.id))
       return err(source, n, f[0].column, "CAMERA_ID", f[0].text, "expected a positive integer");
     c.model = std::string(f[1].text);
     const int np = colmap_num_params(c.model);
     if (np < 0) return err(source, n, f[1].column, "MODEL", f[1].text, "unknown COLMAP camera model");
-    if (!text_detail::parse_int(f[2].text, 1, 1000000, &c.width))
+    if (!detail::integer(f[2].text, 1, 1000000, &c.width))
       return err(source, n, f[2].column, "WIDTH", f[2].text, "expected an integer in [1, 1000000]");
-    if (!text_detail::parse_int(f[3].text, 1, 1000000, &c.height))
+    if (!detail::integer(f[3].text, 1, 1000000, &c.height))
       return err(source, n, f[3].column, "HEIGHT", f[3].text, "expected an integer in [1, 1000000]");
     if (static_cast<int>(f.size()) != 4 + np)
       return err(source, n, f.back().column, "PARAMS", "",
                  "model " + c.model + " has " + std::to_string(np) + " parameters, found " + std::to_string(f.size() - 4));
     for (std::size_t k = 4; k < f.size(); ++k) {
       double v = 0;
-      if (!text_detail::parse_double(f[k].text, &v))
+      if (!detail::number(f[k].text, &v))
         return err(source, n, f[k].column, "PARAMS[" + std::to_string(k - 4) + "]", f[k].text, "expected a finite number");
       c.params.push_back(v);
     }
@@ -215,8 +215,8 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
   std::vector<ColmapImage> out;
   std::map<long long, int> seen;
   bool expect_points = false;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (expect_points) {
       expect_points = false;
       ColmapImage& im = out.back();
@@ -226,11 +226,11 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
       for (std::size_t k = 0; k < f.size(); k += 3) {
         ColmapPoint2D p;
         const std::string at = "[" + std::to_string(k / 3) + "]";
-        if (!text_detail::parse_double(f[k].text, &p.x))
+        if (!detail::number(f[k].text, &p.x))
           return err(source, n, f[k].column, "POINTS2D" + at + ".X", f[k].text, "expected a finite number");
-        if (!text_detail::parse_double(f[k + 1].text, &p.y))
+        if (!detail::number(f[k + 1].text, &p.y))
           return err(source, n, f[k + 1].column, "POINTS2D" + at + ".Y", f[k + 1].text, "expected a finite number");
-        if (!text_detail::parse_int(f[k + 2].text, -1, colmap_detail::kMaxId * 4, &p.point3d_id) || p.point3d_id == 0)
+        if (!detail::integer(f[k + 2].text, -1, colmap_detail::kMaxId * 4, &p.point3d_id) || p.point3d_id == 0)
           return err(source, n, f[k + 2].column, "POINTS2D" + at + ".POINT3D_ID", f[k + 2].text,
                      "expected -1 or a positive integer");
         im.points2d.push_back(p);
@@ -242,19 +242,19 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
       return err(source, n, f.back().column, "IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME", "",
                  "expected 10 fields, found " + std::to_string(f.size()) + " (image names must not contain spaces)");
     ColmapImage im;
-    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId, &im.id))
+    if (!detail::integer(f[0].text, 1, colmap_detail::kMaxId, &im.id))
       return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "expected a positive integer");
     static constexpr const char* kNames[7] = {"QW", "QX", "QY", "QZ", "TX", "TY", "TZ"};
     double v[7];
     for (std::size_t k = 0; k < 7; ++k)
-      if (!text_detail::parse_double(f[k + 1].text, &v[k]))
+      if (!detail::number(f[k + 1].text, &v[k]))
         return err(source, n, f[k + 1].column, kNames[k], f[k + 1].text, "expected a finite number");
     im.qvec = {v[0], v[1], v[2], v[3]};
     im.tvec = {v[4], v[5], v[6]};
     if (std::abs(im.qvec.norm() - 1.0) > 1e-6)
       return err(source, n, f[1].column, "QW QX QY QZ", f[1].text,
                  "quaternion norm " + std::to_string(im.qvec.norm()) + " is not 1 (tolerance 1e-6)");
-    if (!text_detail::parse_int(f[8].text, 1, colmap_detail::kMaxId, &im.camera_id))
+    if (!detail::integer(f[8].text, 1, colmap_detail::kMaxId, &im.camera_id))
       return err(source, n, f[8].column, "CAMERA_ID", f[8].text, "expected a positive integer");
     im.name = std::string(f[9].text);
     im.line = n;
@@ -277,36 +277,36 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
   using colmap_detail::err;
   std::vector<ColmapPoint3D> out;
   std::map<long long, int> seen;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (colmap_detail::skip(f)) return {};
     if (f.size() < 8 || (f.size() - 8) % 2 != 0)
       return err(source, n, f.back().column, "POINT3D_ID X Y Z R G B ERROR TRACK[]", "",
                  "expected 8 fields and (IMAGE_ID POINT2D_IDX) pairs, found " + std::to_string(f.size()) + " fields");
     ColmapPoint3D p;
-    if (!text_detail::parse_int(f[0].text, 1, colmap_detail::kMaxId * 4, &p.id))
+    if (!detail::integer(f[0].text, 1, colmap_detail::kMaxId * 4, &p.id))
       return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "expected a positive integer");
     static constexpr const char* kXyz[3] = {"X", "Y", "Z"};
     for (int k = 0; k < 3; ++k)
-      if (!text_detail::parse_double(f[static_cast<std::size_t>(k) + 1].text, &p.xyz[k]))
+      if (!detail::number(f[static_cast<std::size_t>(k) + 1].text, &p.xyz[k]))
         return err(source, n, f[static_cast<std::size_t>(k) + 1].column, kXyz[k], f[static_cast<std::size_t>(k) + 1].text,
                    "expected a finite number");
     static constexpr const char* kRgb[3] = {"R", "G", "B"};
     for (int k = 0; k < 3; ++k) {
       long long c = 0;
-      if (!text_detail::parse_int(f[static_cast<std::size_t>(k) + 4].text, 0, 255, &c))
+      if (!detail::integer(f[static_cast<std::size_t>(k) + 4].text, 0, 255, &c))
         return err(source, n, f[static_cast<std::size_t>(k) + 4].column, kRgb[k], f[static_cast<std::size_t>(k) + 4].text,
                    "expected an integer in [0, 255]");
       p.rgb[static_cast<std::size_t>(k)] = static_cast<int>(c);
     }
-    if (!text_detail::parse_double(f[7].text, &p.error) || p.error < 0)
+    if (!detail::number(f[7].text, &p.error) || p.error < 0)
       return err(source, n, f[7].column, "ERROR", f[7].text, "expected a finite number >= 0");
     for (std::size_t k = 8; k < f.size(); k += 2) {
       ColmapTrackElement e;
       const std::string at = "TRACK[" + std::to_string((k - 8) / 2) + "]";
-      if (!text_detail::parse_int(f[k].text, 1, colmap_detail::kMaxId, &e.image_id))
+      if (!detail::integer(f[k].text, 1, colmap_detail::kMaxId, &e.image_id))
         return err(source, n, f[k].column, at + ".IMAGE_ID", f[k].text, "expected a positive integer");
-      if (!text_detail::parse_int(f[k + 1].text, 0, colmap_detail::kMaxId, &e.point2d_idx))
+      if (!detail::integer(f[k + 1].text, 0, colmap_detail::kMaxId, &e.point2d_idx))
         return err(source, n, f[k + 1].column, at + ".POINT2D_IDX", f[k + 1].text, "expected an integer >= 0");
       p.track.push_back(e);
     }
@@ -363,15 +363,15 @@ template <class Lazy = void>
 core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
   ColmapModel m;
   const std::string fc = dir + "/cameras.txt", fi = dir + "/images.txt", fp = dir + "/points3D.txt";
-  auto tc = text_detail::read_text_file(fc, "COLMAP cameras file");
+  auto tc = core::read_file(fc, "COLMAP cameras file");
   if (!tc.ok()) return tc.status();
   auto c = parse_colmap_cameras(*tc, fc);
   if (!c.ok()) return c.status();
-  auto ti = text_detail::read_text_file(fi, "COLMAP images file");
+  auto ti = core::read_file(fi, "COLMAP images file");
   if (!ti.ok()) return ti.status();
   auto i = parse_colmap_images(*ti, fi);
   if (!i.ok()) return i.status();
-  auto tp = text_detail::read_text_file(fp, "COLMAP points file");
+  auto tp = core::read_file(fp, "COLMAP points file");
   if (!tp.ok()) return tp.status();
   auto p = parse_colmap_points3d(*tp, fp);
   if (!p.ok()) return p.status();
@@ -382,7 +382,7 @@ core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
   return m;
 }
 
-/// The three files' text (17 significant digits: exact round trip).
+/// The three files' text (shortest round-trip numbers, no locale: exact round trip).
 struct ColmapText {
   std::string cameras, images, points3d;
 };
@@ -390,11 +390,7 @@ struct ColmapText {
 template <class Lazy = void>
 ColmapText to_colmap_text(const ColmapModel& m) {
   ColmapText t;
-  char buf[160];
-  auto g = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
+  auto g = [](double v) { return core::format_double(v); };
   t.cameras = "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
               "# Number of cameras: " + std::to_string(m.cameras.size()) + "\n";
   for (const auto& c : m.cameras) {
@@ -430,9 +426,9 @@ ColmapText to_colmap_text(const ColmapModel& m) {
 template <class Lazy = void>
 core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
   const ColmapText t = to_colmap_text(m);
-  if (auto s = text_detail::write_text_file(dir + "/cameras.txt", t.cameras, "COLMAP cameras file"); !s.ok()) return s;
-  if (auto s = text_detail::write_text_file(dir + "/images.txt", t.images, "COLMAP images file"); !s.ok()) return s;
-  return text_detail::write_text_file(dir + "/points3D.txt", t.points3d, "COLMAP points file");
+  if (auto s = core::write_file(dir + "/cameras.txt", t.cameras, "COLMAP cameras file"); !s.ok()) return s;
+  if (auto s = core::write_file(dir + "/images.txt", t.images, "COLMAP images file"); !s.ok()) return s;
+  return core::write_file(dir + "/points3D.txt", t.points3d, "COLMAP points file");
 }
 
 /// Options of the ImageBlock conversions.

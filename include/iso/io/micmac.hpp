@@ -54,7 +54,8 @@
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/units.hpp"
-#include "iso/io/bal.hpp"
+#include "iso/core/text.hpp"
+#include "iso/io/detail/text.hpp"
 #include "iso/lie/opk.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -108,12 +109,6 @@ struct IgnCamera {
 
 namespace micmac_detail {
 template <class Lazy = void>
-std::string trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return std::string(s);
-}
-template <class Lazy = void>
 core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
                         const std::string& what) {
   return core::input_error(source, line, col, field, std::string(value), what).to_status();
@@ -132,13 +127,13 @@ core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& so
   using micmac_detail::err;
   OpkList out;
   bool data_started = false;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (f.empty() || f[0].text[0] == '#') return {};
     const std::size_t colon = line.find(':');
     if (!data_started && colon != std::string_view::npos) {
-      const std::string key = micmac_detail::trim(line.substr(0, colon));
-      const std::string value = micmac_detail::trim(line.substr(colon + 1));
+      const std::string key(core::trim(line.substr(0, colon)));
+      const std::string value(core::trim(line.substr(colon + 1)));
       if (key == "PROJECTION") out.projection = value;
       if (key == "REFERENTIEL ALTIMETRIQUE") out.height_reference = value;
       if (key == "UNITE ANGLE") {
@@ -166,7 +161,7 @@ core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& so
     static constexpr const char* kNames[6] = {"X", "Y", "Z", "O", "P", "K"};
     double v[6];
     for (std::size_t k = 0; k < 6; ++k)
-      if (!text_detail::parse_double(f[k + 1].text, &v[k]))
+      if (!detail::number(f[k + 1].text, &v[k]))
         return err(source, n, f[k + 1].column, kNames[k], f[k + 1].text, "expected a finite number");
     OpkRecord r;
     r.id = std::string(f[0].text);
@@ -184,7 +179,7 @@ core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& so
 
 template <class Lazy = void>
 core::Result<OpkList> read_ign_opk(const std::string& path) {
-  auto t = text_detail::read_text_file(path, "OPK list");
+  auto t = core::read_file(path, "OPK list");
   if (!t.ok()) return t.status();
   return parse_ign_opk(*t, path);
 }
@@ -197,8 +192,8 @@ core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::stri
   using micmac_detail::err;
   std::vector<MicmacMeasurement> out;
   std::map<std::pair<std::string, std::string>, int> seen;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (f.empty() || f[0].text[0] == '#') return {};
     if (f.size() != 4)
       return err(source, n, f.back().column, "record", "",
@@ -206,8 +201,8 @@ core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::stri
     MicmacMeasurement m;
     m.point = std::string(f[0].text);
     m.image = std::string(f[1].text);
-    if (!text_detail::parse_double(f[2].text, &m.x_px)) return err(source, n, f[2].column, "x", f[2].text, "expected a finite number (pixels)");
-    if (!text_detail::parse_double(f[3].text, &m.y_px)) return err(source, n, f[3].column, "y", f[3].text, "expected a finite number (pixels)");
+    if (!detail::number(f[2].text, &m.x_px)) return err(source, n, f[2].column, "x", f[2].text, "expected a finite number (pixels)");
+    if (!detail::number(f[3].text, &m.y_px)) return err(source, n, f[3].column, "y", f[3].text, "expected a finite number (pixels)");
     m.line = n;
     auto ins = seen.emplace(std::make_pair(m.point, m.image), n);
     if (!ins.second)
@@ -222,7 +217,7 @@ core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::stri
 
 template <class Lazy = void>
 core::Result<std::vector<MicmacMeasurement>> read_micmac_measurements(const std::string& path) {
-  auto t = text_detail::read_text_file(path, "MicMac measurement file");
+  auto t = core::read_file(path, "MicMac measurement file");
   if (!t.ok()) return t.status();
   return parse_micmac_measurements(*t, path);
 }
@@ -233,8 +228,8 @@ core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::str
                                                                               const std::string& source) {
   using micmac_detail::err;
   std::vector<MicmacGroundPoint> out;
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const auto f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const auto f = core::split_fields(line);
     if (f.empty() || f[0].text[0] == '#') return {};
     if (f.size() != 5)
       return err(source, n, f.back().column, "record", "",
@@ -244,7 +239,7 @@ core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::str
     g.code = std::string(f[1].text);
     static constexpr const char* kNames[3] = {"X", "Y", "Z"};
     for (int k = 0; k < 3; ++k)
-      if (!text_detail::parse_double(f[static_cast<std::size_t>(k) + 2].text, &g.x_m[k]))
+      if (!detail::number(f[static_cast<std::size_t>(k) + 2].text, &g.x_m[k]))
         return err(source, n, f[static_cast<std::size_t>(k) + 2].column, kNames[k], f[static_cast<std::size_t>(k) + 2].text,
                    "expected a finite number (m)");
     for (const auto& o : out)
@@ -260,7 +255,7 @@ core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::str
 
 template <class Lazy = void>
 core::Result<std::vector<MicmacGroundPoint>> read_micmac_ground_points(const std::string& path) {
-  auto t = text_detail::read_text_file(path, "MicMac ground-point file");
+  auto t = core::read_file(path, "MicMac ground-point file");
   if (!t.ok()) return t.status();
   return parse_micmac_ground_points(*t, path);
 }
@@ -295,13 +290,13 @@ core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const std::s
     std::string_view s = element(tag, p0, p1, &at);
     const std::string name = (parent.empty() ? "" : std::string(parent) + "/") + std::string(tag);
     if (s.data() == nullptr) return err(source, 0, 0, name, "", "element not found");
-    const std::string value = micmac_detail::trim(s);
-    if (!text_detail::parse_double(value, v))
+    const std::string value(core::trim(s));
+    if (!detail::number(value, v))
       return err(source, micmac_detail::line_of(text, at), 0, name, value, "expected a finite number");
     return {};
   };
   std::string_view nm = element("name", 0, all, &at);
-  if (nm.data() != nullptr) cam.name = micmac_detail::trim(nm);
+  if (nm.data() != nullptr) cam.name = std::string(core::trim(nm));
   if (auto s = number("usefull-frame", "w", &cam.width_px); !s.ok()) return s;
   if (auto s = number("usefull-frame", "h", &cam.height_px); !s.ok()) return s;
   if (auto s = number("focal", "x", &cam.pp_x_px); !s.ok()) return s;
@@ -316,7 +311,7 @@ core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const std::s
 
 template <class Lazy = void>
 core::Result<IgnCamera> read_ign_camera_xml(const std::string& path) {
-  auto t = text_detail::read_text_file(path, "IGN camera file");
+  auto t = core::read_file(path, "IGN camera file");
   if (!t.ok()) return t.status();
   return parse_ign_camera_xml(*t, path);
 }
@@ -330,7 +325,7 @@ core::Result<std::vector<std::string>> parse_mmvii_image_set(std::string_view te
     const std::size_t e = text.find("</el>", pos);
     if (e == std::string_view::npos)
       return micmac_detail::err(source, micmac_detail::line_of(text, pos), 0, "el", "", "unterminated <el>");
-    std::string v = micmac_detail::trim(text.substr(pos + 4, e - pos - 4));
+    std::string v(core::trim(text.substr(pos + 4, e - pos - 4)));
     if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
     if (v.empty()) return micmac_detail::err(source, micmac_detail::line_of(text, pos), 0, "el", "", "empty image name");
     out.push_back(v);
@@ -342,7 +337,7 @@ core::Result<std::vector<std::string>> parse_mmvii_image_set(std::string_view te
 
 template <class Lazy = void>
 core::Result<std::vector<std::string>> read_mmvii_image_set(const std::string& path) {
-  auto t = text_detail::read_text_file(path, "MMVII image set");
+  auto t = core::read_file(path, "MMVII image set");
   if (!t.ok()) return t.status();
   return parse_mmvii_image_set(*t, path);
 }
@@ -413,7 +408,7 @@ core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkL
       auto it = strip_index.emplace(strip, static_cast<int>(strip_index.size())).first;
       im.strip = it->second;
       long long e = 0;
-      if (text_detail::parse_int(name.substr(upos + 1), 0, 1000000000, &e)) im.time_s = static_cast<double>(e);
+      if (detail::integer(name.substr(upos + 1), 0, 1000000000, &e)) im.time_s = static_cast<double>(e);
     }
     im.x0_in_m = rec.x0_m;
     const Eigen::Matrix3d R = rec.m_from_c();

@@ -26,7 +26,8 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
-#include "iso/io/bal.hpp"
+#include "iso/core/text.hpp"
+#include "iso/io/detail/text.hpp"
 
 namespace iso::io {
 
@@ -58,14 +59,14 @@ struct OpenSfmGcpList {
 /// Parses gcp_list.txt text; `source` names it in messages.
 template <class Lazy = void>
 core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const std::string& source) {
-  using text_detail::Field;
+  using core::Field;
   OpenSfmGcpList out;
   bool have_header = false;
   auto err = [&](int line, int col, const std::string& field, std::string_view value, const std::string& what) {
     return core::input_error(source, line, col, field, std::string(value), what).to_status();
   };
-  core::Status st = text_detail::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
-    const std::vector<Field> f = text_detail::split_fields(line);
+  core::Status st = core::for_each_line(text, [&](int n, std::string_view line) -> core::Status {
+    const std::vector<Field> f = core::split_fields(line);
     if (f.empty() || f[0].text[0] == '#') return {};
     if (!have_header) {
       have_header = true;
@@ -79,14 +80,14 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
         long long zone = 0;
         const char hemi = z.empty() ? '\0' : z.back();
         if (z.size() < 2 || (hemi != 'N' && hemi != 'S') ||
-            !text_detail::parse_int(z.substr(0, z.size() - 1), 1, 60, &zone))
+            !detail::integer(z.substr(0, z.size() - 1), 1, 60, &zone))
           return err(n, f[2].column, "utm_zone", z, "expected a zone 1..60 followed by N or S (e.g. 32N)");
         out.kind = GcpProjection::kUtm;
         out.utm_zone = static_cast<int>(zone);
         out.utm_north = hemi == 'N';
       } else {
         double dummy = 0;
-        if (text_detail::parse_double(f[0].text, &dummy))
+        if (detail::number(f[0].text, &dummy))
           return err(n, f[0].column, "projection", f[0].text,
                      "the first line must name the projection (WGS84, 'WGS84 UTM 32N' or a PROJ string), found a number");
         out.kind = GcpProjection::kOther;
@@ -99,7 +100,7 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
                  "expected 6 fields 'x y z pixel_x pixel_y image', found " + std::to_string(f.size()));
     double v[5];
     for (int k = 0; k < 5; ++k)
-      if (!text_detail::parse_double(f[static_cast<std::size_t>(k)].text, &v[k]))
+      if (!detail::number(f[static_cast<std::size_t>(k)].text, &v[k]))
         return err(n, f[static_cast<std::size_t>(k)].column, kNames[k], f[static_cast<std::size_t>(k)].text,
                    "expected a finite number");
     if (out.kind == GcpProjection::kWgs84) {
@@ -147,7 +148,7 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
 /// Reads gcp_list.txt (see parse_opensfm_gcp_list).
 template <class Lazy = void>
 core::Result<OpenSfmGcpList> read_opensfm_gcp_list(const std::string& path) {
-  auto text = text_detail::read_text_file(path, "OpenSfM GCP list");
+  auto text = core::read_file(path, "OpenSfM GCP list");
   if (!text.ok()) return text.status();
   return parse_opensfm_gcp_list(*text, path);
 }

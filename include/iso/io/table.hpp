@@ -30,6 +30,7 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/io/detail/text.hpp"
 
 namespace iso::io {
@@ -165,30 +166,17 @@ class Table {
 };
 
 namespace detail {
-struct Piece {
-  std::string text;
-  int column;  // 1-based
-};
-/// Splits one (comment-stripped) line into fields with their character columns.
-inline std::vector<Piece> split_line(std::string_view line, Delimiter d) {
-  std::vector<Piece> out;
-  if (d == Delimiter::kWhitespace) {
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && is_space(line[i])) ++i;
-      if (i >= line.size()) break;
-      const std::size_t b = i;
-      while (i < line.size() && !is_space(line[i])) ++i;
-      out.push_back({std::string(line.substr(b, i - b)), static_cast<int>(b) + 1});
-    }
-    return out;
-  }
+/// Splits one (comment-stripped) line into fields with their 1-based character columns: at
+/// whitespace, or at commas (each field trimmed; an empty field is kept).
+inline std::vector<core::Field> split_line(std::string_view line, Delimiter d) {
+  if (d == Delimiter::kWhitespace) return core::split_fields(line);
+  std::vector<core::Field> out;
   std::size_t b = 0;
   while (true) {
     const std::size_t e = std::min(line.find(',', b), line.size());
     std::size_t fb = b;
-    while (fb < e && is_space(line[fb])) ++fb;
-    out.push_back({std::string(trim(line.substr(b, e - b))), static_cast<int>(fb) + 1});
+    while (fb < e && core::is_space(line[fb])) ++fb;
+    out.push_back({core::trim(line.substr(b, e - b)), static_cast<int>(fb) + 1, static_cast<int>(out.size()) + 1});
     if (e >= line.size()) break;
     b = e + 1;
   }
@@ -215,12 +203,10 @@ inline core::Result<Table> parse_table(std::string_view text, std::string source
   };
   std::vector<Line> lines;
   {
-    std::size_t b = 0;
-    int n = 0;
-    while (b <= text.size()) {
-      const std::size_t e = std::min(text.find('\n', b), text.size());
-      ++n;
-      std::string_view l = text.substr(b, e - b);
+    core::Lines cursor(text);
+    std::string_view l;
+    while (cursor.next(&l)) {
+      const int n = cursor.number();
       if (l.find('\0') != std::string_view::npos)
         return fail(n, static_cast<int>(l.find('\0')) + 1, "", "", "NUL byte: not a text table");
       const std::size_t h = l.find('#');
@@ -228,8 +214,6 @@ inline core::Result<Table> parse_table(std::string_view text, std::string source
                false};
       rec.is_comment = detail::trim(rec.content).empty() && h != std::string_view::npos;
       if (!detail::trim(rec.content).empty() || rec.is_comment) lines.push_back(rec);
-      if (e >= text.size()) break;
-      b = e + 1;
     }
   }
   // Header.
@@ -272,12 +256,13 @@ inline core::Result<Table> parse_table(std::string_view text, std::string source
   for (const auto& p : head) {
     const int col = p.column + header_offset;
     if (p.text.empty()) return fail(header_line, col, "", "", "empty column name in the header");
-    const int k = schema.find(p.text);
+    const std::string name(p.text);
+    const int k = schema.find(name);
     if (k < 0)
-      return fail(header_line, col, "", p.text,
-                  "unknown column '" + p.text + "' in the " + schema.what + " header (valid: " + schema.describe() + ")");
+      return fail(header_line, col, "", name,
+                  "unknown column '" + name + "' in the " + schema.what + " header (valid: " + schema.describe() + ")");
     for (const auto& h : t.header_)
-      if (detail::iequals(h, p.text)) return fail(header_line, col, "", p.text, "column '" + p.text + "' appears twice");
+      if (detail::iequals(h, name)) return fail(header_line, col, "", name, "column '" + name + "' appears twice");
     t.header_.push_back(schema.columns[static_cast<std::size_t>(k)].name);
   }
   for (const auto& c : schema.columns)
@@ -296,8 +281,8 @@ inline core::Result<Table> parse_table(std::string_view text, std::string source
                       std::to_string(header_line) + ")");
     Table::Row r;
     r.line = lines[k].number;
-    for (auto& p : pieces) {
-      r.fields.push_back(std::move(p.text));
+    for (const auto& p : pieces) {
+      r.fields.emplace_back(p.text);
       r.columns.push_back(p.column);
     }
     for (std::size_t s = 0; s < r.fields.size(); ++s)

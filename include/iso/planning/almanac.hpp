@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/planning/detail/gnss_text.hpp"
 
@@ -115,7 +116,7 @@ inline core::Result<Almanac> parse_yuma(std::string_view text, const std::string
   constexpr int kN = static_cast<int>(YumaField::kCount);
   Almanac alm;
   alm.source = source;
-  detail::LineReader lines(text);
+  core::Lines lines(text);
   std::string_view line;
   double values[kN] = {};
   int seen[kN] = {};
@@ -147,9 +148,9 @@ inline core::Result<Almanac> parse_yuma(std::string_view text, const std::string
     count = 0;
     return {};
   };
-  while (lines.next(line)) {
+  while (lines.next(&line)) {
     const std::string_view t = detail::trim(line);
-    const int ln = lines.line_number();
+    const int ln = lines.number();
     if (t == "\x1a") break;  // DOS end-of-file mark (Ctrl-Z) written by old almanac tools
     if (t.empty() || t.front() == '*') {
       if (auto s = flush(); !s.ok()) return s;
@@ -191,7 +192,7 @@ inline core::Result<Almanac> parse_yuma(std::string_view text, const std::string
 
 /// Reads a YUMA file (io_error when it cannot be opened; parse errors as `parse_yuma`).
 inline core::Result<Almanac> read_yuma(const std::string& path) {
-  auto text = detail::read_text_file(path);
+  auto text = core::read_file(path, "YUMA almanac");
   if (!text.ok()) return text.status();
   return parse_yuma(*text, path);
 }

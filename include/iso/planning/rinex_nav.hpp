@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/planning/detail/gnss_text.hpp"
 
@@ -82,27 +83,27 @@ inline const char* const kRinexNavFields[29] = {
 inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const std::string& source = "<rinex nav>") {
   GpsNavigation nav;
   nav.source = source;
-  detail::LineReader lines(text);
+  core::Lines lines(text);
   std::string_view line;
   bool header_done = false, have_version = false;
   bool mixed = false;
-  while (lines.next(line)) {
+  while (lines.next(&line)) {
     const std::string_view label = detail::trim(detail::columns(line, 60, 20));
     if (label == "RINEX VERSION / TYPE") {
       const std::string_view v = detail::columns(line, 0, 9);
       if (!detail::parse_double(v, nav.version))
-        return detail::parse_error(source, lines.line_number(), "RINEX version", v, "not a number");
+        return detail::parse_error(source, lines.number(), "RINEX version", v, "not a number");
       if (!(nav.version >= 2.0 && nav.version < 4.0))
-        return detail::parse_error(source, lines.line_number(), "RINEX version", v, "supported versions are 2.x and 3.x");
+        return detail::parse_error(source, lines.number(), "RINEX version", v, "supported versions are 2.x and 3.x");
       const char type = detail::columns(line, 20, 1).empty() ? ' ' : line[20];
       const char sys = detail::columns(line, 40, 1).empty() ? ' ' : line[40];
       if (type != 'N')
-        return detail::parse_error(source, lines.line_number(), "file type", detail::columns(line, 20, 20),
+        return detail::parse_error(source, lines.number(), "file type", detail::columns(line, 20, 20),
                                    "not a navigation file (type 'N' expected in column 21)");
       if (nav.version >= 3.0) {
         if (sys == 'M') mixed = true;
         else if (sys != 'G')
-          return detail::parse_error(source, lines.line_number(), "satellite system", detail::columns(line, 40, 20),
+          return detail::parse_error(source, lines.number(), "satellite system", detail::columns(line, 40, 20),
                                      "GPS ('G') or mixed ('M') navigation data expected");
       }
       have_version = true;
@@ -116,9 +117,9 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
   const bool v3 = nav.version >= 3.0;
   const std::size_t off = v3 ? 4 : 3;  // first column of the 4 D19.12 fields of orbit lines
   (void)mixed;
-  while (lines.next(line)) {
+  while (lines.next(&line)) {
     if (detail::trim(line).empty()) continue;
-    const int rec_line = lines.line_number();
+    const int rec_line = lines.number();
     GpsEphemeris eph;
     eph.line = rec_line;
     int y = 0, mo = 0, d = 0, h = 0, mi = 0;
@@ -131,7 +132,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
       else if (sys == 'I') n_orbit = 7;
       if (sys != 'G') {  // skip the record of another system
         for (int k = 0; k < n_orbit; ++k)
-          if (!lines.next(line))
+          if (!lines.next(&line))
             return core::Status::parse_error(source + ":" + std::to_string(rec_line) + ": truncated navigation record");
         continue;
       }
@@ -168,7 +169,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
         return detail::parse_error(source, rec_line, detail::kRinexNavFields[k], fld, "not a number");
     }
     for (int l = 0; l < 7; ++l) {
-      if (!lines.next(line))
+      if (!lines.next(&line))
         return core::Status::parse_error(source + ":" + std::to_string(rec_line) + ": truncated navigation record (" +
                                          std::to_string(l) + " of 7 broadcast orbit lines)");
       for (int k = 0; k < 4; ++k) {
@@ -177,7 +178,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
         if (idx >= 29) continue;  // spare fields: not read (IGS brdc files hold garbage there)
         if (idx == 28 && detail::trim(fld).empty()) continue;  // fit interval may be absent
         if (!detail::parse_double(fld, v[idx]))
-          return detail::parse_error(source, lines.line_number(), detail::kRinexNavFields[idx], fld, "not a number");
+          return detail::parse_error(source, lines.number(), detail::kRinexNavFields[idx], fld, "not a number");
       }
     }
     eph.af0 = v[0], eph.af1 = v[1], eph.af2 = v[2];
@@ -205,7 +206,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
 
 /// Reads a RINEX navigation file (io_error when it cannot be opened; parse errors as `parse_rinex_nav`).
 inline core::Result<GpsNavigation> read_rinex_nav(const std::string& path) {
-  auto text = detail::read_text_file(path);
+  auto text = core::read_file(path, "RINEX navigation file");
   if (!text.ok()) return text.status();
   return parse_rinex_nav(*text, path);
 }

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/planning/detail/gnss_text.hpp"
 
@@ -42,12 +43,12 @@ struct Sp3Orbit {
 inline core::Result<Sp3Orbit> parse_sp3(std::string_view text, const std::string& source = "<sp3>") {
   Sp3Orbit orb;
   orb.source = source;
-  detail::LineReader lines(text);
+  core::Lines lines(text);
   std::string_view line;
   bool have_epoch = false, first = true;
   core::GpsSeconds t;
-  while (lines.next(line)) {
-    const int ln = lines.line_number();
+  while (lines.next(&line)) {
+    const int ln = lines.number();
     if (first) {
       first = false;
       if (line.size() < 2 || line[0] != '#' || (line[1] != 'a' && line[1] != 'b' && line[1] != 'c' && line[1] != 'd'))
@@ -101,7 +102,7 @@ inline core::Result<Sp3Orbit> parse_sp3(std::string_view text, const std::string
 }
 
 inline core::Result<Sp3Orbit> read_sp3(const std::string& path) {
-  auto text = detail::read_text_file(path);
+  auto text = core::read_file(path, "SP3 file");
   if (!text.ok()) return text.status();
   return parse_sp3(*text, path);
 }
