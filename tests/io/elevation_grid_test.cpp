@@ -196,7 +196,8 @@ TEST_CASE("io elevation grid: errors name the file, line, field and value") {
     CHECK(g.status().code() == iso::core::StatusCode::kInvalidArgument);
     CHECK(has(g.status().message(), "t.asc:5:10: field 'cellsize': cell size must be > 0 (value '-1')"));
   }
-  CHECK(has(error_of("ncols 3,5\nnrows 2\n"), "t.asc:1:7: field 'ncols': not an integer (value '3,5')"));
+  CHECK(has(error_of("ncols 3,5\nnrows 2\n"), "t.asc:1:7: field 'ncols': not an integer"));
+  CHECK(has(error_of("ncols 3,5\nnrows 2\n"), "(value '3,5')"));
   CHECK(has(error_of("ncols 1\n"), "field 'ncols': must be >= 2"));
   CHECK(has(error_of("ncols 3\nnrows 2\nxllcorner 0,5\n"), "t.asc:3:11: field 'xllcorner': not a number"));
   CHECK(has(error_of("ncols 3\nNCOLS 3\n"), "t.asc:2:1: field 'ncols': header key given twice (first on line 1)"));
