@@ -44,6 +44,7 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/io/detail/text.hpp"
 
@@ -57,20 +58,8 @@ core::Result<frames::ElevationGrid> parse_esri_ascii_grid(std::string_view text,
                   core::StatusCode code = core::StatusCode::kParseError) {
     return core::input_error(source, line, column, field, std::string(value), msg, code).to_status();
   };
-  struct Token {
-    std::string_view text;
-    int column;  // 1-based character column
-  };
-  auto split = [](std::string_view line, std::vector<Token>& out) {
-    out.clear();
-    std::size_t k = 0;
-    while (k < line.size()) {
-      while (k < line.size() && detail::is_space(line[k])) ++k;
-      const std::size_t b = k;
-      while (k < line.size() && !detail::is_space(line[k])) ++k;
-      if (k > b) out.push_back({line.substr(b, k - b), static_cast<int>(b) + 1});
-    }
-  };
+  using Token = core::Field;  // text, 1-based column
+  auto split = [](std::string_view l, std::vector<Token>& out) { core::split_fields(l, &out); };
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
 
   // Header.
@@ -81,15 +70,11 @@ core::Result<frames::ElevationGrid> parse_esri_ascii_grid(std::string_view text,
   int line_of[kNumKeys] = {};  // 0: not given
   int ivalue[2] = {0, 0};
   std::vector<Token> tok;
-  std::size_t pos = 0;
+  core::Lines lines(text);  // without "\n" / "\r\n"
   int line_no = 0;
   auto next_line = [&](std::string_view& out) {
-    if (pos >= text.size()) return false;
-    const std::size_t e = text.find('\n', pos);
-    const std::size_t end = e == std::string_view::npos ? text.size() : e;
-    out = text.substr(pos, end - pos);
-    pos = e == std::string_view::npos ? text.size() : e + 1;
-    ++line_no;
+    if (!lines.next(&out)) return false;
+    line_no = lines.number();
     return true;
   };
   std::string_view line;
