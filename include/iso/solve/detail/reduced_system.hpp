@@ -260,6 +260,7 @@ class ReducedSystemT {
     const double* jac = lin.jacobian_values().data();
     const double* res = lin.residuals().data();
     std::vector<double> tbuf;
+    std::vector<std::size_t> toff;  // reused across e blocks (no allocation per point)
     for (int j = jb; j < je; ++j) {
       const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], offe = st_.offset[static_cast<std::size_t>(v)];
       MatV V = MatV::Zero(te, te);
@@ -303,7 +304,7 @@ class ReducedSystemT {
       for (int p = 0; p < nbn; ++p) need += static_cast<std::size_t>(st_.tsize[static_cast<std::size_t>(st_.e_nb[static_cast<std::size_t>(nb0 + p)])] * te);
       tbuf.resize(need);
       std::size_t to = 0;
-      std::vector<std::size_t> toff(static_cast<std::size_t>(nbn));
+      toff.resize(static_cast<std::size_t>(nbn));
       for (int p = 0; p < nbn; ++p) {
         const int a = st_.e_nb[static_cast<std::size_t>(nb0 + p)], ta = st_.tsize[static_cast<std::size_t>(a)];
         Eigen::Map<const MatW> Wp(w_.data() + st_.w_offset[static_cast<std::size_t>(nb0 + p)], ta, te);
