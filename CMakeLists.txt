@@ -63,6 +63,22 @@ else()
 endif()
 iso_write_module_table()
 
+# ---- The engine compiled once for iso's own programs (include/iso/solve/instantiate.hpp). ----------
+# Tests, examples and benchmarks link iso_solve_instances: their TUs see `extern template`
+# declarations of the engine (ISO_SOLVE_EXTERN_TEMPLATES) instead of compiling it in every TU that
+# calls solve() or covariance(); see docs/engineering.md for the measured effect. The installed
+# library stays header-only; integrators can do the same with one TU of their own.
+option(ISO_SOLVE_EXTERN_TEMPLATES "Compile the engine once for iso's tests, examples and benchmarks" ON)
+if(ISO_SOLVE_EXTERN_TEMPLATES AND (ISO_BUILD_TESTS OR ISO_BUILD_EXAMPLES OR ISO_BUILD_BENCH))
+  file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/iso_solve_instances.cpp"
+       CONTENT "// generated: the one explicit instantiation of the engine\n#include <iso/solve/instantiate.hpp>\n")
+  add_library(iso_solve_instances STATIC "${PROJECT_BINARY_DIR}/iso_solve_instances.cpp")
+  target_link_libraries(iso_solve_instances PUBLIC iso::solve)
+  target_compile_definitions(iso_solve_instances PUBLIC ISO_SOLVE_EXTERN_TEMPLATES)
+else()
+  add_library(iso_solve_instances INTERFACE)
+endif()
+
 # Umbrella target iso::iso (every module but the optional ceres backend) and its header iso/iso.hpp.
 add_library(iso_iso INTERFACE)
 add_library(iso::iso ALIAS iso_iso)

@@ -8,7 +8,7 @@ target_link_libraries(iso_test_main PUBLIC doctest::doctest)
 
 add_library(iso_test_support INTERFACE)
 target_include_directories(iso_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(iso_test_support INTERFACE doctest::doctest)
+target_link_libraries(iso_test_support INTERFACE doctest::doctest iso_solve_instances)  # engine compiled once
 target_compile_definitions(iso_test_support INTERFACE "ISO_DATA_DIR=\"${ISO_DATA_DIR}\"")
 if(ISO_HAVE_CERES)
   # Tests instantiate kernels with ceres::Jet (header-only part of Ceres) when it is available.

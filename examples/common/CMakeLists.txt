@@ -3,4 +3,4 @@
 add_library(iso_example_orient STATIC orient_backends.cpp orient_lm_schur_dense.cpp orient_lm_schur_sparse.cpp
                                       orient_gn_schur_dense.cpp)
 target_include_directories(iso_example_orient PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(iso_example_orient PUBLIC iso::method)
+target_link_libraries(iso_example_orient PUBLIC iso::method iso_solve_instances)

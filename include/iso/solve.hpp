@@ -27,6 +27,9 @@
 /// - Free networks (datum.hpp): the datum of inner constraints on chosen datum points by Baarda's
 ///   S-transformation of the cofactors of any minimal datum, and the similarity fit of the
 ///   coordinates onto their approximations (the free-network result of AICON-like reports).
+/// - Compile time (instantiate.hpp): the engine is one set of templates on an unused parameter;
+///   a program may compile it once (one TU includes iso/solve/instantiate.hpp, all TUs define
+///   ISO_SOLVE_EXTERN_TEMPLATES) instead of in every TU that calls solve() or covariance().
 ///
 /// Example:
 /// \code

@@ -246,4 +246,13 @@ core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances(const Problem& p
   return out;
 }
 
+#ifdef ISO_SOLVE_EXTERN_TEMPLATES
+// Compiled once in the TU that includes iso/solve/instantiate.hpp.
+extern template core::Result<Covariance> covariance<void>(const Problem&, const std::vector<const double*>&,
+                                                          const CovarianceOptions&);
+extern template core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances<void>(const Problem&,
+                                                                                     const std::vector<const double*>&,
+                                                                                     const CovarianceOptions&);
+#endif
+
 }  // namespace iso::solve

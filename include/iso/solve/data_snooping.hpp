@@ -177,4 +177,11 @@ core::Result<SnoopingResult> data_snooping(Problem& problem, const Backend& back
   }
 }
 
+#ifdef ISO_SOLVE_EXTERN_TEMPLATES
+// Compiled once in the TU that includes iso/solve/instantiate.hpp.
+namespace detail {
+extern template double excluded_w<void>(const Problem&, ResidualId, double);
+}  // namespace detail
+#endif
+
 }  // namespace iso::solve

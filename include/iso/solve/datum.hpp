@@ -182,4 +182,14 @@ core::Result<SimilarityTransform> fit_to_datum(const std::vector<Eigen::Vector3d
   return T;
 }
 
+#ifdef ISO_SOLVE_EXTERN_TEMPLATES
+// Compiled once in the TU that includes iso/solve/instantiate.hpp.
+extern template core::Result<Eigen::MatrixXd> similarity_null_space<void>(const std::vector<Eigen::Vector3d>&, DatumDefect);
+extern template core::Result<Eigen::MatrixXd> s_transform<void>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                                                const Eigen::VectorXd&);
+extern template core::Result<SimilarityTransform> fit_to_datum<void>(const std::vector<Eigen::Vector3d>&,
+                                                                     const std::vector<Eigen::Vector3d>&, DatumDefect,
+                                                                     const std::vector<bool>&);
+#endif
+
 }  // namespace iso::solve

@@ -147,4 +147,9 @@ core::Result<Statistics> statistics(const Problem& problem, const StatisticsOpti
   return out;
 }
 
+#ifdef ISO_SOLVE_EXTERN_TEMPLATES
+// Compiled once in the TU that includes iso/solve/instantiate.hpp.
+extern template core::Result<Statistics> statistics<void>(const Problem&, const StatisticsOptions&);
+#endif
+
 }  // namespace iso::solve

@@ -127,222 +127,236 @@ template <class Lazy = void>
 struct MinimizerT {
   enum class Kind { kGaussNewton, kLevenbergMarquardt };
 
-  static Summary run(Problem& problem, const SolverOptions& o, Kind kind, bool schur, linear::ReducedSolver solver) {
-    Summary sum;
-    const auto t0 = Clock::now();
-    const int threads = std::max(1, o.num_threads);
-    Structure st;
-    core::Status s = build_structure<Lazy>(problem, schur, solver == linear::ReducedSolver::kDense, st);
-    if (!s.ok()) {
-      sum.status = s;
-      sum.message = s.message();
-      return sum;
-    }
-    sum.num_residuals = st.num_rows;
-    int nfixed = 0;
-    for (char c : st.fixed) nfixed += c ? 1 : 0;
-    sum.num_parameters = st.n_dim - nfixed;
-    LinearizationT<Lazy> lin(problem, st);
-    ReducedSystemT<Lazy> rs(st, solver);
-    StateT<Lazy> state(problem, st);
-    double cost = 0;
-    auto tl = Clock::now();
-    if (!lin.evaluate(true, threads, cost)) {
-      sum.status = core::Status::numerical_failure("the residuals are not evaluable at the initial values");
-      sum.message = sum.status.message();
-      return sum;
-    }
-    sum.seconds_linearize += seconds_since(tl);
-    sum.initial_cost = sum.final_cost = cost;
-    IterationLog l0;
-    l0.cost = cost;
-    l0.seconds_total = seconds_since(t0);
-    sum.log.push_back(l0);
-    if (o.iteration_callback) o.iteration_callback(sum.log.back());
-    const Vec dfix = fixed_diagonal<Lazy>(st);
-    if (st.n_dim == 0) {
-      sum.termination = Termination::kConvergence;
-      sum.message = "no variable parameters";
-      sum.seconds_total = seconds_since(t0);
-      return sum;
-    }
-    if (kind == Kind::kGaussNewton && o.check_datum) {
-      const auto tb = Clock::now();
-      rs.build(lin, dfix, threads);
-      core::Status ds = datum_status(problem, st, rs);
-      sum.seconds_linear_solver += seconds_since(tb);
-      if (!ds.ok()) {
-        sum.status = ds;
-        sum.message = ds.message();
-        sum.seconds_total = seconds_since(t0);
-        return sum;
-      }
-    }
-    double radius = o.initial_trust_region_radius, decrease = 2.0;
-    bool relinearized = true;
-    Vec g;
-    for (int it = 1; it <= o.max_iterations; ++it) {
-      const auto ti = Clock::now();
-      IterationLog lg;
-      lg.iteration = it;
-      if (relinearized) {
-        if (o.jacobi_scaling && kind == Kind::kLevenbergMarquardt) lin.apply_jacobi_scaling(threads);
-        g = lin.gradient(threads);
-        relinearized = false;
-      }
-      const Vec& sc = lin.scale();
-      const double gmax = (g.array() / sc.array()).abs().maxCoeff();
-      lg.gradient_max_norm = gmax;
-      if (gmax <= o.gradient_tolerance) {
-        sum.termination = Termination::kConvergence;
-        sum.message = "gradient tolerance reached: max |g| = " + std::to_string(gmax);
-        break;
-      }
-      Vec D = dfix;
-      if (kind == Kind::kLevenbergMarquardt) {
-        const Vec& cn = lin.column_norms2();
-        for (Idx i = 0; i < st.n_dim; ++i)
-          if (!st.fixed[static_cast<std::size_t>(i)]) D[i] = std::clamp(cn[i], o.min_lm_diagonal, o.max_lm_diagonal) / radius;
-        lg.damping = 1.0 / radius;
-      }
-      const auto tb = Clock::now();
-      rs.build(lin, D, threads);
-      core::Status fs = rs.bad_e_block() >= 0 ? datum_status(problem, st, rs) : rs.factorize();
-      Vec dx;
-      int lin_it = 0;
-      if (fs.ok()) dx = rs.solve_step(threads, lin_it, o.pcg_max_iterations, o.pcg_relative_tolerance);
-      sum.seconds_linear_solver += seconds_since(tb);
-      lg.linear_iterations = lin_it;
-      if (!fs.ok() || !dx.allFinite()) {
-        if (kind == Kind::kGaussNewton) {
-          sum.status = fs.ok() ? core::Status::numerical_failure("non-finite Gauss-Newton step") : datum_status(problem, st, rs);
-          if (sum.status.ok()) sum.status = fs;
-          sum.termination = Termination::kFailure;
-          sum.message = sum.status.message();
-          break;
-        }
-        radius /= decrease;
-        decrease *= 2;
-        lg.step_accepted = false;
-        lg.cost = cost;
-        lg.seconds = seconds_since(ti);
-        lg.seconds_total = seconds_since(t0);
-        sum.log.push_back(lg);
-    if (o.iteration_callback) o.iteration_callback(sum.log.back());
-        ++sum.iterations;
-        if (radius < o.min_trust_region_radius) {
-          sum.termination = Termination::kFailure;
-          sum.status = core::Status::numerical_failure("trust region radius below its minimum: " + fs.message());
-          sum.message = sum.status.message();
-          break;
-        }
-        continue;
-      }
-      const double model = cost - lin.model_cost(dx, threads);
-      const Vec step = dx.cwiseProduct(sc);
-      lg.step_norm = step.norm();
-      lg.max_correction = step.cwiseAbs().maxCoeff();
-      state.save();
-      if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
-        sum.termination = Termination::kConvergence;
-        sum.message = "parameter tolerance reached: |dx| = " + std::to_string(lg.step_norm);
-        lg.cost = cost;
-        ++sum.iterations;
-        lg.seconds = seconds_since(ti);
-        lg.seconds_total = seconds_since(t0);
-        sum.log.push_back(lg);
-    if (o.iteration_callback) o.iteration_callback(sum.log.back());
-        break;
-      }
-      double factor = 1.0, new_cost = 0.0;
-      bool ok = false;
-      const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
-      for (int h = 0; h <= halvings; ++h) {
-        state.plus_from_saved(factor == 1.0 ? step : Vec(step * factor));
-        tl = Clock::now();
-        ok = lin.evaluate(false, threads, new_cost);
-        sum.seconds_linearize += seconds_since(tl);
-        if (kind == Kind::kLevenbergMarquardt || (ok && new_cost <= cost)) break;
-        factor *= 0.5;
-      }
-      const double change = ok ? cost - new_cost : -std::numeric_limits<double>::infinity();
-      lg.cost_change = change;
-      const double rho = model > 0 ? change / model : -1.0;
-      lg.relative_decrease = rho;
-      bool accept;
-      if (kind == Kind::kGaussNewton) {
-        accept = ok && new_cost <= cost;
-        lg.damping = factor;
-      } else {
-        accept = ok && rho > o.min_relative_decrease;
-      }
-      ++sum.iterations;
-      if (accept) {
-        ++sum.successful_iterations;
-        const double old = cost;
-        tl = Clock::now();
-        if (!lin.evaluate(true, threads, cost)) {
-          state.restore();
-          sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
-          sum.termination = Termination::kFailure;
-          break;
-        }
-        sum.seconds_linearize += seconds_since(tl);
-        relinearized = true;
-        if (kind == Kind::kLevenbergMarquardt) {
-          const double f = 1.0 - std::pow(2.0 * rho - 1.0, 3);
-          radius = std::min(o.max_trust_region_radius, radius / std::max(1.0 / 3.0, f));
-          decrease = 2.0;
-        }
-        lg.cost = cost;
-        lg.step_accepted = true;
-        lg.seconds = seconds_since(ti);
-        lg.seconds_total = seconds_since(t0);
-        sum.log.push_back(lg);
-    if (o.iteration_callback) o.iteration_callback(sum.log.back());
-        if (std::abs(old - cost) <= o.function_tolerance * old) {
-          sum.termination = Termination::kConvergence;
-          sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
-          break;
-        }
-        if (kind == Kind::kGaussNewton && lg.max_correction <= o.parameter_tolerance * (state.saved_max_abs() + o.parameter_tolerance)) {
-          sum.termination = Termination::kConvergence;
-          sum.message = "maximal correction below the tolerance: " + std::to_string(lg.max_correction);
-          break;
-        }
-      } else {
-        state.restore();
-        lg.cost = cost;
-        lg.step_accepted = false;
-        lg.seconds = seconds_since(ti);
-        lg.seconds_total = seconds_since(t0);
-        sum.log.push_back(lg);
-    if (o.iteration_callback) o.iteration_callback(sum.log.back());
-        if (kind == Kind::kGaussNewton) {
-          sum.termination = Termination::kConvergence;
-          sum.message = "no Gauss-Newton step (with halving) decreases the cost";
-          break;
-        }
-        radius /= decrease;
-        decrease *= 2.0;
-        if (radius < o.min_trust_region_radius) {
-          sum.termination = Termination::kConvergence;
-          sum.message = "trust region radius below its minimum";
-          break;
-        }
-      }
-    }
-    if (sum.message.empty()) {
-      sum.termination = Termination::kNoConvergence;
-      sum.message = "iteration limit " + std::to_string(o.max_iterations) + " reached";
-      sum.status = core::Status::not_converged(sum.message);
-    }
-    sum.final_cost = cost;
+  /// Defined out of class so that `extern template struct MinimizerT<void>;` (ISO_SOLVE_EXTERN_TEMPLATES,
+  /// iso/solve/instantiate.hpp) keeps the engine out of the caller's translation unit.
+  static Summary run(Problem& problem, const SolverOptions& o, Kind kind, bool schur, linear::ReducedSolver solver);
+};
+
+template <class Lazy>
+Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kind, bool schur,
+                              linear::ReducedSolver solver) {
+  Summary sum;
+  const auto t0 = Clock::now();
+  const int threads = std::max(1, o.num_threads);
+  Structure st;
+  core::Status s = build_structure<Lazy>(problem, schur, solver == linear::ReducedSolver::kDense, st);
+  if (!s.ok()) {
+    sum.status = s;
+    sum.message = s.message();
+    return sum;
+  }
+  sum.num_residuals = st.num_rows;
+  int nfixed = 0;
+  for (char c : st.fixed) nfixed += c ? 1 : 0;
+  sum.num_parameters = st.n_dim - nfixed;
+  LinearizationT<Lazy> lin(problem, st);
+  ReducedSystemT<Lazy> rs(st, solver);
+  StateT<Lazy> state(problem, st);
+  double cost = 0;
+  auto tl = Clock::now();
+  if (!lin.evaluate(true, threads, cost)) {
+    sum.status = core::Status::numerical_failure("the residuals are not evaluable at the initial values");
+    sum.message = sum.status.message();
+    return sum;
+  }
+  sum.seconds_linearize += seconds_since(tl);
+  sum.initial_cost = sum.final_cost = cost;
+  IterationLog l0;
+  l0.cost = cost;
+  l0.seconds_total = seconds_since(t0);
+  sum.log.push_back(l0);
+  if (o.iteration_callback) o.iteration_callback(sum.log.back());
+  const Vec dfix = fixed_diagonal<Lazy>(st);
+  if (st.n_dim == 0) {
+    sum.termination = Termination::kConvergence;
+    sum.message = "no variable parameters";
     sum.seconds_total = seconds_since(t0);
     return sum;
   }
-};
+  if (kind == Kind::kGaussNewton && o.check_datum) {
+    const auto tb = Clock::now();
+    rs.build(lin, dfix, threads);
+    core::Status ds = datum_status(problem, st, rs);
+    sum.seconds_linear_solver += seconds_since(tb);
+    if (!ds.ok()) {
+      sum.status = ds;
+      sum.message = ds.message();
+      sum.seconds_total = seconds_since(t0);
+      return sum;
+    }
+  }
+  double radius = o.initial_trust_region_radius, decrease = 2.0;
+  bool relinearized = true;
+  Vec g;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    const auto ti = Clock::now();
+    IterationLog lg;
+    lg.iteration = it;
+    if (relinearized) {
+      if (o.jacobi_scaling && kind == Kind::kLevenbergMarquardt) lin.apply_jacobi_scaling(threads);
+      g = lin.gradient(threads);
+      relinearized = false;
+    }
+    const Vec& sc = lin.scale();
+    const double gmax = (g.array() / sc.array()).abs().maxCoeff();
+    lg.gradient_max_norm = gmax;
+    if (gmax <= o.gradient_tolerance) {
+      sum.termination = Termination::kConvergence;
+      sum.message = "gradient tolerance reached: max |g| = " + std::to_string(gmax);
+      break;
+    }
+    Vec D = dfix;
+    if (kind == Kind::kLevenbergMarquardt) {
+      const Vec& cn = lin.column_norms2();
+      for (Idx i = 0; i < st.n_dim; ++i)
+        if (!st.fixed[static_cast<std::size_t>(i)])
+          D[i] = std::clamp(cn[i], o.min_lm_diagonal, o.max_lm_diagonal) / radius;
+      lg.damping = 1.0 / radius;
+    }
+    const auto tb = Clock::now();
+    rs.build(lin, D, threads);
+    core::Status fs = rs.bad_e_block() >= 0 ? datum_status(problem, st, rs) : rs.factorize();
+    Vec dx;
+    int lin_it = 0;
+    if (fs.ok()) dx = rs.solve_step(threads, lin_it, o.pcg_max_iterations, o.pcg_relative_tolerance);
+    sum.seconds_linear_solver += seconds_since(tb);
+    lg.linear_iterations = lin_it;
+    if (!fs.ok() || !dx.allFinite()) {
+      if (kind == Kind::kGaussNewton) {
+        sum.status = fs.ok() ? core::Status::numerical_failure("non-finite Gauss-Newton step")
+                             : datum_status(problem, st, rs);
+        if (sum.status.ok()) sum.status = fs;
+        sum.termination = Termination::kFailure;
+        sum.message = sum.status.message();
+        break;
+      }
+      radius /= decrease;
+      decrease *= 2;
+      lg.step_accepted = false;
+      lg.cost = cost;
+      lg.seconds = seconds_since(ti);
+      lg.seconds_total = seconds_since(t0);
+      sum.log.push_back(lg);
+      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      ++sum.iterations;
+      if (radius < o.min_trust_region_radius) {
+        sum.termination = Termination::kFailure;
+        sum.status =
+            core::Status::numerical_failure("trust region radius below its minimum: " + fs.message());
+        sum.message = sum.status.message();
+        break;
+      }
+      continue;
+    }
+    const double model = cost - lin.model_cost(dx, threads);
+    const Vec step = dx.cwiseProduct(sc);
+    lg.step_norm = step.norm();
+    lg.max_correction = step.cwiseAbs().maxCoeff();
+    state.save();
+    if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
+      sum.termination = Termination::kConvergence;
+      sum.message = "parameter tolerance reached: |dx| = " + std::to_string(lg.step_norm);
+      lg.cost = cost;
+      ++sum.iterations;
+      lg.seconds = seconds_since(ti);
+      lg.seconds_total = seconds_since(t0);
+      sum.log.push_back(lg);
+      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      break;
+    }
+    double factor = 1.0, new_cost = 0.0;
+    bool ok = false;
+    const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
+    for (int h = 0; h <= halvings; ++h) {
+      state.plus_from_saved(factor == 1.0 ? step : Vec(step * factor));
+      tl = Clock::now();
+      ok = lin.evaluate(false, threads, new_cost);
+      sum.seconds_linearize += seconds_since(tl);
+      if (kind == Kind::kLevenbergMarquardt || (ok && new_cost <= cost)) break;
+      factor *= 0.5;
+    }
+    const double change = ok ? cost - new_cost : -std::numeric_limits<double>::infinity();
+    lg.cost_change = change;
+    const double rho = model > 0 ? change / model : -1.0;
+    lg.relative_decrease = rho;
+    bool accept;
+    if (kind == Kind::kGaussNewton) {
+      accept = ok && new_cost <= cost;
+      lg.damping = factor;
+    } else {
+      accept = ok && rho > o.min_relative_decrease;
+    }
+    ++sum.iterations;
+    if (accept) {
+      ++sum.successful_iterations;
+      const double old = cost;
+      tl = Clock::now();
+      if (!lin.evaluate(true, threads, cost)) {
+        state.restore();
+        sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
+        sum.termination = Termination::kFailure;
+        break;
+      }
+      sum.seconds_linearize += seconds_since(tl);
+      relinearized = true;
+      if (kind == Kind::kLevenbergMarquardt) {
+        const double f = 1.0 - std::pow(2.0 * rho - 1.0, 3);
+        radius = std::min(o.max_trust_region_radius, radius / std::max(1.0 / 3.0, f));
+        decrease = 2.0;
+      }
+      lg.cost = cost;
+      lg.step_accepted = true;
+      lg.seconds = seconds_since(ti);
+      lg.seconds_total = seconds_since(t0);
+      sum.log.push_back(lg);
+      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      if (std::abs(old - cost) <= o.function_tolerance * old) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
+        break;
+      }
+      if (kind == Kind::kGaussNewton &&
+          lg.max_correction <= o.parameter_tolerance * (state.saved_max_abs() + o.parameter_tolerance)) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "maximal correction below the tolerance: " + std::to_string(lg.max_correction);
+        break;
+      }
+    } else {
+      state.restore();
+      lg.cost = cost;
+      lg.step_accepted = false;
+      lg.seconds = seconds_since(ti);
+      lg.seconds_total = seconds_since(t0);
+      sum.log.push_back(lg);
+      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      if (kind == Kind::kGaussNewton) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "no Gauss-Newton step (with halving) decreases the cost";
+        break;
+      }
+      radius /= decrease;
+      decrease *= 2.0;
+      if (radius < o.min_trust_region_radius) {
+        sum.termination = Termination::kConvergence;
+        sum.message = "trust region radius below its minimum";
+        break;
+      }
+    }
+  }
+  if (sum.message.empty()) {
+    sum.termination = Termination::kNoConvergence;
+    sum.message = "iteration limit " + std::to_string(o.max_iterations) + " reached";
+    sum.status = core::Status::not_converged(sum.message);
+  }
+  sum.final_cost = cost;
+  sum.seconds_total = seconds_since(t0);
+  return sum;
+}
 
 using Minimizer = MinimizerT<>;
+
+#ifdef ISO_SOLVE_EXTERN_TEMPLATES
+extern template struct MinimizerT<void>;
+#endif
 
 }  // namespace iso::solve::detail
