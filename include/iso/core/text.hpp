@@ -21,6 +21,8 @@
 ///   "not a number (unexpected ',5' after '1')"; readers add file, line, column, field and value
 ///   (`core::InputError`).
 /// - Nothing allocates on success except the functions returning std::string or std::vector.
+/// - `format(fmt, ...)` is printf with the "C" locale's decimal point whatever `setlocale` says
+///   (reports, exports and messages must not turn 1.5 into "1,5" inside a host application).
 ///
 /// Example:
 /// \code
@@ -35,8 +37,12 @@
 /// \endcode
 
 #include <charconv>
+#include <clocale>
+#include <cstdarg>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -209,6 +215,168 @@ inline std::string format_double(double v) {
   std::string s;
   append_double(v, &s);
   return s;
+}
+
+namespace text_detail {
+/// snprintf of one conversion `spec` with its '*' arguments, appended to out; for floating
+/// conversions the current C locale's decimal point is put back to '.'.
+template <class V>
+void format_one(std::string* out, const char* spec, int nstar, const int* star, V v, bool floating) {
+  char buf[256];
+  auto call = [&](char* b, std::size_t size) {
+    if (nstar == 0) return std::snprintf(b, size, spec, v);
+    if (nstar == 1) return std::snprintf(b, size, spec, star[0], v);
+    return std::snprintf(b, size, spec, star[0], star[1], v);
+  };
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+  int n = call(buf, sizeof buf);
+  if (n < 0) return;
+  std::string piece;
+  if (static_cast<std::size_t>(n) < sizeof buf) {
+    piece.assign(buf, static_cast<std::size_t>(n));
+  } else {
+    piece.assign(static_cast<std::size_t>(n) + 1, '\0');
+    n = call(piece.data(), piece.size());
+    piece.resize(n < 0 ? 0 : static_cast<std::size_t>(n));
+  }
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+  if (floating) {
+    const char* dp = std::localeconv()->decimal_point;
+    if (dp != nullptr && dp[0] != '\0' && std::strcmp(dp, ".") != 0) {
+      const auto at = piece.find(dp);
+      if (at != std::string::npos) piece.replace(at, std::strlen(dp), ".");
+    }
+  }
+  out->append(piece);
+}
+}  // namespace text_detail
+
+/// printf-style formatting into a std::string, independent of the C locale: the decimal point of
+/// %f %e %g %a is always '.'. Supports every C99 conversion but %n (flags - + space # 0, width and
+/// precision as digits or '*', length hh h l ll j z t L); the grouping flag ' is ignored (no
+/// thousands separators). An unknown conversion is copied to the output as written.
+inline std::string vformat(const char* fmt, std::va_list args) {
+  std::string out;
+  if (fmt == nullptr) return out;
+  const char* f = fmt;
+  while (*f != '\0') {
+    if (*f != '%') {
+      const char* lit = f;
+      while (*f != '\0' && *f != '%') ++f;
+      out.append(lit, static_cast<std::size_t>(f - lit));
+      continue;
+    }
+    if (f[1] == '%') {
+      out += '%';
+      f += 2;
+      continue;
+    }
+    const char* start = f++;
+    char spec[40];
+    std::size_t k = 0;
+    spec[k++] = '%';
+    auto keep = [&](char c) {
+      if (k + 2 < sizeof spec) spec[k++] = c;
+    };
+    while (*f != '\0' && std::strchr("-+ #0'", *f) != nullptr) {
+      if (*f != '\'') keep(*f);
+      ++f;
+    }
+    int star[2] = {0, 0};
+    int nstar = 0;
+    auto width_or_precision = [&]() {
+      if (*f == '*') {
+        star[nstar++] = va_arg(args, int);
+        keep('*');
+        ++f;
+      } else {
+        while (*f >= '0' && *f <= '9') keep(*f++);
+      }
+    };
+    width_or_precision();
+    if (*f == '.') {
+      keep(*f++);
+      width_or_precision();
+    }
+    enum class Len { kNone, kHH, kH, kL, kLL, kJ, kZ, kT, kLD } len = Len::kNone;
+    if (f[0] == 'h' && f[1] == 'h') len = Len::kHH, keep('h'), keep('h'), f += 2;
+    else if (f[0] == 'l' && f[1] == 'l') len = Len::kLL, keep('l'), keep('l'), f += 2;
+    else if (*f == 'h') len = Len::kH, keep(*f++);
+    else if (*f == 'l') len = Len::kL, keep(*f++);
+    else if (*f == 'j') len = Len::kJ, keep(*f++);
+    else if (*f == 'z') len = Len::kZ, keep(*f++);
+    else if (*f == 't') len = Len::kT, keep(*f++);
+    else if (*f == 'L') len = Len::kLD, keep(*f++);
+    const char conv = *f;
+    if (conv == '\0') {
+      out.append(start);
+      break;
+    }
+    ++f;
+    keep(conv);
+    spec[k] = '\0';
+    switch (conv) {
+      case 'd':
+      case 'i':
+        if (len == Len::kL) text_detail::format_one(&out, spec, nstar, star, va_arg(args, long), false);
+        else if (len == Len::kLL) text_detail::format_one(&out, spec, nstar, star, va_arg(args, long long), false);
+        else if (len == Len::kJ) text_detail::format_one(&out, spec, nstar, star, va_arg(args, std::intmax_t), false);
+        else if (len == Len::kZ || len == Len::kT) text_detail::format_one(&out, spec, nstar, star, va_arg(args, std::ptrdiff_t), false);
+        else text_detail::format_one(&out, spec, nstar, star, va_arg(args, int), false);
+        break;
+      case 'u':
+      case 'o':
+      case 'x':
+      case 'X':
+        if (len == Len::kL) text_detail::format_one(&out, spec, nstar, star, va_arg(args, unsigned long), false);
+        else if (len == Len::kLL) text_detail::format_one(&out, spec, nstar, star, va_arg(args, unsigned long long), false);
+        else if (len == Len::kJ) text_detail::format_one(&out, spec, nstar, star, va_arg(args, std::uintmax_t), false);
+        else if (len == Len::kZ || len == Len::kT) text_detail::format_one(&out, spec, nstar, star, va_arg(args, std::size_t), false);
+        else text_detail::format_one(&out, spec, nstar, star, va_arg(args, unsigned), false);
+        break;
+      case 'c':
+        text_detail::format_one(&out, spec, nstar, star, va_arg(args, int), false);
+        break;
+      case 'f':
+      case 'F':
+      case 'e':
+      case 'E':
+      case 'g':
+      case 'G':
+      case 'a':
+      case 'A':
+        if (len == Len::kLD) text_detail::format_one(&out, spec, nstar, star, va_arg(args, long double), true);
+        else text_detail::format_one(&out, spec, nstar, star, va_arg(args, double), true);
+        break;
+      case 's':
+        text_detail::format_one(&out, spec, nstar, star, va_arg(args, const char*), false);
+        break;
+      case 'p':
+        text_detail::format_one(&out, spec, nstar, star, va_arg(args, void*), false);
+        break;
+      default:
+        out.append(start, static_cast<std::size_t>(f - start));
+    }
+  }
+  return out;
+}
+
+/// printf-style formatting, locale independent (see vformat), e.g.
+/// `format("%.3f m", 1.5)` is "1.500 m" also after `setlocale(LC_ALL, "de_DE.UTF-8")`.
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+inline std::string format(const char* fmt, ...) {
+  std::va_list args;
+  va_start(args, fmt);
+  std::string out = vformat(fmt, args);
+  va_end(args);
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------

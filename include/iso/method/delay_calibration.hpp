@@ -44,7 +44,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -55,6 +54,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation.hpp"
@@ -437,13 +437,13 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
     res.notes.push_back("no velocities: ground-speed variation not assessed");
   }
   auto warn = [&](std::string id, std::string msg) { res.warnings.push_back({std::move(id), std::move(msg)}); };
-  char buf[320];
+  std::string buf;
   const bool slow_variation = !speeds.empty() && res.speed_std_mps < options.min_speed_std_mps;
   if (slow_variation) {
-    std::snprintf(buf, sizeof buf,
-                  "ground speed %.2f +- %.2f m/s (%.2f .. %.2f): variation below %.2f m/s; a delay acts like a constant "
-                  "along-track offset (fly with and against the wind, vary the speed)",
-                  res.speed_mean_mps, res.speed_std_mps, res.speed_min_mps, res.speed_max_mps, options.min_speed_std_mps);
+    buf = core::format(
+        "ground speed %.2f +- %.2f m/s (%.2f .. %.2f): variation below %.2f m/s; a delay acts like a constant "
+        "along-track offset (fly with and against the wind, vary the speed)",
+        res.speed_mean_mps, res.speed_std_mps, res.speed_min_mps, res.speed_max_mps, options.min_speed_std_mps);
     warn("ground_speed_variation_small", buf);
   }
   std::vector<std::string> free_correlated;
@@ -477,7 +477,7 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
         res.delay_correlations.push_back(c);
   }
   for (const auto& c : res.delay_correlations) {
-    std::snprintf(buf, sizeof buf, "rho(%s, %s) = %.3f", c.a.c_str(), c.b.c_str(), c.rho);
+    buf = core::format("rho(%s, %s) = %.3f", c.a.c_str(), c.b.c_str(), c.rho);
     warn("delay_correlated", buf);
     if (std::abs(c.rho) > max_rho) {
       max_rho = std::abs(c.rho);
@@ -492,8 +492,8 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
       msg += free_correlated.size() > 1 ? " are free" : " is free";
     }
     if (max_rho >= options.max_correlation) {
-      std::snprintf(buf, sizeof buf, "%s|rho(dt, %s)| = %.3f >= %.3f", slow_variation ? "; " : "", max_with.c_str(), max_rho,
-                    options.max_correlation);
+      buf = core::format("%s|rho(dt, %s)| = %.3f >= %.3f", slow_variation ? "; " : "", max_with.c_str(), max_rho,
+                         options.max_correlation);
       msg += buf;
     }
     warn("delay_not_observable", msg);
@@ -528,10 +528,10 @@ core::Result<DelayCalibrationResult> calibrate_delay(const ImageBlock& block, co
 /// Tab. 7.18: method, observations, dt and sigma (ms), passes, warnings.
 inline std::string format_delay_table(const std::vector<DelayCalibrationResult>& rows) {
   std::string s = "Method  Observations    Time delay [ms]   sigma [ms]  passes  warnings\n";
-  char buf[256];
+  std::string buf;
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-6s  %-14s  %15.2f   %10.2f  %6d  ", roman(r.method), observations_of(r.method), 1e3 * r.delay_s,
-                  1e3 * r.sigma_s, r.iterations);
+    buf = core::format("%-6s  %-14s  %15.2f   %10.2f  %6d  ", roman(r.method), observations_of(r.method), 1e3 * r.delay_s,
+                       1e3 * r.sigma_s, r.iterations);
     s += buf;
     for (std::size_t k = 0; k < r.warnings.size(); ++k) s += (k ? ", " : "") + r.warnings[k].id;
     if (r.warnings.empty()) s += "-";

@@ -34,12 +34,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation.hpp"
 #include "iso/method/orientation_result.hpp"
@@ -234,7 +234,7 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
         arg = i;
       }
     }
-    char buf[256];
+    std::string buf;
     const bool significant = s.max_t >= o.significance;
     const bool changes = s.relative_rms_decrease >= o.min_relative_rms_decrease;
     s.kept = significant && changes;
@@ -246,21 +246,19 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
         const std::string& nm = s.io[static_cast<std::size_t>(i)].name;
         if ((c.a == nm || c.b == nm) && std::abs(c.rho) > best) {
           best = std::abs(c.rho);
-          char rb[32];
-          std::snprintf(rb, sizeof rb, " (rho %.2f)", c.rho);
-          corr = (c.a == nm ? c.b : c.a) + rb;
+          corr = (c.a == nm ? c.b : c.a) + core::format(" (rho %.2f)", c.rho);
         }
       }
     const std::string& argname = s.io[static_cast<std::size_t>(arg)].name;
     if (!significant)
-      std::snprintf(buf, sizeof buf, "dropped: not significant, t(%s) = %.2f < %.2f; dRMS %.2f %%", argname.c_str(),
-                    s.max_t, o.significance, 100 * s.relative_rms_decrease);
+      buf = core::format("dropped: not significant, t(%s) = %.2f < %.2f; dRMS %.2f %%", argname.c_str(),
+                         s.max_t, o.significance, 100 * s.relative_rms_decrease);
     else if (!changes)
-      std::snprintf(buf, sizeof buf, "dropped: t(%s) = %.1f but the residuals do not change, dRMS %.2f %% < %.2f %%",
-                    argname.c_str(), s.max_t, 100 * s.relative_rms_decrease, 100 * o.min_relative_rms_decrease);
+      buf = core::format("dropped: t(%s) = %.1f but the residuals do not change, dRMS %.2f %% < %.2f %%",
+                         argname.c_str(), s.max_t, 100 * s.relative_rms_decrease, 100 * o.min_relative_rms_decrease);
     else
-      std::snprintf(buf, sizeof buf, "kept: t(%s) = %.1f >= %.2f, dRMS %.2f %%", argname.c_str(), s.max_t,
-                    o.significance, 100 * s.relative_rms_decrease);
+      buf = core::format("kept: t(%s) = %.1f >= %.2f, dRMS %.2f %%", argname.c_str(), s.max_t,
+                         o.significance, 100 * s.relative_rms_decrease);
     s.reason = buf;
     if (!corr.empty()) s.reason += "; most correlated with " + corr;
     if (s.kept) {

@@ -1,10 +1,12 @@
 #pragma once
 /// \file
-/// Number formatting for planning messages and text exports (C locale).
+/// Number formatting for planning messages and text exports ('.' decimal point whatever the C
+/// locale, core::format).
 
 #include <cmath>
-#include <cstdio>
 #include <string>
+
+#include "iso/core/text.hpp"
 
 namespace iso::planning::detail {
 
@@ -12,16 +14,12 @@ namespace iso::planning::detail {
 inline std::string num(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return core::format("%.6g", v);
 }
 
 /// Fixed-point text with `decimals` digits (coordinates in exports).
 inline std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return core::format("%.*f", decimals, v);
 }
 
 }  // namespace iso::planning::detail

@@ -1,29 +1,24 @@
 #pragma once
-// Private helpers of module report: printf-style formatting into std::string, XML escaping.
+// Private helpers of module report: printf-style formatting into std::string (locale independent),
+// XML escaping.
 #include <cmath>
 #include <cstdarg>
-#include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "iso/core/text.hpp"
+
 namespace iso::report::detail {
 
+/// printf-style, with '.' as decimal point whatever the C locale (core::format).
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
 inline std::string fmt(const char* format, ...) {
-  char buf[512];
-  va_list args;
+  std::va_list args;
   va_start(args, format);
-  const int n = std::vsnprintf(buf, sizeof buf, format, args);
+  std::string out = core::vformat(format, args);
   va_end(args);
-  if (n < 0) return {};
-  if (static_cast<std::size_t>(n) < sizeof buf) return std::string(buf, static_cast<std::size_t>(n));
-  std::string out(static_cast<std::size_t>(n) + 1, '\0');
-  va_start(args, format);
-  std::vsnprintf(out.data(), out.size(), format, args);
-  va_end(args);
-  out.resize(static_cast<std::size_t>(n));
   return out;
 }
 
