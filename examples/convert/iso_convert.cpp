@@ -80,19 +80,18 @@ int convert_stream(std::istream& in, const std::string& source, const geo::Crs& 
     std::string error;
     std::size_t n_numbers = 0;
     for (std::size_t k = 0; k < tokens.size(); ++k) {
-      char* end = nullptr;
-      const double v = std::strtod(tokens[k].c_str(), &end);
-      if (end == tokens[k].c_str() || *end != '\0') {
+      const auto parsed = core::parse_double(tokens[k]);  // locale independent, the whole token
+      if (!parsed) {
         if (k == 2) {  // a non-numeric third field is a comment: z = 0
           rest = tokens[k] + (rest.empty() ? "" : " " + rest);
           break;
         }
         error = core::InputError{source, line_no, static_cast<int>(k + 1), field_names[k], tokens[k],
-                                 "not a number"}.what();
+                                 parsed.status().message()}.what();
         ok = false;
         break;
       }
-      c[static_cast<int>(k)] = v;
+      c[static_cast<int>(k)] = *parsed;
       ++n_numbers;
     }
     if (ok && n_numbers < 2) {

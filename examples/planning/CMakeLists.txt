@@ -4,7 +4,7 @@ iso_add_example(corridor_plan corridor_plan.cpp LIBS iso::planning Eigen3::Eigen
 iso_add_example(gnss_visibility gnss_visibility.cpp LIBS iso::planning Eigen3::Eigen)
 iso_add_example(accuracy_prediction accuracy_prediction.cpp LIBS iso::planning iso_example_orient)
 if(TARGET nlohmann_json::nlohmann_json)
-  iso_add_example(iso_plan iso_plan.cpp LIBS iso::planning Eigen3::Eigen nlohmann_json::nlohmann_json
+  iso_add_example(iso_plan iso_plan.cpp LIBS iso::planning iso::io Eigen3::Eigen nlohmann_json::nlohmann_json
                   ARGS "${CMAKE_CURRENT_SOURCE_DIR}/block_config.json" --out "${CMAKE_CURRENT_BINARY_DIR}/iso_plan_out")
   if(ISO_BUILD_TESTS)
     # Bad input: a GSD the camera cannot reach below the platform's 150 m limit: exit code 1, the

@@ -9,19 +9,17 @@
 // written only when the whole plan succeeded. Exit codes: 0 ok, 1 input error (config, a value beyond
 // a limit: the message names the value and the limit), 2 an output file cannot be written.
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "iso/io/elevation_grid.hpp"
 #include "iso/planning/corridor.hpp"
 #include "iso/planning/export.hpp"
 #include "iso/planning/flight_pattern.hpp"
@@ -72,48 +70,8 @@ std::vector<std::pair<double, double>> lat_lon_list(const json& j, const char* k
   return out;
 }
 
-/// ESRI ASCII grid (cell centres as nodes, NODATA -> NaN).
-iso::frames::ElevationGrid read_asc(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail("dem: cannot open '" + path + "'");
-  int cols = 0, rows = 0;
-  double xll = 0, yll = 0, cell = 0, nodata = -9999;
-  bool x_centre = false, y_centre = false;
-  std::vector<double> h;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    std::istringstream ls(line);
-    std::string key;
-    if (!(ls >> key)) continue;
-    if (!std::isalpha(static_cast<unsigned char>(key[0]))) {
-      std::istringstream data(line);
-      std::string tok;
-      while (data >> tok) {
-        char* end = nullptr;
-        const double v = std::strtod(tok.c_str(), &end);
-        if (*end != '\0') fail("dem: " + path + ":" + std::to_string(line_no) + ": '" + tok + "' is not a number");
-        h.push_back(v == nodata ? std::numeric_limits<double>::quiet_NaN() : v);
-      }
-      continue;
-    }
-    for (auto& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    double v = 0;
-    if (!(ls >> v)) fail("dem: " + path + ":" + std::to_string(line_no) + ": header '" + key + "' without a number");
-    if (key == "ncols") cols = static_cast<int>(v);
-    else if (key == "nrows") rows = static_cast<int>(v);
-    else if (key == "xllcorner") xll = v;
-    else if (key == "xllcenter") xll = v, x_centre = true;
-    else if (key == "yllcorner") yll = v;
-    else if (key == "yllcenter") yll = v, y_centre = true;
-    else if (key == "cellsize") cell = v;
-    else if (key == "nodata_value") nodata = v;
-    else fail("dem: " + path + ":" + std::to_string(line_no) + ": unknown header '" + key + "'");
-  }
-  const double x0 = x_centre ? xll : xll + 0.5 * cell, ys = y_centre ? yll : yll + 0.5 * cell;
-  return need(iso::frames::ElevationGrid::create(x0, ys + (rows - 1) * cell, cell, -cell, cols, rows, std::move(h)), "dem " + path);
-}
+/// ESRI ASCII grid (io::read_esri_ascii_grid: cell centres as nodes, NODATA -> NaN).
+iso::frames::ElevationGrid read_asc(const std::string& path) { return need(iso::io::read_esri_ascii_grid(path), "dem"); }
 
 struct Output {
   std::vector<std::pair<std::string, std::string>> files;  // name, content

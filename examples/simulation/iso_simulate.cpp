@@ -39,6 +39,7 @@
 #include <system_error>
 #include <vector>
 
+#include "iso/core/text.hpp"
 #include "iso/io/elevation_grid.hpp"
 #include "iso/io/project.hpp"
 #include "iso/simulation/block_simulator.hpp"
@@ -62,10 +63,9 @@ void usage(std::FILE* f) {
 /// A finite number with |value| <= max_abs; `range` is the domain for the message.
 double parse_double(const std::string& option, const char* text, double max_abs, const char* range) {
   const std::string s(text);
-  char* end = nullptr;
-  const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-    fail("option " + option + ": value '" + s + "' is not a finite number");
+  const auto parsed = iso::core::parse_double(s);  // locale independent, the whole text
+  if (!parsed) fail("option " + option + ": value '" + s + "' is not a finite number (" + parsed.status().message() + ")");
+  const double v = *parsed;
   if (std::abs(v) > max_abs) fail("option " + option + ": value '" + s + "' out of range " + range);
   return v;
 }
