@@ -1,15 +1,16 @@
 // iso_calibrate: camera calibration from target observations (OpenCV's calibrateCamera in iso).
-// Estimated: fx fy cx cy, OpenCV distortion (k1 k2 p1 p2 k3, or k1..k6 with opencv-rational) and one
-// pose per view; fixed: the target coordinates, s1..s4, and whatever the options fix. Observations:
+// Estimated: fx fy cx cy, OpenCV distortion (k1 k2 p1 p2 k3, or k1..k6 with opencv-rational, or the
+// fisheye k1..k4 of cv::fisheye) and one pose per view; fixed: the target coordinates, s1..s4, and whatever the options fix. Observations:
 // pixel coordinates of known target points (closed-form Zhang / DLT start, see
 // iso/method/planar_calibration.hpp). Backend: Levenberg-Marquardt with a dense LDLT.
 //
 //   iso_calibrate camera OBS --model NAME [--fix-aspect-ratio] [--fix-principal-point]
-//                 [--zero-tangential] [--fix-k3] [--json]
+//                 [--zero-tangential] [--fix-k3] [--fix-k4] [--json]
 //
 // OBS: one line per observation `image_id point_id X Y Z u v` (target coordinates in any unit,
 // pixels with OpenCV's convention: the centre of the top-left pixel is (0, 0)); `#` starts a comment.
-// Models: opencv (fx fy cx cy k1 k2 p1 p2 k3), opencv-rational (+ k4 k5 k6).
+// Models: opencv (fx fy cx cy k1 k2 p1 p2 k3), opencv-rational (+ k4 k5 k6), fisheye (fx fy cx cy
+// k1 k2 k3 k4: equidistant + Kannala-Brandt, cv::fisheye; --zero-tangential does not apply).
 // Output: a table; with --json the last line is one JSON object
 //   {"rms_px": ..., "parameters": {"fx": {"value": ..., "sigma": ...}, ...}, "per_view_rms_px": [...],
 //    "views": ["id", ...], "num_points": N, "sigma0": ..., "correlations": [...]}
@@ -37,8 +38,8 @@ namespace m = iso::method;
 
 int usage() {
   std::fprintf(stderr,
-               "usage: iso_calibrate camera OBS --model opencv|opencv-rational [--fix-aspect-ratio] "
-               "[--fix-principal-point] [--zero-tangential] [--fix-k3] [--json]\n");
+               "usage: iso_calibrate camera OBS --model opencv|opencv-rational|fisheye [--fix-aspect-ratio] "
+               "[--fix-principal-point] [--zero-tangential] [--fix-k3] [--fix-k4] [--json]\n");
   return 1;
 }
 
@@ -150,6 +151,7 @@ int main(int argc, char** argv) {
     else if (a == "--fix-principal-point") o.fix_principal_point = true;
     else if (a == "--zero-tangential") o.zero_tangential = true;
     else if (a == "--fix-k3") o.fix_k3 = true;
+    else if (a == "--fix-k4") o.fix_k4 = true;
     else if (a == "--json") json = true;
     else {
       std::fprintf(stderr, "iso_calibrate: unknown argument '%s'\n", a.c_str());
@@ -158,8 +160,18 @@ int main(int argc, char** argv) {
   }
   if (model == "opencv-rational") {
     o.rational_model = true;
+  } else if (model == "fisheye") {
+    o.lens = m::TargetLensModel::kFisheye;
+    if (o.zero_tangential) {
+      std::fprintf(stderr, "iso_calibrate: --zero-tangential does not apply to --model fisheye (no tangential terms)\n");
+      return 1;
+    }
   } else if (model != "opencv") {
-    std::fprintf(stderr, "iso_calibrate: --model '%s' unknown; models: opencv, opencv-rational\n", model.c_str());
+    std::fprintf(stderr, "iso_calibrate: --model '%s' unknown; models: opencv, opencv-rational, fisheye\n", model.c_str());
+    return 1;
+  }
+  if (o.fix_k4 && model == "opencv") {
+    std::fprintf(stderr, "iso_calibrate: --fix-k4 needs --model opencv-rational or fisheye (opencv has no k4)\n");
     return 1;
   }
   auto obs = read_obs(obs_path);

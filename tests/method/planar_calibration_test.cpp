@@ -292,3 +292,105 @@ TEST_CASE("planar calibration: degenerate inputs give errors naming the cause") 
     CHECK(contains(r.status().message(), "non-finite"));
   }
 }
+
+namespace {
+/// OpenCV's fisheye projection written out (cv::fisheye docs), independent of the library's stages.
+bool fisheye_pixel(const std::array<double, 4>& k, const std::array<double, 4>& d, const Eigen::Vector3d& xc,
+                   Eigen::Vector2d& uv) {
+  const double rho = std::hypot(xc.x(), xc.y());
+  const double theta = std::atan2(rho, xc.z());
+  const double t2 = theta * theta;
+  const double theta_d = theta * (1 + d[0] * t2 + d[1] * t2 * t2 + d[2] * t2 * t2 * t2 + d[3] * t2 * t2 * t2 * t2);
+  const double s = rho > 0 ? theta_d / rho : 1.0 / xc.z();
+  uv = Eigen::Vector2d(k[0] * s * xc.x() + k[2], k[1] * s * xc.y() + k[3]);
+  return xc.z() > 0;
+}
+
+/// 9 x 6 board (30 mm) close to a 640 x 480 fisheye camera: rays up to ~60 deg off axis.
+std::vector<m::TargetObservation> observe_fisheye(const std::array<double, 4>& k, const std::array<double, 4>& d,
+                                                  double noise_px, unsigned seed) {
+  Truth tr;
+  add_views(tr, {{25, 0, 0, 0.16}, {-25, 5, 10, 0.17}, {0, 30, -5, 0.15}, {5, -30, 5, 0.16}, {20, 20, 30, 0.20},
+                 {-20, -20, -20, 0.18}, {15, -15, 80, 0.17}, {-10, 25, -60, 0.15}, {30, 10, 0, 0.22},
+                 {-5, -10, 45, 0.14}, {0, 0, 0, 0.13}, {35, -20, 15, 0.19}});
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<m::TargetObservation> obs;
+  for (std::size_t j = 0; j < tr.r.size(); ++j)
+    for (int a = 0; a < 9; ++a)
+      for (int b = 0; b < 6; ++b) {
+        const Eigen::Vector3d x(0.03 * a, 0.03 * b, 0.0);
+        Eigen::Vector2d uv;
+        if (!fisheye_pixel(k, d, tr.r[j] * x + tr.t[j], uv)) continue;
+        if (uv.x() < 0 || uv.x() > 639 || uv.y() < 0 || uv.y() > 479) continue;
+        m::TargetObservation o;
+        o.image = "view" + std::to_string(j);
+        o.point = std::to_string(a) + "_" + std::to_string(b);
+        o.x_in_target = x;
+        o.uv_px = uv + noise_px * Eigen::Vector2d(g(rng), g(rng));
+        obs.push_back(o);
+      }
+  return obs;
+}
+}  // namespace
+
+TEST_CASE("planar calibration: fisheye model (cv::fisheye) recovers K and k1..k4 from a pinhole start") {
+  const std::array<double, 4> k{300.0, 298.0, 321.0, 242.0};
+  const std::array<double, 4> d{0.06, -0.03, 0.012, -0.004};
+  m::PlanarCalibrationOptions o;
+  o.lens = m::TargetLensModel::kFisheye;
+  const char* names[8] = {"fx", "fy", "cx", "cy", "k1", "k2", "k3", "k4"};
+  auto truth = [&](int i) { return i < 4 ? k[static_cast<std::size_t>(i)] : d[static_cast<std::size_t>(i - 4)]; };
+  {
+    const auto obs = observe_fisheye(k, d, 0.0, 1);
+    double max_theta = 0;  // the data reach far off axis, where fisheye and pinhole differ
+    for (const auto& x : obs)
+      max_theta = std::max(max_theta, std::hypot((x.uv_px.x() - k[2]) / k[0], (x.uv_px.y() - k[3]) / k[1]));
+    CHECK(max_theta > 0.9);
+    auto r = m::calibrate_planar(obs, o, backend());
+    REQUIRE(r.ok());
+    CHECK(r->lens == m::TargetLensModel::kFisheye);
+    REQUIRE(r->parameters.size() == 8);
+    for (int i = 0; i < 8; ++i) {
+      INFO(names[i], " = ", r->parameters[static_cast<std::size_t>(i)].value, " truth ", truth(i));
+      CHECK(r->parameters[static_cast<std::size_t>(i)].name == names[i]);
+      CHECK(std::abs(r->parameters[static_cast<std::size_t>(i)].value - truth(i)) < 1e-6 * std::max(1.0, std::abs(truth(i))));
+    }
+    CHECK(r->rms_px < 1e-6);
+    // the pinhole closed form alone is far off on these rays; the equidistant passes bring it close
+    CHECK(std::abs(r->initial.focal_centre[0] - k[0]) < 0.05 * k[0]);
+    // the perspective OpenCV model (k1 k2 p1 p2 k3) cannot represent these rays exactly: measured
+    // 0.075 px of systematic residual here, against < 1e-6 px with the fisheye model
+    auto pin = m::calibrate_planar(obs, {}, backend());
+    if (pin.ok()) CHECK(pin->rms_px > 0.01);
+  }
+  const auto obs = observe_fisheye(k, d, 0.2, 9);
+  auto r = m::calibrate_planar(obs, o, backend());
+  REQUIRE(r.ok());
+  CHECK(r->sigma0 == doctest::Approx(0.2).epsilon(0.15));
+  for (int i = 0; i < 8; ++i) {
+    const auto& p = r->parameters[static_cast<std::size_t>(i)];
+    INFO(p.name, " = ", p.value, " +- ", p.sigma, " truth ", truth(i));
+    CHECK(p.free);
+    CHECK(std::abs(p.value - truth(i)) < 3.0 * p.sigma);
+  }
+  // fix_k4: k4 = 0, not a parameter; the others still estimated
+  o.fix_k4 = true;
+  auto f4 = m::calibrate_planar(obs, o, backend());
+  REQUIRE(f4.ok());
+  CHECK(f4->distortion[3] == 0.0);
+  CHECK_FALSE(f4->parameters[7].free);
+  CHECK(f4->parameters[6].free);
+  // options that do not exist for the fisheye model are errors naming them
+  m::PlanarCalibrationOptions bad;
+  bad.lens = m::TargetLensModel::kFisheye;
+  bad.rational_model = true;
+  auto e1 = m::calibrate_planar(obs, bad, backend());
+  REQUIRE_FALSE(e1.ok());
+  CHECK(contains(e1.status().message(), "rational_model does not apply to the fisheye model"));
+  bad.rational_model = false;
+  bad.zero_tangential = true;
+  auto e2 = m::calibrate_planar(obs, bad, backend());
+  REQUIRE_FALSE(e2.ok());
+  CHECK(contains(e2.status().message(), "zero_tangential does not apply to the fisheye model"));
+}

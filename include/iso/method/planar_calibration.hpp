@@ -3,12 +3,16 @@
 /// Target calibration of a computer-vision camera (OpenCV's calibrateCamera, pixels): observations
 /// of known target points (chessboard / ChArUco corners, or a 3D target field) in several views ->
 /// intrinsics fx fy cx cy, OpenCV distortion (camera::distortion::OpenCv: k1 k2 p1 p2 k3 [k4 k5 k6])
-/// and one pose per view, by a bundle adjustment with the target points fixed.
+/// or, with `lens = TargetLensModel::kFisheye`, OpenCV's fisheye model (cv::fisheye::calibrate:
+/// camera::projection::Equidistant + camera::distortion::KannalaBrandt k1 k2 k3 k4), and one pose
+/// per view, by a bundle adjustment with the target points fixed.
 ///
 /// Model (camera::OpenCvCamera = Perspective -> OpenCv -> FocalCentre, camera looks along +z, pixel
 /// coordinates with OpenCV's convention: the centre of the top-left pixel is (0, 0)):
 ///   x_cam = R(w_j) X_i + t_j,   (x, y) = (x_cam/z_cam, y_cam/z_cam),   (x', y') = OpenCv(x, y; k, p)
 ///   u = fx x' + cx,   v = fy y' + cy,      residual = ([u v] - [u v]_measured) / sigma_px.
+/// Fisheye: theta = atan2(|(x_cam, y_cam)|, z_cam), theta_d = theta (1 + k1 theta² + k2 theta⁴ +
+///   k3 theta⁶ + k4 theta⁸), (x', y') = theta_d (x_cam, y_cam) / |(x_cam, y_cam)|, then u, v as above.
 ///
 /// Initialisation, closed form (no approximate values needed):
 /// - planar target (all points on one plane, detected by the singular values of the centred target
@@ -21,11 +25,15 @@
 ///   points), K_j from the Cholesky factor of (M Mᵀ)⁻¹, K the mean of the K_j, poses from K⁻¹ P_j;
 /// - distortion starts at zero. `initial_intrinsics` replaces the closed-form K (OpenCV's
 ///   CALIB_USE_INTRINSIC_GUESS); the poses are then still closed form.
+/// - fisheye: the pinhole closed form above is applied to the pixels mapped from the equidistant to
+///   the perspective image with the current K (r_persp = f tan(r / f), f = sqrt(fx fy)), repeated
+///   `fisheye_init_passes` times; the first pass uses the measured pixels.
 ///
 /// Options (OpenCV flags): fix_aspect_ratio (fx/fy = aspect_ratio, fy not a parameter),
 /// fix_principal_point (at `initial_intrinsics` when given, else at the closed-form estimate),
-/// zero_tangential (p1 = p2 = 0), fix_k3 (k3 = 0), rational_model (k4 k5 k6 free). The thin-prism
-/// terms s1..s4 are always 0.
+/// zero_tangential (p1 = p2 = 0), fix_k3 (k3 = 0), fix_k4 (k4 = 0: rational or fisheye model),
+/// rational_model (k4 k5 k6 free). The thin-prism terms s1..s4 are always 0. zero_tangential and
+/// rational_model do not exist for the fisheye model and are rejected there.
 ///
 /// Output: rms_px = sqrt(Σ |r_i|² / N) over the N points (what cv::calibrateCamera returns),
 /// per-view RMS sqrt(Σ_view |r_i|² / N_view), parameters with a-posteriori sigmas
@@ -63,7 +71,9 @@
 #include <utility>
 #include <vector>
 
+#include "iso/camera/distortion/kannala_brandt.hpp"
 #include "iso/camera/distortion/open_cv.hpp"
+#include "iso/camera/projection/equidistant.hpp"
 #include "iso/camera/intrinsics/focal_centre.hpp"
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/scalar_traits.hpp"
@@ -85,12 +95,21 @@ struct TargetObservation {
   Eigen::Vector2d uv_px = Eigen::Vector2d::Zero();
 };
 
+/// Lens model of the target calibration.
+enum class TargetLensModel {
+  kOpenCv,   ///< perspective + OpenCV distortion (k1 k2 p1 p2 k3 [k4 k5 k6]); cv::calibrateCamera
+  kFisheye,  ///< equidistant + Kannala-Brandt (k1 k2 k3 k4); cv::fisheye::calibrate
+};
+
 struct PlanarCalibrationOptions {
+  TargetLensModel lens = TargetLensModel::kOpenCv;
   bool fix_aspect_ratio = false;  ///< fx / fy = aspect_ratio (CALIB_FIX_ASPECT_RATIO)
   double aspect_ratio = 1.0;      ///< fx / fy when fixed
   bool fix_principal_point = false;  ///< CALIB_FIX_PRINCIPAL_POINT
   bool zero_tangential = false;   ///< p1 = p2 = 0 (CALIB_ZERO_TANGENT_DIST)
   bool fix_k3 = false;            ///< k3 = 0 (CALIB_FIX_K3)
+  bool fix_k4 = false;            ///< k4 = 0 (CALIB_FIX_K4; rational and fisheye models)
+  int fisheye_init_passes = 3;    ///< fisheye: closed-form passes on equidistant-to-perspective pixels
   bool rational_model = false;    ///< k4 k5 k6 free (CALIB_RATIONAL_MODEL)
   /// fx fy cx cy [px] replacing the closed-form K (CALIB_USE_INTRINSIC_GUESS).
   std::optional<std::array<double, 4>> initial_intrinsics;
@@ -118,15 +137,18 @@ struct PlanarInitialisation {
 };
 
 struct PlanarCalibration {
+  TargetLensModel lens = TargetLensModel::kOpenCv;
   std::array<double, 4> focal_centre{};  ///< fx fy cx cy [px]
-  std::array<double, 12> distortion{};   ///< OpenCV distCoeffs order k1 k2 p1 p2 k3 k4 k5 k6 s1..s4
+  /// kOpenCv: OpenCV distCoeffs order k1 k2 p1 p2 k3 k4 k5 k6 s1..s4; kFisheye: k1 k2 k3 k4 (rest 0)
+  std::array<double, 12> distortion{};
   std::vector<TargetView> views;
   PlanarInitialisation initial;
   double rms_px = 0.0;   ///< sqrt(Σ |r_i|² / N), as cv::calibrateCamera
   int num_points = 0;    ///< N
   double sigma0 = 0.0;   ///< ŝ0 of the whitened residuals (eq 4.10.8)
   int redundancy = 0;    ///< 2N - u
-  /// fx fy cx cy k1 k2 p1 p2 k3 (+ k4 k5 k6 with the rational model); fixed ones have sigma 0.
+  /// fx fy cx cy k1 k2 p1 p2 k3 (+ k4 k5 k6 with the rational model), fisheye fx fy cx cy k1 k2 k3 k4;
+  /// fixed ones have sigma 0.
   std::vector<ParameterEstimate> parameters;
   std::vector<Correlation> correlations;  ///< |rho| >= threshold among the free parameters
   solve::Summary summary;
@@ -135,8 +157,10 @@ struct PlanarCalibration {
 namespace detail {
 
 /// Reprojection of one fixed target point into a view (whitened by sigma_px). Blocks: FocalCentre
-/// (fx fy cx cy), OpenCv (12), view rotation (SO(3) angle-axis), view translation.
-struct TargetReprojection {
+/// (fx fy cx cy), distortion (12: OpenCv, or KannalaBrandt in the first 4 when kFisheye), view
+/// rotation (SO(3) angle-axis), view translation.
+template <bool kFisheye>
+struct TargetReprojectionT {
   static constexpr int kNumResiduals = 2;
   using Blocks = std::tuple<core::Block<4>, core::Block<12>, core::Block<3, core::ManifoldKind::kSO3>, core::Block<3>>;
   Eigen::Vector3d x_in_target;
@@ -151,9 +175,15 @@ struct TargetReprojection {
     lie::so3_rotate(w, x, xc);
     for (int i = 0; i < 3; ++i) xc[i] += t[i];
     if (!(core::value_of(xc[2]) > 0)) return false;
-    const T n[2] = {xc[0] / xc[2], xc[1] / xc[2]};
     T d[2];
-    if (!camera::distortion::OpenCv::closed_form(n, dist, d).ok()) return false;
+    if constexpr (kFisheye) {
+      T ab[2];
+      if (!camera::projection::Equidistant::project(xc, static_cast<const T*>(nullptr), ab).ok()) return false;
+      if (!camera::distortion::KannalaBrandt::closed_form(ab, dist, d).ok()) return false;
+    } else {
+      const T n[2] = {xc[0] / xc[2], xc[1] / xc[2]};
+      if (!camera::distortion::OpenCv::closed_form(n, dist, d).ok()) return false;
+    }
     const T k[4] = {fc[0], inv_aspect > 0 ? fc[0] * T(inv_aspect) : fc[1], fc[2], fc[3]};
     T uv[2];
     (void)camera::intrinsics::FocalCentre::project(d, k, uv);
@@ -162,6 +192,8 @@ struct TargetReprojection {
     return true;
   }
 };
+
+using TargetReprojection = TargetReprojectionT<false>;
 
 /// Observations grouped by view (first appearance order), validated.
 struct TargetViews {
@@ -288,6 +320,34 @@ core::Result<std::array<double, 4>> zhang_intrinsics(const std::vector<Eigen::Ma
 template <class Lazy = void>
 core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vector<TargetObservation>& obs,
                                                                  const PlanarCalibrationOptions& o = {}) {
+  if (o.lens == TargetLensModel::kFisheye) {
+    // Pinhole closed form on the measured pixels, then on the pixels mapped from the equidistant
+    // to the perspective image with the current K (x = (u - cx)/fx ... scaled by tan(r)/r).
+    if (o.fisheye_init_passes < 1)
+      return core::Status::invalid_argument("target calibration: fisheye_init_passes " +
+                                            std::to_string(o.fisheye_init_passes) + " must be >= 1");
+    PlanarCalibrationOptions p = o;
+    p.lens = TargetLensModel::kOpenCv;
+    auto init = initialise_planar_calibration<Lazy>(obs, p);
+    for (int pass = 1; init.ok() && pass < o.fisheye_init_passes; ++pass) {
+      const auto& k = init->focal_centre;
+      std::vector<TargetObservation> rectified;
+      rectified.reserve(obs.size());
+      for (const auto& x : obs) {
+        const double a = (x.uv_px.x() - k[2]) / k[0], b = (x.uv_px.y() - k[3]) / k[1];
+        const double r = std::hypot(a, b);
+        if (!(r < 1.4)) continue;  // beyond ~80 deg the perspective image explodes
+        const double f = r > 1e-12 ? std::tan(r) / r : 1.0;
+        TargetObservation y = x;
+        y.uv_px = Eigen::Vector2d(k[0] * f * a + k[2], k[1] * f * b + k[3]);
+        rectified.push_back(std::move(y));
+      }
+      auto next = initialise_planar_calibration<Lazy>(rectified, p);
+      if (!next.ok() || next->views.size() != init->views.size()) break;  // keep the previous pass
+      init = std::move(next);
+    }
+    return init;
+  }
   auto grouped = detail::group_target_views(obs);
   if (!grouped.ok()) return grouped.status();
   const detail::TargetViews& tv = *grouped;
@@ -478,6 +538,14 @@ core::Result<PlanarCalibration> calibrate_planar(const std::vector<TargetObserva
     t[j] = init->views[j].t_cam_from_target;
   }
   if (!(o.sigma_px > 0)) return core::Status::invalid_argument("target calibration: sigma_px must be > 0");
+  const bool fisheye = o.lens == TargetLensModel::kFisheye;
+  if (fisheye && o.rational_model)
+    return core::Status::invalid_argument("target calibration: rational_model does not apply to the fisheye model "
+                                          "(its distortion is k1 k2 k3 k4 of theta)");
+  if (fisheye && o.zero_tangential)
+    return core::Status::invalid_argument("target calibration: zero_tangential does not apply to the fisheye model "
+                                          "(it has no tangential terms)");
+  out.lens = o.lens;
   const double inv_aspect = o.fix_aspect_ratio ? 1.0 / o.aspect_ratio : 0.0;
 
   solve::Problem problem;
@@ -485,8 +553,12 @@ core::Result<PlanarCalibration> calibrate_planar(const std::vector<TargetObserva
   for (std::size_t j = 0; j < nv; ++j)
     for (int i : tv.obs[j]) {
       const TargetObservation& x = obs[static_cast<std::size_t>(i)];
-      detail::TargetReprojection r{x.x_in_target, x.uv_px, 1.0 / o.sigma_px, inv_aspect};
-      auto id = problem.add_residual_block(r, out.focal_centre.data(), out.distortion.data(), w[j].data(), t[j].data());
+      auto id = fisheye ? problem.add_residual_block(
+                              detail::TargetReprojectionT<true>{x.x_in_target, x.uv_px, 1.0 / o.sigma_px, inv_aspect},
+                              out.focal_centre.data(), out.distortion.data(), w[j].data(), t[j].data())
+                        : problem.add_residual_block(
+                              detail::TargetReprojectionT<false>{x.x_in_target, x.uv_px, 1.0 / o.sigma_px, inv_aspect},
+                              out.focal_centre.data(), out.distortion.data(), w[j].data(), t[j].data());
       if (!id.ok()) return id.status();
       rid[static_cast<std::size_t>(i)] = *id;
     }
@@ -496,16 +568,25 @@ core::Result<PlanarCalibration> calibrate_planar(const std::vector<TargetObserva
     fixed_fc.push_back(2);
     fixed_fc.push_back(3);
   }
-  if (o.zero_tangential) {
-    fixed_d.push_back(2);
-    fixed_d.push_back(3);
+  if (fisheye) {
+    fixed_d = {4, 5, 6, 7, 8, 9, 10, 11};
+    if (o.fix_k3) fixed_d.push_back(2);
+    if (o.fix_k4) fixed_d.push_back(3);
+  } else {
+    if (o.zero_tangential) {
+      fixed_d.push_back(2);
+      fixed_d.push_back(3);
+    }
+    if (o.fix_k3) fixed_d.push_back(4);
+    if (!o.rational_model) {
+      fixed_d.push_back(5);
+      fixed_d.push_back(6);
+      fixed_d.push_back(7);
+    } else if (o.fix_k4) {
+      fixed_d.push_back(5);
+    }
   }
-  if (o.fix_k3) fixed_d.push_back(4);
-  if (!o.rational_model) {
-    fixed_d.push_back(5);
-    fixed_d.push_back(6);
-    fixed_d.push_back(7);
-  }
+  std::sort(fixed_d.begin(), fixed_d.end());
   if (!fixed_fc.empty()) (void)problem.set_fixed_subset(out.focal_centre.data(), fixed_fc);
   (void)problem.set_fixed_subset(out.distortion.data(), fixed_d);
 
@@ -554,9 +635,11 @@ core::Result<PlanarCalibration> calibrate_planar(const std::vector<TargetObserva
   }
   const Eigen::VectorXd sig = cov->sigmas(out.sigma0);
   const Eigen::MatrixXd rho = cov->correlation();
-  static constexpr const char* kNames[16] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2",
-                                             "k3", "k4", "k5", "k6", "s1", "s2", "s3", "s4"};
-  const int np = o.rational_model ? 12 : 9;
+  static constexpr const char* kOpenCvNames[16] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2",
+                                                   "k3", "k4", "k5", "k6", "s1", "s2", "s3", "s4"};
+  static constexpr const char* kFisheyeNames[8] = {"fx", "fy", "cx", "cy", "k1", "k2", "k3", "k4"};
+  const char* const* kNames = fisheye ? kFisheyeNames : kOpenCvNames;
+  const int np = fisheye ? 8 : o.rational_model ? 12 : 9;
   std::vector<int> idx;
   for (int i = 0; i < np; ++i) {
     ParameterEstimate e;
