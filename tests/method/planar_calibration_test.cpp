@@ -62,20 +62,21 @@ Truth standard_truth() {
   return tr;
 }
 
-std::vector<m::TargetObservation> observe(const Truth& tr, double noise_px, unsigned seed, bool planar = true) {
+/// The 9 x 6 corners (30 mm; `planar` false: a 3D target with steps up to 4 cm) in every view of
+/// `tr`, imaged by `pixel(x_cam, uv) -> bool` (false: not imaged), inside 640 x 480, with noise.
+template <class Pixel>
+std::vector<m::TargetObservation> observe_board(const Truth& tr, double noise_px, unsigned seed, bool planar,
+                                                Pixel&& pixel) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<m::TargetObservation> obs;
   for (std::size_t j = 0; j < tr.r.size(); ++j)
     for (int a = 0; a < 9; ++a)
       for (int b = 0; b < 6; ++b) {
-        const double z = planar ? 0.0 : 0.04 * ((a * 7 + b * 3) % 5) / 4.0;  // 3D: steps up to 4 cm
+        const double z = planar ? 0.0 : 0.04 * ((a * 7 + b * 3) % 5) / 4.0;
         const Eigen::Vector3d x(0.03 * a, 0.03 * b, z);
-        const Eigen::Vector3d xc = tr.r[j] * x + tr.t[j];
-        const double n[2] = {xc.x() / xc.z(), xc.y() / xc.z()};
-        double dd[2] = {0.0, 0.0};
-        REQUIRE(iso::camera::distortion::OpenCv::closed_form(n, tr.d.data(), dd).ok());
-        const Eigen::Vector2d uv(tr.k[0] * dd[0] + tr.k[2], tr.k[1] * dd[1] + tr.k[3]);
+        Eigen::Vector2d uv;
+        if (!pixel(Eigen::Vector3d(tr.r[j] * x + tr.t[j]), uv)) continue;
         if (uv.x() < 0 || uv.x() > 639 || uv.y() < 0 || uv.y() > 479) continue;
         m::TargetObservation o;
         o.image = "view" + std::to_string(j);
@@ -85,6 +86,17 @@ std::vector<m::TargetObservation> observe(const Truth& tr, double noise_px, unsi
         obs.push_back(o);
       }
   return obs;
+}
+
+/// Through the perspective OpenCV camera of `tr`.
+std::vector<m::TargetObservation> observe(const Truth& tr, double noise_px, unsigned seed, bool planar = true) {
+  return observe_board(tr, noise_px, seed, planar, [&](const Eigen::Vector3d& xc, Eigen::Vector2d& uv) {
+    const double n[2] = {xc.x() / xc.z(), xc.y() / xc.z()};
+    double dd[2] = {0.0, 0.0};
+    REQUIRE(iso::camera::distortion::OpenCv::closed_form(n, tr.d.data(), dd).ok());
+    uv = Eigen::Vector2d(tr.k[0] * dd[0] + tr.k[2], tr.k[1] * dd[1] + tr.k[3]);
+    return true;
+  });
 }
 
 Eigen::Matrix3d rot_of(const Eigen::Vector3d& w) {
@@ -313,24 +325,9 @@ std::vector<m::TargetObservation> observe_fisheye(const std::array<double, 4>& k
   add_views(tr, {{25, 0, 0, 0.16}, {-25, 5, 10, 0.17}, {0, 30, -5, 0.15}, {5, -30, 5, 0.16}, {20, 20, 30, 0.20},
                  {-20, -20, -20, 0.18}, {15, -15, 80, 0.17}, {-10, 25, -60, 0.15}, {30, 10, 0, 0.22},
                  {-5, -10, 45, 0.14}, {0, 0, 0, 0.13}, {35, -20, 15, 0.19}});
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<m::TargetObservation> obs;
-  for (std::size_t j = 0; j < tr.r.size(); ++j)
-    for (int a = 0; a < 9; ++a)
-      for (int b = 0; b < 6; ++b) {
-        const Eigen::Vector3d x(0.03 * a, 0.03 * b, 0.0);
-        Eigen::Vector2d uv;
-        if (!fisheye_pixel(k, d, tr.r[j] * x + tr.t[j], uv)) continue;
-        if (uv.x() < 0 || uv.x() > 639 || uv.y() < 0 || uv.y() > 479) continue;
-        m::TargetObservation o;
-        o.image = "view" + std::to_string(j);
-        o.point = std::to_string(a) + "_" + std::to_string(b);
-        o.x_in_target = x;
-        o.uv_px = uv + noise_px * Eigen::Vector2d(g(rng), g(rng));
-        obs.push_back(o);
-      }
-  return obs;
+  return observe_board(tr, noise_px, seed, true, [&](const Eigen::Vector3d& xc, Eigen::Vector2d& uv) {
+    return fisheye_pixel(k, d, xc, uv);
+  });
 }
 }  // namespace
 
@@ -357,8 +354,15 @@ TEST_CASE("planar calibration: fisheye model (cv::fisheye) recovers K and k1..k4
       CHECK(std::abs(r->parameters[static_cast<std::size_t>(i)].value - truth(i)) < 1e-6 * std::max(1.0, std::abs(truth(i))));
     }
     CHECK(r->rms_px < 1e-6);
-    // the pinhole closed form alone is far off on these rays; the equidistant passes bring it close
+    // the equidistant-to-perspective passes bring the pinhole closed form closer to the truth
     CHECK(std::abs(r->initial.focal_centre[0] - k[0]) < 0.05 * k[0]);
+    m::PlanarCalibrationOptions one = o;
+    one.fisheye_init_passes = 1;
+    auto pinhole_start = m::initialise_planar_calibration(obs, one);
+    REQUIRE(pinhole_start.ok());
+    MESSAGE("fx start: pinhole " << pinhole_start->focal_centre[0] << ", after the passes " << r->initial.focal_centre[0]
+                                 << ", truth " << k[0]);
+    CHECK(std::abs(pinhole_start->focal_centre[0] - k[0]) > 2 * std::abs(r->initial.focal_centre[0] - k[0]));
     // the perspective OpenCV model (k1 k2 p1 p2 k3) cannot represent these rays exactly: measured
     // 0.075 px of systematic residual here, against < 1e-6 px with the fisheye model
     auto pin = m::calibrate_planar(obs, {}, backend());

@@ -161,11 +161,16 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   }
   sum.seconds_linearize += seconds_since(tl);
   sum.initial_cost = sum.final_cost = cost;
-  IterationLog l0;
-  l0.cost = cost;
-  l0.seconds_total = seconds_since(t0);
-  sum.log.push_back(l0);
-  if (o.iteration_callback) o.iteration_callback(sum.log.back());
+  // Appends one iteration to the log (and tells the caller's callback).
+  auto record = [&](IterationLog lg, Clock::time_point ti, double cost_now, bool accepted) {
+    lg.cost = cost_now;
+    lg.step_accepted = accepted;
+    lg.seconds = seconds_since(ti);
+    lg.seconds_total = seconds_since(t0);
+    sum.log.push_back(lg);
+    if (o.iteration_callback) o.iteration_callback(sum.log.back());
+  };
+  record(IterationLog{}, Clock::now(), cost, true);  // iteration 0: the initial values
   const Vec dfix = fixed_diagonal<Lazy>(st);
   if (st.n_dim == 0) {
     sum.termination = Termination::kConvergence;
@@ -232,12 +237,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       }
       radius /= decrease;
       decrease *= 2;
-      lg.step_accepted = false;
-      lg.cost = cost;
-      lg.seconds = seconds_since(ti);
-      lg.seconds_total = seconds_since(t0);
-      sum.log.push_back(lg);
-      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      record(lg, ti, cost, false);
       ++sum.iterations;
       if (radius < o.min_trust_region_radius) {
         sum.termination = Termination::kFailure;
@@ -256,12 +256,8 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
       sum.termination = Termination::kConvergence;
       sum.message = "parameter tolerance reached: |dx| = " + std::to_string(lg.step_norm);
-      lg.cost = cost;
       ++sum.iterations;
-      lg.seconds = seconds_since(ti);
-      lg.seconds_total = seconds_since(t0);
-      sum.log.push_back(lg);
-      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      record(lg, ti, cost, true);  // converged: the state is kept
       break;
     }
     double factor = 1.0, new_cost = 0.0;
@@ -304,12 +300,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
         radius = std::min(o.max_trust_region_radius, radius / std::max(1.0 / 3.0, f));
         decrease = 2.0;
       }
-      lg.cost = cost;
-      lg.step_accepted = true;
-      lg.seconds = seconds_since(ti);
-      lg.seconds_total = seconds_since(t0);
-      sum.log.push_back(lg);
-      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      record(lg, ti, cost, true);
       if (std::abs(old - cost) <= o.function_tolerance * old) {
         sum.termination = Termination::kConvergence;
         sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
@@ -323,12 +314,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       }
     } else {
       state.restore();
-      lg.cost = cost;
-      lg.step_accepted = false;
-      lg.seconds = seconds_since(ti);
-      lg.seconds_total = seconds_since(t0);
-      sum.log.push_back(lg);
-      if (o.iteration_callback) o.iteration_callback(sum.log.back());
+      record(lg, ti, cost, false);
       if (kind == Kind::kGaussNewton) {
         sum.termination = Termination::kConvergence;
         sum.message = "no Gauss-Newton step (with halving) decreases the cost";
