@@ -18,7 +18,8 @@
 ///
 /// Headers: `image_point.hpp` (eq 4.2.1 with 4.3.1; any camera model), `prior.hpp` (GCP, velocity, rate, delay, rotation priors), `absolute_position.hpp`
 /// (eq 4.5.1), `absolute_attitude.hpp` (eqs 4.5.2 and 4.6.2), `relative_position.hpp` (eq 4.6.1),
-/// `spatio_temporal.hpp` (eqs 4.7.1-4.8.2), `stochastic.hpp` (eqs 4.9.1-4.9.3).
+/// `spatio_temporal.hpp` (eqs 4.7.1-4.8.2), `stochastic.hpp` (eqs 4.9.1-4.9.3), `distance.hpp`
+/// (spatial distances / scale bars of close-range networks).
 ///
 /// Example (absolute GNSS position with lever-arm and a strip shift):
 /// \code
@@ -30,6 +31,7 @@
 
 #include "iso/observation/absolute_attitude.hpp"
 #include "iso/observation/absolute_position.hpp"
+#include "iso/observation/distance.hpp"
 #include "iso/observation/image_point.hpp"
 #include "iso/observation/prior.hpp"
 #include "iso/observation/relative_position.hpp"

@@ -28,6 +28,7 @@
 
 #include "iso/io/aicon.hpp"
 #include "iso/lie/so3.hpp"
+#include "iso/observation/distance.hpp"
 #include "iso/observation/image_point.hpp"
 #include "iso/solve/covariance.hpp"
 #include "iso/solve/datum.hpp"
@@ -43,19 +44,6 @@ using namespace iso;
 namespace {
 
 /// Distance between two object points [m] (the scale bar); residual = |B - A| - length.
-struct ScaleBarLength {
-  static constexpr int kNumResiduals = 1;
-  using Blocks = std::tuple<core::Block<3>, core::Block<3>>;
-  double length_m = 0;
-  template <class T>
-  bool operator()(const T* a, const T* b, T* r) const {
-    using std::sqrt;
-    const T dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
-    r[0] = sqrt(dx * dx + dy * dy + dz * dz) - T(length_m);
-    return true;
-  }
-};
-
 using Obs = observation::ImagePoint<io::AiconCameraModel>;
 
 // AICON's report values (example.htm, "Innere Orientierungen"): value, sigma.
@@ -171,7 +159,7 @@ TEST_CASE("aicon network: free-network adjustment reproduces AICON's s0, redunda
   CHECK(down == 4);
   REQUIRE(n.net.scale_bars.size() == 1);
   const auto& bar = n.project.scale_bars[n.net.scale_bars[0]];
-  auto wb = solve::Whitened<ScaleBarLength>::from_sigma(ScaleBarLength{bar.length_mm * 1e-3}, bar.sigma_mm * 1e-3);
+  auto wb = solve::Whitened<observation::Distance>::from_sigma(observation::Distance{bar.length_mm * 1e-3}, bar.sigma_mm * 1e-3);
   REQUIRE(wb.ok());
   REQUIRE(problem.add_residual_block(std::move(*wb), n.point_m[n.point_slot.at(bar.from)].data(),
                                      n.point_m[n.point_slot.at(bar.to)].data())

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "iso/observation/distance.hpp"
 #include "iso/solve/covariance.hpp"
 #include "iso/solve/datum.hpp"
 #include "iso/solve/gauss_newton.hpp"
@@ -22,19 +23,6 @@
 using namespace iso;
 
 namespace {
-
-struct Distance3 {
-  static constexpr int kNumResiduals = 1;
-  using Blocks = std::tuple<core::Block<3>, core::Block<3>>;
-  double d = 0;
-  template <class T>
-  bool operator()(const T* a, const T* b, T* r) const {
-    using std::sqrt;
-    const T dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
-    r[0] = sqrt(dx * dx + dy * dy + dz * dz) - T(d);
-    return true;
-  }
-};
 
 std::vector<Eigen::Vector3d> network() {
   return {{0, 0, 0},    {10, 0.5, 0.2}, {10.3, 9.8, -0.4}, {-0.2, 10.1, 0.3},
@@ -126,7 +114,7 @@ TEST_CASE("datum: the engine's minimal-datum covariance S-transformed equals N+"
   solve::Problem problem;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) {
-      auto o = solve::Whitened<Distance3>::from_sigma(Distance3{(x[j] - x[i]).norm()}, 1.0);
+      auto o = solve::Whitened<observation::Distance>::from_sigma(observation::Distance{(x[j] - x[i]).norm()}, 1.0);
       REQUIRE(o.ok());
       REQUIRE(problem.add_residual_block(std::move(*o), p[i].data(), p[j].data()).ok());
     }
