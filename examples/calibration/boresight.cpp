@@ -3,8 +3,8 @@
 //
 // Estimated: indirect: per image R_m^c R_b^m M^T from an indirect SO (attitude not used), robust
 //   geodesic mean on SO(3) with empirical sigmas and per-image residuals; self-calibrating: the
-//   misalignment delta as an unknown of ISO with absolute position and attitude control, one
-//   adjustment per IMU.
+//   misalignment delta of each IMU as an unknown of one ISO adjustment with absolute position and
+//   attitude control (a boresight block per IMU set, common EO).
 // Fixed: camera IO, lever-arm (calibrated), nominal mounting M.
 // Observations: image points, GCPs; GNSS positions; attitudes of IMU 0 and IMU 1.
 // Backend: iso LM + dense Schur complement (examples/common, "lm-schur-dense").
@@ -58,6 +58,8 @@ int main() {
     return 2;
   }
   std::printf("%s%s", iso::method::format_boresight(*ind).c_str(), iso::method::format_boresight(*self).c_str());
+  std::printf("joint self-calibrating adjustment: sigma0 %.3f, %d unknowns\n", self->adjustments[0].sigma0,
+              self->adjustments[0].num_unknowns);
   const double d = 57.29577951308232;
   const Eigen::Vector3d t0 = sim->truth.system.boresight_delta;
   std::printf("truth [deg]:\n  set 0: %8.4f %8.4f %8.4f\n  set 1: %8.4f %8.4f %8.4f\n", d * t0.x(), d * t0.y(), d * t0.z(),

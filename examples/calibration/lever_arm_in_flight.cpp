@@ -1,5 +1,6 @@
 // lever_arm_in_flight: the lever-arm as an unknown of the adjustment (thesis §7.3.2, Tab. 7.6 cases
-// I-III) and the correlations that make it weak (Tab. 7.7).
+// I-III) and the correlations that make it weak (Tab. 7.7: with the IO and with the EO X0, Y0, Z0 and
+// attitude of the block's middle image).
 //
 // Estimated: EO, tie points, camera c, x0, y0 and (cases I, II) the camera -> antenna lever-arm:
 //   I with the static calibration as a weighted observation (1 cm), II unknown (prior 0 +- 0.5 m),

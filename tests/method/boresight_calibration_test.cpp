@@ -1,6 +1,6 @@
 // Boresight calibration (boresight_calibration.hpp): the indirect robust SO(3) mean against exact and
 // noisy simulated attitudes (with a gross error), from an indirect SO adjustment, and the
-// self-calibrating boresight per IMU set with two IMUs of different boresights. orient comes from
+// self-calibrating boresight with two IMUs of different boresights (one joint adjustment). orient comes from
 // tests/support (one instantiation).
 #include <doctest/doctest.h>
 
@@ -106,7 +106,7 @@ TEST_CASE("boresight self-calibration (eq 4.5.2): two IMUs with different boresi
   REQUIRE_MESSAGE(r.ok(), r.status().to_string());
   MESSAGE(m::format_boresight(*r));
   REQUIRE(r->sets.size() == 2);
-  REQUIRE(r->adjustments.size() == 2);
+  REQUIRE(r->adjustments.size() == 1);  // one joint adjustment, a boresight block per set
   const auto* e0 = r->find(0);
   const auto* e1 = r->find(1);
   REQUIRE(e0 != nullptr);

@@ -261,4 +261,16 @@ TEST_CASE("lever-arm in flight: cases I-III of Tab. 7.6 and the correlations of 
   }
   CHECK(x0_ax > 0.5);
   CHECK(y0_ay > 0.4);
+  // ... and with the projection centre of one image (Tab. 7.7 first rows, X0 35 %, Y0 36 %, Z0 79 %
+  // there): the block's middle image by default
+  const std::string id = s.block.images[s.block.images.size() / 2].id;
+  double x0 = 0, y0 = 0, z0 = 0;
+  for (const auto& c : r->correlations) {
+    if (c.a == "lever_arm_x_m" && c.b == id + "/X0_m") x0 = std::abs(c.rho);
+    if (c.a == "lever_arm_y_m" && c.b == id + "/Y0_m") y0 = std::abs(c.rho);
+    if (c.a == "lever_arm_z_m" && c.b == id + "/Z0_m") z0 = std::abs(c.rho);
+  }
+  CHECK(x0 > 0.3);
+  CHECK(y0 > 0.3);
+  CHECK(z0 > 0.3);
 }

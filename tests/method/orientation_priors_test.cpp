@@ -91,6 +91,9 @@ TEST_CASE("orientation priors: a negative prior sigma is named, not used") {
 TEST_CASE("orientation: two IMU observation sets per image (Tab. 7.14) shrink the boresight sigma by about sqrt 2") {
   auto s = make("fw2", 9);
   auto cfg = m::OrientationConfig::iso_full_aerial_control();
+  // both sets are simulated with the same mounting: one boresight for both (the default gives each
+  // set its own, see imu_sets_eo_correlation_test.cpp)
+  cfg.shared_boresight = true;
   auto one = iso::test::orient_lm(s.block, cfg);
   REQUIRE_MESSAGE(one.ok(), one.status().to_string());
   // second navigation system: the true attitude with its own independent noise

@@ -15,9 +15,9 @@
 ///    captures temporally correlated IMU errors (Skaloud and Schaer 2003), next to the formal ones
 ///    propagated from the IMU and EO sigmas.
 /// 2. Self-calibrating (`boresight_self_calibration`): delta as an unknown of the ISO adjustment
-///    with absolute attitude control (eq 4.5.2, `OrientationConfig::free_boresight`); one adjustment
-///    per IMU set (the others' attitudes left out, positions kept), residuals as above from the
-///    adjusted EO.
+///    with absolute attitude control (eq 4.5.2, `OrientationConfig::free_boresight`); one joint
+///    adjustment of all IMU sets, each with its own boresight block (redundant IMUs, Tab. 7.14:
+///    the common EO are estimated once from all attitudes), residuals as above from the adjusted EO.
 ///
 /// The adjustment is passed in as a callable `orient(const ImageBlock&, const OrientationConfig&)
 /// -> core::Result<OrientationResult>`; this header never instantiates `method::orient`.
@@ -74,7 +74,7 @@ struct BoresightEstimate {
 struct BoresightCalibration {
   std::string method;                    ///< "indirect" or "self-calibrating (eq 4.5.2)"
   std::vector<BoresightEstimate> sets;   ///< ascending set index
-  std::vector<OrientationResult> adjustments;  ///< self-calibrating: one per set
+  std::vector<OrientationResult> adjustments;  ///< self-calibrating: the one joint adjustment
   std::vector<std::string> notes;
   /// The estimate of IMU set `s`, or nullptr.
   const BoresightEstimate* find(int s) const {
@@ -271,10 +271,13 @@ core::Result<BoresightCalibration> boresight_indirect(const ImageBlock& block, c
   return out;
 }
 
-/// Self-calibrating boresight (eq 4.5.2): per IMU set, `orient(block_s, config)` with
-/// `free_boresight` on, where block_s keeps the attitude observations of set s only (all positions
-/// kept). The block's `boresight_delta` is the start value. Errors: no images with attitude, a
-/// configuration without absolute attitude control, an adjustment's error naming the set.
+/// Self-calibrating boresight (eq 4.5.2): one `orient(block, config)` with `free_boresight` on and
+/// `shared_boresight` off, so that every IMU set with attitude observations has its own boresight
+/// block, all adjusted jointly with the common EO, lever-arm and points. The block's
+/// `boresight_delta_of(set)` are the start values; per set the estimate is
+/// `adjusted.system.boresight_delta_of(set)` with the a-posteriori sigmas of its named parameters
+/// (`imu<set>/boresight_*_rad`, or `boresight_*_rad` for a lone set 0). Errors: no images with
+/// attitude, a configuration without absolute attitude control, the adjustment's error.
 template <class OrientFn>
 core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& block, OrientFn&& orient,
                                                               OrientationConfig config = OrientationConfig::iso_full_aerial_control()) {
@@ -289,41 +292,30 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
   std::vector<std::vector<int>> members;
   if (core::Status s = detail::attitude_sets(block, who, sets, members, out.notes); !s.ok()) return s;
   config.free_boresight = true;
+  config.shared_boresight = false;
   config.covariance = true;
+  if (sets.size() > 1) config.name += " / " + std::to_string(sets.size()) + " IMU sets, one boresight each";
+  core::Result<OrientationResult> r = orient(block, config);
+  if (!r.ok()) {
+    core::Status st = r.status();
+    return st.with_context(who);
+  }
+  const char* axes[3] = {"omega", "phi", "kappa"};
   for (std::size_t si = 0; si < sets.size(); ++si) {
     const int set = sets[si];
-    ImageBlock b = block;
-    b.aerial.clear();
-    std::vector<int> kept;  // index in b.aerial of the set's attitude observations
-    for (const AerialObservation& a0 : block.aerial) {
-      AerialObservation a = a0;
-      if (a.set != set) {
-        a.has_attitude = false;
-        a.has_angular_rate = false;
-      }
-      if (!a.has_position && !a.has_attitude) continue;
-      if (a.set == set && a.has_attitude) kept.push_back(static_cast<int>(b.aerial.size()));
-      b.aerial.push_back(a);
-    }
-    OrientationConfig cfg = config;
-    if (sets.size() > 1) cfg.name = config.name + " / IMU set " + std::to_string(set);
-    core::Result<OrientationResult> r = orient(b, cfg);
-    if (!r.ok()) {
-      core::Status st = r.status();
-      return st.with_context(std::string(who) + ", IMU set " + std::to_string(set));
-    }
     BoresightEstimate e;
     e.set = set;
-    e.delta_rad = r->adjusted.system.boresight_delta;
+    e.delta_rad = r->adjusted.system.boresight_delta_of(set);
     e.c_from_b = lie::rotation_from_angle_axis<double>(e.delta_rad) * r->adjusted.system.nominal_c_from_b;
-    const char* names[3] = {"boresight_omega_rad", "boresight_phi_rad", "boresight_kappa_rad"};
+    const std::string prefix = "imu" + std::to_string(set) + "/";
     for (const auto& p : r->parameters)
-      for (int k = 0; k < 3; ++k)
-        if (p.name == names[k]) e.sigma_rad[k] = p.sigma;
+      for (int k = 0; k < 3; ++k) {
+        const std::string name = std::string("boresight_") + axes[k] + "_rad";
+        if (p.name == prefix + name || (sets.size() == 1 && set == 0 && p.name == name)) e.sigma_rad[k] = p.sigma;
+      }
     std::vector<Eigen::Vector3d> deltas;
-    for (int k : kept) {
+    for (int k : members[si]) {
       const AerialObservation& a = r->adjusted.aerial[static_cast<std::size_t>(k)];
-      if (!r->adjusted.images[static_cast<std::size_t>(a.image)].has_eo) continue;
       deltas.push_back(detail::image_boresight(r->adjusted, a));
       BoresightImageResidual ir;
       ir.aerial = k;
@@ -335,8 +327,8 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
     e.num_images = static_cast<int>(deltas.size());
     detail::boresight_residuals(deltas, e);
     out.sets.push_back(std::move(e));
-    out.adjustments.push_back(std::move(*r));
   }
+  out.adjustments.push_back(std::move(*r));
   return out;
 }
 

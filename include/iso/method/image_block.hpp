@@ -63,7 +63,7 @@ struct ImageMeasurement {
 /// GNSS/IMU observations of one image event (one entry per navigation system for redundant IMUs).
 struct AerialObservation {
   int image = 0;
-  int set = 0;  ///< navigation system index (redundant IMUs, Tab. 7.14)
+  int set = 0;  ///< navigation system index >= 0 (redundant IMUs, Tab. 7.14; own boresight per set)
   bool has_position = false;
   Eigen::Vector3d position_in_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d sigma_position_m = Eigen::Vector3d::Constant(0.02);
@@ -85,8 +85,31 @@ struct AerialObservation {
 struct SystemCalibration {
   Eigen::Vector3d lever_arm_in_c = Eigen::Vector3d::Zero();  ///< A^c: projection centre -> antenna (m)
   Eigen::Matrix3d nominal_c_from_b = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
-  Eigen::Vector3d boresight_delta = Eigen::Vector3d::Zero();  ///< angle-axis delta (rad), in c
+  Eigen::Vector3d boresight_delta = Eigen::Vector3d::Zero();  ///< angle-axis delta (rad), in c; navigation set 0
   double delay_s = 0.0;                                        ///< dt = t_exposure - t_mark (s)
+  /// Boresight deltas of the further navigation systems (redundant IMUs, Tab. 7.14; thesis §7.4.3:
+  /// every IMU needs its own boresight): element s - 1 belongs to `AerialObservation::set` == s >= 1,
+  /// set 0's is `boresight_delta`. A set without an element uses `boresight_delta` (in `orient`: as
+  /// its start value). The lever-arm A^c, the GNSS shifts/drifts and dt are common to all sets.
+  std::vector<Eigen::Vector3d> boresight_delta_per_set;
+
+  /// R_b^c = exp([delta]x) M of navigation set `set` uses this delta (rad).
+  Eigen::Vector3d boresight_delta_of(int set) const {
+    if (set <= 0) return boresight_delta;
+    const auto k = static_cast<std::size_t>(set - 1);
+    return k < boresight_delta_per_set.size() ? boresight_delta_per_set[k] : boresight_delta;
+  }
+  /// Sets the delta of navigation set `set` (>= 0); elements added for sets in between take
+  /// `boresight_delta`.
+  void set_boresight_delta(int set, const Eigen::Vector3d& delta) {
+    if (set <= 0) {
+      boresight_delta = delta;
+      return;
+    }
+    const auto k = static_cast<std::size_t>(set - 1);
+    if (boresight_delta_per_set.size() <= k) boresight_delta_per_set.resize(k + 1, boresight_delta);
+    boresight_delta_per_set[k] = delta;
+  }
 };
 
 struct ImageBlock {
@@ -136,11 +159,18 @@ struct ImageBlock {
         return bad("measurement " + std::to_string(k) + " (image '" + images[m.image].id + "', point '" +
                    points[m.point].id + "'): non-finite coordinates or sigma_mm = " + std::to_string(m.sigma_mm));
     }
+    for (std::size_t k = 0; k < system.boresight_delta_per_set.size(); ++k)
+      if (!system.boresight_delta_per_set[k].allFinite())
+        return bad("system.boresight_delta_per_set[" + std::to_string(k) + "] (navigation set " + std::to_string(k + 1) +
+                   "): non-finite boresight delta");
     for (std::size_t k = 0; k < aerial.size(); ++k) {
       const AerialObservation& a = aerial[k];
       if (a.image < 0 || a.image >= static_cast<int>(images.size()))
         return bad("aerial observation " + std::to_string(k) + ": image index " + std::to_string(a.image) +
                    " out of range");
+      if (a.set < 0)
+        return bad("aerial observation " + std::to_string(k) + " (image '" + images[a.image].id +
+                   "'): navigation set " + std::to_string(a.set) + " must be >= 0");
       if ((a.has_position && !(a.sigma_position_m.minCoeff() > 0)) ||
           (a.has_attitude && !(a.sigma_attitude_rad.minCoeff() > 0)) ||
           (a.has_velocity && !(a.sigma_velocity_mps.minCoeff() > 0)) ||

@@ -22,7 +22,8 @@
 ///      II  unknown: initial value 0, prior sigma 0.5 m, estimated,
 ///      III not considered (fixed at 0),
 ///    and the correlations of the case-I adjustment that explain why the in-flight estimate is weak
-///    (Tab. 7.7: a_z with c and Z0, a_x with x0, a_y with y0). `lever_arm_in_flight_cases` runs the
+///    (Tab. 7.7: a_z with c and Z0, a_x with x0, a_y with y0; the EO rows are those of one image,
+///    `LeverArmInFlightOptions::correlation_image`). `lever_arm_in_flight_cases` runs the
 ///    three adjustments and returns the table (`format_lever_arm_table` prints it).
 ///
 /// The adjustment is passed in as a callable `orient(const ImageBlock&, const OrientationConfig&)
@@ -305,6 +306,9 @@ struct LeverArmInFlightOptions {
   double known_sigma_m = 0.01;     ///< case I prior sigma (Tab. 6.3: 1-1.5 cm)
   double unknown_sigma_m = 0.5;    ///< case II: prior at 0 with this sigma (the thesis' 0.5 m)
   double correlation_threshold = 0.3;  ///< Tab. 7.7 lists correlations from 35 %
+  /// Image whose EO (X0, Y0, Z0, attitude) joins the Tab. 7.7 correlations ("a randomly selected
+  /// image"); empty: the middle image of the block (`OrientationConfig::correlated_images`).
+  std::string correlation_image;
 };
 
 /// One row of Tab. 7.6.
@@ -322,7 +326,8 @@ struct LeverArmCaseRow {
 struct LeverArmInFlightReport {
   std::vector<LeverArmCaseRow> rows;  ///< I, II, III
   /// Tab. 7.7: correlations |rho| >= threshold of the case-I adjustment between a lever-arm component
-  /// and another named parameter (IO, other lever-arm components, boresight, delay).
+  /// and another named parameter (IO, other lever-arm components, boresight, delay, the EO of the
+  /// correlation image: `<id>/X0_m` ...).
   std::vector<Correlation> correlations;
   std::vector<std::string> notes;
 };
@@ -362,7 +367,13 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
     cfg.free_lever_arm = c.free;
     cfg.lever_arm_prior_sigma_m = c.sigma;
     cfg.covariance = true;
-    if (std::string(c.id) == "I") cfg.correlation_threshold = std::min(cfg.correlation_threshold, options.correlation_threshold);
+    if (std::string(c.id) == "I") {
+      cfg.correlation_threshold = std::min(cfg.correlation_threshold, options.correlation_threshold);
+      if (!options.correlation_image.empty())
+        cfg.correlated_images.push_back(options.correlation_image);
+      else if (!block.images.empty())
+        cfg.correlated_images.push_back(block.images[block.images.size() / 2].id);
+    }
     core::Result<OrientationResult> r = orient(b, cfg);
     if (!r.ok()) {
       core::Status st = r.status();
@@ -391,8 +402,6 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
   }
   std::sort(rep.correlations.begin(), rep.correlations.end(),
             [](const Correlation& x, const Correlation& y) { return std::abs(x.rho) > std::abs(y.rho); });
-  rep.notes.push_back("correlations of the lever-arm with the projection centres X0, Y0, Z0 (Tab. 7.7, first rows) "
-                      "need the EO blocks in the joint covariance, which orient does not report; the IO rows are given");
   return rep;
 }
 

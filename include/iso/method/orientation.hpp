@@ -17,17 +17,19 @@
 /// Direct georeferencing (DiSO, no adjustment) is `direct_georeferencing` in `direct.hpp`.
 ///
 /// Unknowns: EO per image (X0, w), tie and control points, and, as configured, the camera IO subset,
-/// lever-arm, boresight misalignment delta (R_b^c = exp(delta) M), a GNSS shift per strip, velocities
-/// and body rates per event (spatio-temporal) and the delay dt. Check points never enter the
+/// lever-arm, boresight misalignment delta (R_b^c = exp(delta) M; one per navigation set with
+/// attitude, redundant IMUs Tab. 7.14, unless `shared_boresight`), a GNSS shift per strip,
+/// velocities and body rates per event (spatio-temporal) and the delay dt. Lever-arm, shifts and dt
+/// are common to all navigation sets. Check points never enter the
 /// adjustment: they are intersected afterwards from the adjusted orientation and compared with their
 /// surveyed coordinates (thesis tables 7.2-7.19).
 ///
 /// Stochastic output (§4.10, `orientation_result.hpp`): sigma0 and r = n - u; residual RMS per
 /// observation type; redundancy numbers; with `config.data_snooping`, Baarda's data snooping (eq
 /// 4.10.15, the rejected observations are listed with w_i); with `config.covariance`, a-posteriori
-/// sigmas of the named calibration parameters (IO, lever-arm, boresight, dt, GNSS shifts) and their
-/// correlations above `config.correlation_threshold`, and the EO and object-point precision (marginal
-/// covariances through the Schur complement).
+/// sigmas of the named calibration parameters (IO, lever-arm, boresight(s), dt, GNSS shifts, and the
+/// EO of `config.correlated_images`) and their correlations above `config.correlation_threshold`, and
+/// the EO and object-point precision (marginal covariances through the Schur complement).
 ///
 /// Stochastic model: image sigma per measurement, GCP sigmas, GNSS/IMU sigmas per event (attitude
 /// residuals in the camera-aligned body axes), eq 4.9.1 for relative positions, eq 4.9.2 for relative
@@ -86,6 +88,14 @@ struct OrientationConfig {
   double lever_arm_prior_sigma_m = 0.0;  ///< > 0: weighted prior at the block's value
   bool free_boresight = false;
   double boresight_prior_sigma_rad = 0.0;  ///< > 0 (with free_boresight): weighted prior at the block's value
+  /// Redundant navigation systems (`AerialObservation::set`, Tab. 7.14). false (default): every set
+  /// with attitude observations has its own boresight delta block (thesis §7.4.3: each IMU needs its
+  /// own boresight), started at `SystemCalibration::boresight_delta_of(set)`, free with
+  /// `free_boresight`, each with the prior, written back per set. true: one boresight for all sets
+  /// (`boresight_delta`; the per-set values are ignored and left unchanged), e.g. IMUs whose mutual
+  /// misalignment was removed beforehand. The lever-arm, GNSS shifts/drifts and dt are common to all
+  /// sets either way.
+  bool shared_boresight = false;
   double delay_prior_sigma_s = 0.0;        ///< > 0 (with estimate_delay): weighted prior at the block's dt
   // Camera IO priors: CameraIo::prior_sigma > 0 on a free IO parameter (weighted, at the block's value).
   double max_pair_separation_s = 10.0;  ///< relative control pairs: same strip, |t_j - t_i| <= this
@@ -95,6 +105,14 @@ struct OrientationConfig {
   bool covariance = true;            ///< sigmas of parameters, EO and points (cofactors via Schur)
   bool redundancy_numbers = true;    ///< r_i per observation (needed by data snooping)
   double correlation_threshold = 0.8;  ///< report |rho| >= this among the named parameters
+  /// Ids of images whose EO joins the joint covariance of the named parameters (Tab. 7.7: lever-arm
+  /// vs X0, Y0, Z0 of an image). Each adds `<id>/X0_m`, `<id>/Y0_m`, `<id>/Z0_m` (projection centre,
+  /// mapping frame) and `<id>/omega_rad`, `<id>/phi_rad`, `<id>/kappa_rad` to `parameters`: their
+  /// values are the components of the angle-axis w (R_c^m = exp([w]x)); their sigmas and
+  /// correlations are those of the right perturbation d, R_c^m = R(w) exp([d]x), i.e. small rotations
+  /// about the camera axes x, y, z (the tangent of the adjustment and of `EoPrecision::sigma_w_rad`;
+  /// ~ d omega, d phi, d kappa of a near-nadir image). An id not in the block is an error.
+  std::vector<std::string> correlated_images;
   /// Scale the cofactors by the a-priori sigma0 = 1 instead of the a-posteriori one (accuracy
   /// prediction on noise-free blocks, where the a-posteriori sigma0 is ~0).
   bool sigmas_from_a_priori = false;
@@ -277,9 +295,11 @@ void residual_groups(const solve::Problem& problem, const std::vector<ResidualTa
 template <class Lazy = void>
 core::Status precision(const solve::Problem& problem, const ImageBlock& block, const std::vector<V3>& x0,
                               const std::vector<V3>& w, const std::vector<V3>& X,
-                              const std::vector<std::array<double, 8>>& io, const V3& lever, const V3& bore,
-                              const std::array<double, 1>& dt, const std::vector<V3>& shift, bool use_shift,
-                              const std::vector<V3>& drift, const OrientationConfig& config, OrientationResult& res) {
+                              const std::vector<std::array<double, 8>>& io, const V3& lever, const std::vector<V3>& bore,
+                              const std::vector<std::string>& bore_prefix, const std::array<double, 1>& dt,
+                              const std::vector<V3>& shift, bool use_shift, const std::vector<V3>& drift,
+                              const std::vector<std::size_t>& eo_named, const OrientationConfig& config,
+                              OrientationResult& res) {
   const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
   struct Named {
     const double* block;
@@ -303,7 +323,9 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   const char* xyz[3] = {"x", "y", "z"};
   const char* opk[3] = {"omega", "phi", "kappa"};
   for (int k = 0; k < 3; ++k) add(std::string("lever_arm_") + xyz[k] + "_m", lever.data(), k, config.free_lever_arm);
-  for (int k = 0; k < 3; ++k) add(std::string("boresight_") + opk[k] + "_rad", bore.data(), k, config.free_boresight);
+  for (std::size_t j = 0; j < bore.size(); ++j)
+    for (int k = 0; k < 3; ++k)
+      add(bore_prefix[j] + "boresight_" + opk[k] + "_rad", bore[j].data(), k, config.free_boresight);
   add("delay_s", dt.data(), 0, config.estimate_delay);
   if (use_shift)
     for (std::size_t st = 0; st < shift.size(); ++st)
@@ -314,6 +336,11 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     if (in_problem(drift[st].data()))
       for (int k = 0; k < 3; ++k)
         add("gnss_drift_strip" + std::to_string(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true);
+  const char* x0_names[3] = {"X0_m", "Y0_m", "Z0_m"};
+  for (std::size_t i : eo_named) {
+    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + x0_names[k], x0[i].data(), k, true);
+    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + opk[k] + "_rad", w[i].data(), k, true);
+  }
   std::vector<const double*> blocks;
   for (std::size_t q = 0; q < where.size(); ++q)
     if (res.parameters[q].free && std::find(blocks.begin(), blocks.end(), where[q].block) == blocks.end())
@@ -378,6 +405,15 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       if (!(v >= 0) || !std::isfinite(v))
         return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + std::to_string(v) +
                                               " must be finite and >= 0");
+  }
+  std::vector<std::size_t> eo_named;  // config.correlated_images as image indices (first occurrence)
+  for (const std::string& id : config.correlated_images) {
+    std::size_t i = 0;
+    while (i < input.images.size() && input.images[i].id != id) ++i;
+    if (i == input.images.size())
+      return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images: no image with id '" + id +
+                                            "' among the block's " + std::to_string(input.images.size()) + " images");
+    if (std::find(eo_named.begin(), eo_named.end(), i) == eo_named.end()) eo_named.push_back(i);
   }
   OrientationResult res;
   res.method = config.name;
@@ -479,7 +515,26 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     point_on[p] = true;
   }
   V3 lever = detail::to_arr(block.system.lever_arm_in_c);
-  V3 bore = detail::to_arr(block.system.boresight_delta);
+  // Boresight blocks: one per navigation set with attitude observations (bore_sets[j] is the set of
+  // bore[j]), or one shared block (config.shared_boresight, or no attitude at all).
+  std::vector<int> bore_sets;
+  if (!config.shared_boresight)
+    for (const auto& a : block.aerial)
+      if (a.has_attitude && std::find(bore_sets.begin(), bore_sets.end(), a.set) == bore_sets.end()) bore_sets.push_back(a.set);
+  std::sort(bore_sets.begin(), bore_sets.end());
+  const bool shared_bore = bore_sets.empty() || (bore_sets.size() == 1 && bore_sets[0] == 0);
+  if (shared_bore) bore_sets.assign(1, 0);
+  std::vector<V3> bore(bore_sets.size());
+  std::vector<std::string> bore_prefix(bore_sets.size());
+  for (std::size_t j = 0; j < bore_sets.size(); ++j) {
+    bore[j] = detail::to_arr(block.system.boresight_delta_of(bore_sets[j]));
+    if (!shared_bore) bore_prefix[j] = "imu" + std::to_string(bore_sets[j]) + "/";
+  }
+  // the boresight block of navigation set s
+  auto bore_of = [&](int s) -> double* {
+    if (config.shared_boresight || bore.size() == 1) return bore[0].data();
+    return bore[static_cast<std::size_t>(std::find(bore_sets.begin(), bore_sets.end(), s) - bore_sets.begin())].data();
+  };
   std::array<double, 1> dt{block.system.delay_s};
   int num_strips = 0;
   for (const auto& im : block.images) num_strips = std::max(num_strips, im.strip + 1);
@@ -594,14 +649,14 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         o.observed_m_from_b = detail::row_major(obs_aligned);
         if (auto s = add_rate(k); !s.ok()) return s;
         if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalAttitude, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore.data(), rate[k].data(), dt.data());
+                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore_of(a.set), rate[k].data(), dt.data());
             !s.ok())
           return s;
       } else {
         observation::AbsoluteAttitude o;
         o.observed_m_from_b = detail::row_major(obs_aligned);
         if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsoluteAttitude, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore.data());
+                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore_of(a.set));
             !s.ok())
           return s;
       }
@@ -674,7 +729,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
           const Eigen::Matrix3d rel = b.m_from_b * a.m_from_b.transpose();
           ro.observed_rel_in_m = detail::row_major(rel);
           if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeSpatioTemporalAttitude, static_cast<int>(kb), b.image, -1, {}},
-                                          ro, sg, w[ia].data(), w[ib].data(), bore.data(), rate[ka].data(), rate[kb].data(), dt.data());
+                                          ro, sg, w[ia].data(), w[ib].data(), bore_of(a.set), rate[ka].data(), rate[kb].data(), dt.data());
               !s.ok())
             return s;
         } else if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o, sg,
@@ -711,11 +766,12 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         return s;
     }
   }
-  if (config.free_boresight && config.boresight_prior_sigma_rad > 0 && problem.block_id(bore.data()) >= 0) {
+  for (auto& bj : bore) {
+    if (!config.free_boresight || !(config.boresight_prior_sigma_rad > 0) || problem.block_id(bj.data()) < 0) continue;
     observation::RotationPrior pr;
-    pr.observed_angle_axis = bore;
+    pr.observed_angle_axis = bj;
     if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
-                                    Sig3::Constant(config.boresight_prior_sigma_rad), bore.data());
+                                    Sig3::Constant(config.boresight_prior_sigma_rad), bj.data());
         !s.ok())
       return s;
   }
@@ -740,7 +796,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     }
   }
   if (problem.block_id(lever.data()) >= 0 && !config.free_lever_arm) (void)problem.set_constant(lever.data());
-  if (problem.block_id(bore.data()) >= 0 && !config.free_boresight) (void)problem.set_constant(bore.data());
+  for (auto& bj : bore)
+    if (problem.block_id(bj.data()) >= 0 && !config.free_boresight) (void)problem.set_constant(bj.data());
   if (problem.block_id(dt.data()) >= 0 && !config.estimate_delay) (void)problem.set_constant(dt.data());
   for (auto& s : shift)
     if (problem.block_id(s.data()) >= 0 && !use_shift) (void)problem.set_constant(s.data());
@@ -794,7 +851,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   }
   detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, res);
   if (config.covariance) {
-    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, dt, shift, use_shift, drift, config, res);
+    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
+                                       eo_named, config, res);
     if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
   }
 
@@ -810,7 +868,10 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     }
   for (std::size_t c = 0; c < block.cameras.size(); ++c) block.cameras[c].io = io[c];
   block.system.lever_arm_in_c = detail::to_vec(lever);
-  block.system.boresight_delta = detail::to_vec(bore);
+  if (config.shared_boresight)
+    block.system.boresight_delta = detail::to_vec(bore[0]);
+  else
+    for (std::size_t j = 0; j < bore.size(); ++j) block.system.set_boresight_delta(bore_sets[j], detail::to_vec(bore[j]));
   block.system.delay_s = dt[0];
   res.checkpoints = check_point_stats(block, &res.notes, &res.checkpoint_residuals);
   res.adjusted = std::move(block);

@@ -118,6 +118,11 @@ struct ObservationGroup {
 /// the suffix says otherwise, e.g. `c_mm`, `x0_mm`, `K1`, `lever_arm_x_m`, `boresight_omega_rad`
 /// (small rotation about the camera x axis, ~ the omega misalignment), `delay_s`,
 /// `gnss_shift_strip3_z_m`. With several cameras the IO names are prefixed by the camera id and '/'.
+/// With several navigation sets (redundant IMUs, not `shared_boresight`) the boresight names are
+/// prefixed by `imu<set>/` (e.g. `imu1/boresight_kappa_rad`; a lone set 0 keeps the plain names).
+/// The EO of `OrientationConfig::correlated_images` adds `<image id>/X0_m`, `/Y0_m`, `/Z0_m`,
+/// `/omega_rad`, `/phi_rad`, `/kappa_rad` (attitude: value = angle-axis component of R_c^m, sigma =
+/// of the right perturbation about the camera axes, as `EoPrecision::sigma_w_rad`).
 struct ParameterEstimate {
   std::string name;
   double value = 0.0;
@@ -167,7 +172,7 @@ struct OrientationResult {
   std::vector<std::string> notes;  ///< what was excluded and why (data checks, §4.11.1)
 
   std::vector<ObservationGroup> groups;        ///< residual RMS per observation type (types present)
-  std::vector<ParameterEstimate> parameters;   ///< IO, lever-arm, boresight, delay, GNSS shifts
+  std::vector<ParameterEstimate> parameters;   ///< IO, lever-arm, boresight(s), delay, GNSS shifts, named EO
   std::vector<Correlation> correlations;       ///< |rho| >= threshold among `parameters`
   std::vector<RejectedObservation> rejected;   ///< data snooping
   /// Image residuals (model - measured, mm) aligned with `adjusted.measurements`; NaN when the
