@@ -209,12 +209,14 @@ TEST_CASE("project: write_project of a simulated block loads back identical") {
   p.block = sim->block;
   p.block.system.lever_arm_in_c = Eigen::Vector3d(0.1, -0.2, 0.3);
   p.block.system.boresight_delta = Eigen::Vector3d(1e-3, -2e-3, 3e-3);
+  p.block.system.boresight_delta_per_set = {Eigen::Vector3d(4e-3, 5e-3, -6e-3), Eigen::Vector3d(-1e-4, 2e-4, 7e-3)};
   p.block.system.delay_s = 0.01;
   p.block.cameras[0].free[0] = true;
   p.block.cameras[0].prior_sigma[0] = 0.1;
   p.config = iso::method::OrientationConfig::spatio_temporal();
   p.config.max_pair_separation_s = 7.5;
   p.config.data_snooping = true;
+  p.config.shared_boresight = true;
   p.config.position = iso::method::ControlMode::kRelative;
   p.config.gyro.angle_random_walk_rad_per_sqrt_s = 1e-5;
   p.backend = "lm-schur-sparse";
@@ -282,6 +284,8 @@ TEST_CASE("project: write_project of a simulated block loads back identical") {
   CHECK(B.cameras[0].prior_sigma == A.cameras[0].prior_sigma);
   CHECK(B.system.lever_arm_in_c == A.system.lever_arm_in_c);
   CHECK(near3(B.system.boresight_delta, A.system.boresight_delta));
+  REQUIRE(B.system.boresight_delta_per_set.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) CHECK(near3(B.system.boresight_delta_per_set[k], A.system.boresight_delta_per_set[k]));
   CHECK(B.system.delay_s == A.system.delay_s);
   const auto& c = q->config;
   CHECK(c.name == "spatio_temporal");
@@ -290,6 +294,7 @@ TEST_CASE("project: write_project of a simulated block loads back identical") {
   CHECK(c.estimate_delay);
   CHECK(c.max_pair_separation_s == 7.5);
   CHECK(c.data_snooping);
+  CHECK(c.shared_boresight);
   CHECK(c.gyro.angle_random_walk_rad_per_sqrt_s == 1e-5);
   CHECK(q->backend == "lm-schur-sparse");
   CHECK(q->outputs.json == "r.json");
@@ -325,6 +330,8 @@ TEST_CASE("project: errors name the project file and the key path") {
   CHECK(load("{" + base + ", " + obs + R"(, "backend": "lm-schur"})") ==
         pj + ": field 'backend': unknown backend 'lm-schur' (valid: lm-schur-dense, lm-schur-sparse, lm-schur-pcg, "
              "gn-schur-dense, lm-sparse-cholesky, lm-dense) (value 'lm-schur')");
+  CHECK(load("{" + base + ", " + obs + R"(, "system": {"boresight_per_set": [[0, 0, 0], [1, 2]]}})") ==
+        pj + ": field 'system.boresight_per_set[1]': expected an array of three numbers (navigation set 2) (value '[1,2]')");
   CHECK(load(R"({"frame": {"type": "utm", "zone": 61}, "cameras": "cameras.json"})") ==
         pj + ": field 'frame.zone': must be in [1, 60] (value '61')");
   CHECK(load(R"({"frame": "EPSG:4326", "cameras": "cameras.json"})") ==

@@ -212,9 +212,9 @@ struct DoubleKey {
   JsonReader::Domain domain;
 };
 template <class Lazy = void>
-const std::array<BoolKey, 13>& bool_keys() {
+const std::array<BoolKey, 14>& bool_keys() {
   using C = method::OrientationConfig;
-  static const std::array<BoolKey, 13> k{{{"use_tie_points", &C::use_tie_points},
+  static const std::array<BoolKey, 14> k{{{"use_tie_points", &C::use_tie_points},
                                           {"use_control_points", &C::use_control_points},
                                           {"gnss_shift_per_strip", &C::gnss_shift_per_strip},
                                           {"gnss_drift_per_strip", &C::gnss_drift_per_strip},
@@ -223,6 +223,7 @@ const std::array<BoolKey, 13>& bool_keys() {
                                           {"use_angular_rate", &C::use_angular_rate},
                                           {"free_lever_arm", &C::free_lever_arm},
                                           {"free_boresight", &C::free_boresight},
+                                          {"shared_boresight", &C::shared_boresight},
                                           {"covariance", &C::covariance},
                                           {"redundancy_numbers", &C::redundancy_numbers},
                                           {"data_snooping", &C::data_snooping},
@@ -511,10 +512,24 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
   // System calibration.
   if (root.contains("system")) {
     const Json& sy = root.at("system");
-    if (auto s = jr.object(sy, "system", {"lever_arm_m", "boresight", "delay_s", "mounting"}); !s.ok()) return s;
+    if (auto s = jr.object(sy, "system", {"lever_arm_m", "boresight", "boresight_per_set", "delay_s", "mounting"}); !s.ok())
+      return s;
     if (auto s = jr.vec3(sy, "system", "lever_arm_m", &B.system.lever_arm_in_c, D::kAny); !s.ok()) return s;
     if (auto s = jr.vec3(sy, "system", "boresight", &B.system.boresight_delta, D::kAny); !s.ok()) return s;
     B.system.boresight_delta *= arad;
+    if (sy.contains("boresight_per_set")) {  // navigation sets 1, 2, ... (set 0 is "boresight")
+      const Json& ps = sy.at("boresight_per_set");
+      if (!ps.is_array()) return jr.error("system.boresight_per_set", &ps, "expected an array of [3] (sets 1, 2, ...)");
+      for (std::size_t k = 0; k < ps.size(); ++k) {
+        const Json& e = ps[k];
+        const std::string where = "system.boresight_per_set[" + std::to_string(k) + "]";
+        if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_number() || !e[2].is_number())
+          return jr.error(where, &e, "expected an array of three numbers (navigation set " + std::to_string(k + 1) + ")");
+        const Eigen::Vector3d d(e[0].get<double>(), e[1].get<double>(), e[2].get<double>());
+        if (!d.allFinite()) return jr.error(where, &e, "not finite");
+        B.system.boresight_delta_per_set.push_back(d * arad);
+      }
+    }
     if (auto s = jr.number(sy, "system", "delay_s", &B.system.delay_s); !s.ok()) return s;
     if (sy.contains("mounting")) {
       const Json& m = sy.at("mounting");
@@ -1022,6 +1037,11 @@ core::Status write_project(const std::filesystem::path& dir, const Project& p) {
     j["system"] = Json{{"lever_arm_m", detail::json_vec3(B.system.lever_arm_in_c)},
                        {"boresight", detail::json_vec3(B.system.boresight_delta * a)},
                        {"delay_s", B.system.delay_s}};
+    if (!B.system.boresight_delta_per_set.empty()) {
+      Json ps = Json::array();
+      for (const auto& d : B.system.boresight_delta_per_set) ps.push_back(detail::json_vec3(d * a));
+      j["system"]["boresight_per_set"] = ps;
+    }
     if (M != method::SystemCalibration{}.nominal_c_from_b) {
       Json rows = Json::array();
       for (int r = 0; r < 3; ++r) rows.push_back(Json::array({M(r, 0), M(r, 1), M(r, 2)}));

@@ -358,6 +358,7 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
     current.cameras = r->adjusted.cameras;
     current.system.lever_arm_in_c = r->adjusted.system.lever_arm_in_c;
     current.system.boresight_delta = r->adjusted.system.boresight_delta;
+    current.system.boresight_delta_per_set = r->adjusted.system.boresight_delta_per_set;
     last = std::move(*r);
     return corr;
   };

@@ -111,7 +111,8 @@ struct OrientationConfig {
   /// values are the components of the angle-axis w (R_c^m = exp([w]x)); their sigmas and
   /// correlations are those of the right perturbation d, R_c^m = R(w) exp([d]x), i.e. small rotations
   /// about the camera axes x, y, z (the tangent of the adjustment and of `EoPrecision::sigma_w_rad`;
-  /// ~ d omega, d phi, d kappa of a near-nadir image). An id not in the block is an error.
+  /// ~ d omega, d phi, d kappa of a near-nadir image). An id not in the block is an error, and so
+  /// is a non-empty list with `covariance = false`.
   std::vector<std::string> correlated_images;
   /// Scale the cofactors by the a-priori sigma0 = 1 instead of the a-posteriori one (accuracy
   /// prediction on noise-free blocks, where the a-posteriori sigma0 is ~0).
@@ -407,6 +408,10 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
                                               " must be finite and >= 0");
   }
   std::vector<std::size_t> eo_named;  // config.correlated_images as image indices (first occurrence)
+  if (!config.correlated_images.empty() && !config.covariance)
+    return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images (" +
+                                          std::to_string(config.correlated_images.size()) +
+                                          " images) needs config.covariance = true");
   for (const std::string& id : config.correlated_images) {
     std::size_t i = 0;
     while (i < input.images.size() && input.images[i].id != id) ++i;
