@@ -63,6 +63,32 @@ else()
 endif()
 iso_write_module_table()
 
+# ---- Optional CHOLMOD (SuiteSparse) for the sparse reduced camera system. -------------------------
+# With ISO_WITH_CHOLMOD (default ON when cholmod.h and libcholmod are found), iso::solve defines
+# ISO_HAVE_CHOLMOD and factorises a sparse reduced system with CHOLMOD's supernodal Cholesky
+# (Eigen/CholmodSupport); without it, Eigen's SimplicialLDLT (header-only). Build tree only: an
+# installed iso stays header-only (a consumer may define ISO_HAVE_CHOLMOD and link CHOLMOD itself).
+find_path(ISO_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(ISO_CHOLMOD_LIBRARY cholmod)
+if(ISO_CHOLMOD_INCLUDE_DIR AND ISO_CHOLMOD_LIBRARY)
+  set(_iso_cholmod_found ON)
+else()
+  set(_iso_cholmod_found OFF)
+endif()
+option(ISO_WITH_CHOLMOD "Factorise sparse reduced systems with SuiteSparse CHOLMOD (defines ISO_HAVE_CHOLMOD)" ${_iso_cholmod_found})
+set(ISO_HAVE_CHOLMOD OFF)
+if(ISO_WITH_CHOLMOD AND TARGET iso_solve)
+  if(NOT _iso_cholmod_found)
+    message(FATAL_ERROR "ISO_WITH_CHOLMOD=ON but cholmod.h / libcholmod were not found "
+                        "(ISO_CHOLMOD_INCLUDE_DIR='${ISO_CHOLMOD_INCLUDE_DIR}', ISO_CHOLMOD_LIBRARY='${ISO_CHOLMOD_LIBRARY}')")
+  endif()
+  set(ISO_HAVE_CHOLMOD ON)
+  target_compile_definitions(iso_solve INTERFACE "$<BUILD_INTERFACE:ISO_HAVE_CHOLMOD=1>")
+  target_include_directories(iso_solve SYSTEM INTERFACE "$<BUILD_INTERFACE:${ISO_CHOLMOD_INCLUDE_DIR}>")
+  target_link_libraries(iso_solve INTERFACE "$<BUILD_INTERFACE:${ISO_CHOLMOD_LIBRARY}>")
+endif()
+message(STATUS "iso: CHOLMOD for the sparse reduced system: ${ISO_HAVE_CHOLMOD}")
+
 # Umbrella target iso::iso (every module but the optional ceres backend) and its header iso/iso.hpp.
 add_library(iso_iso INTERFACE)
 add_library(iso::iso ALIAS iso_iso)

@@ -124,10 +124,13 @@ int main(int argc, char** argv) {
                 l.damping, l.step_accepted ? "ok " : "rej", l.seconds);
   std::printf("cost %.6e -> %.6e in %d iterations, %.3f s (%.2f ms per iteration): %s\n", s.initial_cost,
               s.final_cost, s.iterations, s.seconds_total, 1e3 * per_it, s.message.c_str());
+  std::printf("time: %.3f s evaluation (residuals, Jacobians), %.3f s linear solver (Schur, factorisation, back-substitution)\n",
+              s.seconds_linearize, s.seconds_linear_solver);
   if (json)
     std::printf("{\"initial_cost\": %.10e, \"final_cost\": %.10e, \"iterations\": %d, \"seconds_total\": %.6f, "
-                "\"seconds_per_iteration\": %.6f, \"backend\": \"%s\", \"linear\": \"%s\", \"threads\": %d}\n",
-                s.initial_cost, s.final_cost, s.iterations, s.seconds_total, per_it, backend.c_str(), linear.c_str(),
-                threads);
+                "\"seconds_per_iteration\": %.6f, \"seconds_linearize\": %.6f, \"seconds_linear_solver\": %.6f, "
+                "\"backend\": \"%s\", \"linear\": \"%s\", \"threads\": %d}\n",
+                s.initial_cost, s.final_cost, s.iterations, s.seconds_total, per_it, s.seconds_linearize,
+                s.seconds_linear_solver, backend.c_str(), linear.c_str(), threads);
   return s.usable() ? 0 : 1;
 }

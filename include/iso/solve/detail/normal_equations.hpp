@@ -77,6 +77,24 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   st.dense = dense;
   // active residuals and block degrees
   std::vector<int> degree(static_cast<std::size_t>(nb), 0);
+  // Reserve every per-residual / per-slot array once: on this kind of machine each new 4 KiB page
+  // costs a page fault, so vectors that grow by doubling would touch about twice the memory.
+  std::size_t num_active = 0, num_slots = 0;
+  for (const auto& rb : res)
+    if (rb.active) {
+      ++num_active;
+      num_slots += static_cast<std::size_t>(rb.num_blocks);
+    }
+  st.res_id.reserve(num_active);
+  st.row.reserve(num_active);
+  st.res_e_slot.reserve(num_active);
+  st.e_res.reserve(num_active);
+  st.slot_var.reserve(num_slots);
+  st.slot_block.reserve(num_slots);
+  st.slot_jac.reserve(num_slots);
+  st.e_nb.reserve(num_slots);
+  st.w_offset.reserve(num_slots);
+  st.ff_begin.reserve(num_active + 1);
   for (int r = 0; r < static_cast<int>(res.size()); ++r) {
     const auto& rb = res[static_cast<std::size_t>(r)];
     if (!rb.active) continue;
@@ -209,9 +227,13 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   st.e_res_begin.push_back(0);
   st.e_nb_begin.push_back(0);
   st.e_pair_begin.push_back(0);
+  st.e_res_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  st.e_nb_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
     const auto& lst = e_res_lists[static_cast<std::size_t>(j)];
-    std::vector<int> nbs;
+    nbs.clear();
     for (int i : lst) {
       st.e_res.push_back(i);
       for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
@@ -266,6 +288,10 @@ class LinearizationT {
     jac_.resize(static_cast<std::size_t>(st.jac_size));
     scale_ = Vec::Ones(st.n_dim);
     plus_jac_.resize(static_cast<std::size_t>(st.num_vars));
+    var_has_fixed_.assign(static_cast<std::size_t>(st.num_vars), 0);
+    for (int v = 0; v < st.num_vars; ++v)
+      for (int c = 0; c < st.tsize[static_cast<std::size_t>(v)]; ++c)
+        if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(v)] + c)]) var_has_fixed_[static_cast<std::size_t>(v)] = 1;
   }
 
   /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
@@ -285,13 +311,25 @@ class LinearizationT {
     std::vector<char> okv(part.size(), 1);
     parallel_for(threads, nr, [&](int t, int b, int e) {
       std::vector<double> tmp, rr;
-      double* amb[16];
-      const double* par[16];
+      // parameter / Jacobian pointers of one residual: on the stack up to kStackBlocks blocks
+      constexpr int kStackBlocks = 16;
+      double* amb_stack[kStackBlocks];
+      const double* par_stack[kStackBlocks];
+      std::vector<double*> amb_heap;
+      std::vector<const double*> par_heap;
       double c = 0;
       for (int i = b; i < e; ++i) {
         const auto& rb = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]);
         const int m = rb.num_residuals;
         const int s0 = st_.slot_begin[static_cast<std::size_t>(i)];
+        double** amb = amb_stack;
+        const double** par = par_stack;
+        if (rb.num_blocks > kStackBlocks) {
+          amb_heap.resize(static_cast<std::size_t>(rb.num_blocks));
+          par_heap.resize(static_cast<std::size_t>(rb.num_blocks));
+          amb = amb_heap.data();
+          par = par_heap.data();
+        }
         double* r;
         if (jacobians) {
           r = r_.data() + st_.row[static_cast<std::size_t>(i)];
@@ -348,6 +386,7 @@ class LinearizationT {
                 J[row * ts + col] = acc;
               }
           }
+          if (!var_has_fixed_[static_cast<std::size_t>(v)]) continue;
           const int off = st_.offset[static_cast<std::size_t>(v)];
           for (int col = 0; col < ts; ++col)
             if (st_.fixed[static_cast<std::size_t>(off + col)])
@@ -419,7 +458,7 @@ class LinearizationT {
   Vec gradient(int threads) const {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
-    std::vector<Vec> part(static_cast<std::size_t>(nt), Vec::Zero(st_.n_dim));
+    std::vector<Vec>& part = thread_parts(nt);
     parallel_for(nt, nr, [&](int t, int b, int e) {
       Vec& g = part[static_cast<std::size_t>(t)];
       for (int i = b; i < e; ++i) {
@@ -435,8 +474,8 @@ class LinearizationT {
         }
       }
     });
-    Vec g = Vec::Zero(st_.n_dim);
-    for (const auto& p : part) g += p;
+    Vec g = part[0];
+    for (std::size_t t = 1; t < static_cast<std::size_t>(nt); ++t) g += part[t];
     return g;
   }
 
@@ -485,7 +524,7 @@ class LinearizationT {
   void compute_column_norms(int threads) {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
-    std::vector<Vec> part(static_cast<std::size_t>(nt), Vec::Zero(st_.n_dim));
+    std::vector<Vec>& part = thread_parts(nt);
     parallel_for(nt, nr, [&](int t, int b, int e) {
       Vec& g = part[static_cast<std::size_t>(t)];
       for (int i = b; i < e; ++i) {
@@ -500,15 +539,25 @@ class LinearizationT {
         }
       }
     });
-    col_norm2_ = Vec::Zero(st_.n_dim);
-    for (const auto& p : part) col_norm2_ += p;
+    col_norm2_ = part[0];
+    for (std::size_t t = 1; t < static_cast<std::size_t>(nt); ++t) col_norm2_ += part[t];
     scale_.setOnes(st_.n_dim);
+  }
+
+  // Zeroed per-thread accumulators of size n_dim, kept across calls: a fresh allocation of this
+  // size is served by mmap and costs a page fault per 4 KiB on first touch.
+  std::vector<Vec>& thread_parts(int nt) const {
+    if (parts_.size() < static_cast<std::size_t>(nt)) parts_.resize(static_cast<std::size_t>(nt));
+    for (std::size_t t = 0; t < static_cast<std::size_t>(nt); ++t) parts_[t].setZero(st_.n_dim);
+    return parts_;
   }
 
   const Problem& p_;
   const Structure& st_;
   std::vector<double> r_, jac_;
   std::vector<std::vector<double>> plus_jac_;
+  std::vector<char> var_has_fixed_;
+  mutable std::vector<Vec> parts_;
   Vec col_norm2_, scale_;
   bool jacobi_applied_ = false;
 };

@@ -5,6 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#ifdef ISO_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -21,10 +24,16 @@ namespace iso::solve::detail {
 template <class Lazy = void>
 class ReducedSystemT {
  public:
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
   ReducedSystemT(const Structure& st, linear::ReducedSolver solver) : st_(st), solver_(solver) {
     s_.assign(static_cast<std::size_t>(st.s_size), 0.0);
-    w_.assign(static_cast<std::size_t>(st.w_size), 0.0);
     const int ne = st.num_vars - st.num_f;
+    detect_single_slot();
+#ifdef ISO_HAVE_CHOLMOD
+    ldlt_.cholmod().print = 0;  // a library does not print (CHOLMOD warns on stdout by default)
+#endif
+    if (!single_slot_) w_.assign(static_cast<std::size_t>(st.w_size), 0.0);
     e_bad_.assign(static_cast<std::size_t>(ne), 0);
     vinv_off_.resize(static_cast<std::size_t>(ne));
     Idx o = 0;
@@ -48,10 +57,18 @@ class ReducedSystemT {
     std::vector<Vec> gred(static_cast<std::size_t>(nt), Vec::Zero(st_.nf_dim));
     auto buf = [&](int t) { return t == 0 ? s_.data() : bufs_[static_cast<std::size_t>(t - 1)].data(); };
     std::fill(e_bad_.begin(), e_bad_.end(), 0);
+    lin_ = &lin;
     const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
     const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
     parallel_for(nt, ne, [&](int t, int b, int e) {
-      if (fixed239)
+      if (single_slot_ && fixed239)
+        eliminate_single<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (single_slot_ && fixed236)
+        eliminate_single<2, 3, 6>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (single_slot_)
+        eliminate_single<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
+                                                                         gred[static_cast<std::size_t>(t)]);
+      else if (fixed239)
         eliminate<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
       else if (fixed236)
         eliminate<2, 3, 6>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
@@ -83,6 +100,9 @@ class ReducedSystemT {
       double* B = s_.data() + st_.diag_off[static_cast<std::size_t>(a)];
       const Idx stride = st_.stride(a);
       for (int i = 0; i < ta; ++i) B[i * stride + i] += D[off + i];
+      // the single-slot kernel accumulates the upper triangle of a diagonal block only
+      for (int i = 0; i < ta; ++i)
+        for (int k = 0; k < i; ++k) B[i * stride + k] = B[k * stride + i];
     }
   }
 
@@ -97,8 +117,7 @@ class ReducedSystemT {
   core::Status factorize() {
     if (st_.nf_dim == 0 || solver_ == linear::ReducedSolver::kPcg) return {};
     if (solver_ == linear::ReducedSolver::kDense) {
-      dense_ = Eigen::Map<Eigen::MatrixXd>(s_.data(), st_.nf_dim, st_.nf_dim);
-      llt_.compute(dense_);  // reads the lower triangle (= the stored upper blocks, transposed)
+      llt_.compute(Eigen::Map<const Eigen::MatrixXd>(s_.data(), st_.nf_dim, st_.nf_dim));  // reads the lower triangle (= the stored upper blocks, transposed)
       if (llt_.info() != Eigen::Success) return core::Status::rank_deficient("reduced normal equations are not positive definite");
       return {};
     }
@@ -126,10 +145,16 @@ class ReducedSystemT {
       fill_sparse();
     }
     ldlt_.factorize(sp_);
+#ifdef ISO_HAVE_CHOLMOD
+    // CHOLMOD stops at the first non-positive pivot (no relative pivot threshold as below)
+    if (ldlt_.info() != Eigen::Success)
+      return core::Status::rank_deficient("reduced normal equations are not positive definite (CHOLMOD supernodal Cholesky failed)");
+#else
     if (ldlt_.info() != Eigen::Success) return core::Status::rank_deficient("sparse factorisation of the reduced system failed");
     const Vec d = ldlt_.vectorD();
     if (d.size() > 0 && (d.minCoeff() <= 1e-14 * d.cwiseAbs().maxCoeff()))
       return core::Status::rank_deficient("reduced normal equations are not positive definite");
+#endif
     return {};
   }
 
@@ -165,6 +190,16 @@ class ReducedSystemT {
   /// dx_e = -V⁻¹ (g_e + Wᵀ dx_f) for every e block.
   void back_substitute(Vec& dx, int threads) const {
     const int ne = st_.num_vars - st_.num_f;
+    if (single_slot_) {
+      const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
+      const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
+      parallel_for(threads, ne, [&](int, int b, int e) {
+        if (fixed239) back_substitute_single<2, 3, 9>(dx, b, e);
+        else if (fixed236) back_substitute_single<2, 3, 6>(dx, b, e);
+        else back_substitute_single<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(dx, b, e);
+      });
+      return;
+    }
     parallel_for(threads, ne, [&](int, int b, int e) {
       for (int j = b; j < e; ++j) {
         const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
@@ -184,12 +219,18 @@ class ReducedSystemT {
     const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
     return {vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te};
   }
-  /// W block (f var a at nb position p of e block j): ta x te, row-major.
-  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> w_block(int p) const {
+  /// W block (f var a at nb position p of e block j): ta x te, row-major (a copy: when every
+  /// residual of an e block has one f block, W = Fᵀ E is recomputed from the Jacobians, not stored).
+  RowMat w_block(int p) const {
     const int a = st_.e_nb[static_cast<std::size_t>(p)];
     int j = static_cast<int>(std::upper_bound(st_.e_nb_begin.begin(), st_.e_nb_begin.end(), p) - st_.e_nb_begin.begin()) - 1;
-    const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
-    return {w_.data() + st_.w_offset[static_cast<std::size_t>(p)], st_.tsize[static_cast<std::size_t>(a)], te};
+    const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)], ta = st_.tsize[static_cast<std::size_t>(a)];
+    if (!single_slot_) return RowMat::ConstMapType(w_.data() + st_.w_offset[static_cast<std::size_t>(p)], ta, te);
+    const int i = nb_res_[static_cast<std::size_t>(p)], m = rows_of(i);
+    const double* jac = lin_->jacobian_values().data();
+    RowMat::ConstMapType F(jac + st_.slot_jac[static_cast<std::size_t>(f_slot_[static_cast<std::size_t>(i)])], m, ta);
+    RowMat::ConstMapType E(jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])], m, te);
+    return F.transpose() * E;
   }
   const Vec& gradient_f() const noexcept { return g_f_; }
   Eigen::Map<const Vec> gradient_e() const { return {ge_.data(), static_cast<Idx>(ge_.size())}; }
@@ -211,6 +252,170 @@ class ReducedSystemT {
   }
 
  private:
+
+  int rows_of(int i) const {
+    return (i + 1 < static_cast<int>(st_.row.size()) ? st_.row[static_cast<std::size_t>(i) + 1] : st_.num_rows) -
+           st_.row[static_cast<std::size_t>(i)];
+  }
+
+  // Single-slot structure (BAL, image points with one pose block): every residual of an e block
+  // has exactly one f block and the f blocks of one e block are distinct. Then per e block the
+  // Schur complement is S_ab += F_aᵀ (δ_ab I - E_a V⁻¹ E_bᵀ) F_b over pairs of its residuals; the
+  // F_aᵀ F_a terms, W = Fᵀ E and T = W V⁻¹ need not be formed or stored.
+  void detect_single_slot() {
+    const int ne = st_.num_vars - st_.num_f;
+    const int nr = static_cast<int>(st_.res_id.size());
+    single_slot_ = ne > 0;
+    f_slot_.assign(static_cast<std::size_t>(nr), -1);
+    for (int i = 0; i < nr && single_slot_; ++i) {
+      if (st_.res_e_slot[static_cast<std::size_t>(i)] < 0) continue;
+      int nf = 0;
+      for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+        const int v = st_.slot_var[static_cast<std::size_t>(s)];
+        if (v >= 0 && v < st_.num_f) {
+          ++nf;
+          f_slot_[static_cast<std::size_t>(i)] = s;
+        }
+      }
+      single_slot_ = nf == 1;
+    }
+    for (int j = 0; j < ne && single_slot_; ++j)
+      single_slot_ = st_.e_res_begin[static_cast<std::size_t>(j) + 1] - st_.e_res_begin[static_cast<std::size_t>(j)] ==
+                     st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - st_.e_nb_begin[static_cast<std::size_t>(j)];
+    if (!single_slot_) {
+      f_slot_.clear();
+      return;
+    }
+    nb_res_.assign(st_.e_nb.size(), -1);
+    for (int j = 0; j < ne; ++j)
+      for (int q = st_.e_res_begin[static_cast<std::size_t>(j)]; q < st_.e_res_begin[static_cast<std::size_t>(j) + 1]; ++q) {
+        const int i = st_.e_res[static_cast<std::size_t>(q)];
+        const int pos = st_.e_slot_pos[static_cast<std::size_t>(f_slot_[static_cast<std::size_t>(i)])];
+        nb_res_[static_cast<std::size_t>(st_.e_nb_begin[static_cast<std::size_t>(j)] + pos)] = i;
+      }
+  }
+
+  // Single-slot back-substitution dx_e = -V⁻¹ (g_e + Σ E_kᵀ F_k dx_f) (Wᵀ dx_f from the Jacobians).
+  template <int kR, int kE, int kF>
+  void back_substitute_single(Vec& dx, int jb, int je) const {
+    using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
+    using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
+    using MatV = Eigen::Matrix<double, kE, kE, Eigen::RowMajor>;
+    using VecE = Eigen::Matrix<double, kE, 1>;
+    using VecR = Eigen::Matrix<double, kR, 1>;
+    const double* jac = lin_->jacobian_values().data();
+    for (int j = jb; j < je; ++j) {
+      const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+      VecE acc = Eigen::Map<const VecE>(ge_.data() + (off - st_.nf_dim), te);
+      for (int q = st_.e_res_begin[static_cast<std::size_t>(j)]; q < st_.e_res_begin[static_cast<std::size_t>(j) + 1]; ++q) {
+        const int i = st_.e_res[static_cast<std::size_t>(q)];
+        const int m = rows_of(i), se = st_.res_e_slot[static_cast<std::size_t>(i)], sf = f_slot_[static_cast<std::size_t>(i)];
+        const int a = st_.slot_var[static_cast<std::size_t>(sf)], ta = st_.tsize[static_cast<std::size_t>(a)];
+        Eigen::Map<const MatF> F(jac + st_.slot_jac[static_cast<std::size_t>(sf)], m, ta);
+        Eigen::Map<const MatE> E(jac + st_.slot_jac[static_cast<std::size_t>(se)], m, te);
+        const VecR y = F.lazyProduct(Eigen::Map<const Eigen::Matrix<double, kF, 1>>(dx.data() + st_.offset[static_cast<std::size_t>(a)], ta));
+        acc.noalias() += E.transpose().lazyProduct(y);
+      }
+      Eigen::Map<Eigen::Matrix<double, kE, 1>>(dx.data() + off, te).noalias() =
+          -(Eigen::Map<const MatV>(vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te).lazyProduct(acc));
+    }
+  }
+
+  // B += Aᵀ X (A: m x ta, X: m x tb, row-major) as row updates B_r += Σ_k A_kr X_k, which vectorise
+  // along the contiguous rows (the coefficient-wise lazy product does not).
+  template <int kR, int kF, class A, class X, class Bm>
+  static void add_at_x(const A& a, const X& x, Bm& b) {
+    if constexpr (kR != Eigen::Dynamic && kF != Eigen::Dynamic) {
+      for (int r = 0; r < kF; ++r) {
+        Eigen::Map<Eigen::Matrix<double, 1, kF>> br(&b(r, 0));
+        Eigen::Matrix<double, 1, kF> acc = a(0, r) * x.row(0);
+        for (int k = 1; k < kR; ++k) acc += a(k, r) * x.row(k);
+        br += acc;
+      }
+    } else {
+      b.noalias() += a.transpose() * x;
+    }
+  }
+
+  template <int kR, int kE, int kF>
+  void eliminate_single(const Linearization& lin, const Vec& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
+    using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
+    using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
+    using MatV = Eigen::Matrix<double, kE, kE, Eigen::RowMajor>;
+    using MatR = Eigen::Matrix<double, kR, kR, Eigen::RowMajor>;
+    using VecE = Eigen::Matrix<double, kE, 1>;
+    using VecR = Eigen::Matrix<double, kR, 1>;
+    const double* jac = lin.jacobian_values().data();
+    const double* res = lin.residuals().data();
+    std::vector<MatE, Eigen::aligned_allocator<MatE>> Q;  // E_k V⁻¹ per residual, reused across e blocks
+    struct Slot {
+      const double *e, *f;
+      int m, tf;
+      Idx stride;
+    };
+    std::vector<Slot> slots;
+    for (int j = jb; j < je; ++j) {
+      const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], offe = st_.offset[static_cast<std::size_t>(v)];
+      const int nb0 = st_.e_nb_begin[static_cast<std::size_t>(j)], n = st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - nb0;
+      MatV V = MatV::Zero(te, te);
+      VecE g = VecE::Zero(te);
+      V.diagonal() += D.segment(offe, te);
+      for (int p = 0; p < n; ++p) {
+        const int i = nb_res_[static_cast<std::size_t>(nb0 + p)], m = rows_of(i);
+        Eigen::Map<const MatE> E(jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])], m, te);
+        Eigen::Map<const VecR> r(res + st_.row[static_cast<std::size_t>(i)], m);
+        V.noalias() += E.transpose().lazyProduct(E);
+        g.noalias() += E.transpose() * r;
+      }
+      Eigen::LLT<MatV> llt(V);
+      Eigen::Map<MatV> Vi(vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te);
+      Eigen::Map<VecE>(ge_.data() + (offe - st_.nf_dim), te) = g;
+      const bool bad = llt.info() != Eigen::Success ||
+                       !(llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(V.diagonal().maxCoeff() + 1e-300));
+      if (bad) {
+        e_bad_[static_cast<std::size_t>(j)] = 1;
+        Vi.setZero();
+      } else {
+        Vi = llt.solve(MatV::Identity(te, te));
+      }
+      Q.resize(static_cast<std::size_t>(n));
+      slots.resize(static_cast<std::size_t>(n));
+      for (int p = 0; p < n; ++p) {
+        const int i = nb_res_[static_cast<std::size_t>(nb0 + p)], m = rows_of(i);
+        const int sf = f_slot_[static_cast<std::size_t>(i)], a = st_.slot_var[static_cast<std::size_t>(sf)];
+        const int ta = st_.tsize[static_cast<std::size_t>(a)], oa = st_.offset[static_cast<std::size_t>(a)];
+        Eigen::Map<const MatE> E(jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])], m, te);
+        Eigen::Map<const MatF> F(jac + st_.slot_jac[static_cast<std::size_t>(sf)], m, ta);
+        Eigen::Map<const VecR> r(res + st_.row[static_cast<std::size_t>(i)], m);
+        slots[static_cast<std::size_t>(p)] = Slot{E.data(), F.data(), m, ta, st_.stride(a)};
+        auto& Qp = Q[static_cast<std::size_t>(p)];
+        Qp.noalias() = E.lazyProduct(Vi);
+        gf.segment(oa, ta).noalias() += F.transpose() * r;
+        const VecR qg = Qp * g;
+        gred.segment(oa, ta).noalias() -= F.transpose() * qg;
+      }
+      if (bad) continue;
+      Idx pp = st_.e_pair_begin[static_cast<std::size_t>(j)];
+      for (int p = 0; p < n; ++p) {
+        const Slot& sa = slots[static_cast<std::size_t>(p)];
+        Eigen::Map<const MatF> Fa(sa.f, sa.m, sa.tf);
+        const auto& Qa = Q[static_cast<std::size_t>(p)];
+        for (int q = p; q < n; ++q) {
+          const Slot& sb = slots[static_cast<std::size_t>(q)];
+          Eigen::Map<const MatE> Eb(sb.e, sb.m, te);
+          Eigen::Map<const MatF> Fb(sb.f, sb.m, sb.tf);
+          MatR P(sa.m, sb.m);
+          P.noalias() = -Qa.lazyProduct(Eb.transpose());
+          if (q == p) P.diagonal().array() += 1.0;
+          const MatF X = P.lazyProduct(Fb);
+          FBlock<kF> B(S + st_.e_pair_off[static_cast<std::size_t>(pp)], sa.tf, sb.tf, Eigen::OuterStride<>(sb.stride));
+          ++pp;
+          add_at_x<kR, kF>(Fa, X, B);  // diagonal blocks: the lower triangle is overwritten by the mirror after the build
+        }
+      }
+    }
+  }
+
   // Every block product below is written lazyProduct: Eigen sends a product with rows + cols + depth
   // >= 20 (9x3 * 3x9, 9x2 * 2x9) to its cache-blocked GEMM, which on these tiny blocks cost more
   // than the arithmetic (measured: GEMM was half of a ladybug-49 iteration).
@@ -389,17 +594,23 @@ class ReducedSystemT {
   }
 
   const Structure& st_;
+  const Linearization* lin_ = nullptr;  // the linearisation of the last build (its Jacobians stand in for W)
+  bool single_slot_ = false;
+  std::vector<int> f_slot_, nb_res_;  // single-slot: the f slot of each residual; residual of each nb entry
   linear::ReducedSolver solver_;
   std::vector<double> s_, w_, vinv_, ge_;
   std::vector<std::vector<double>> bufs_;
   std::vector<Idx> vinv_off_;
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
-  Eigen::MatrixXd dense_;
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;
   Eigen::SparseMatrix<double> sp_;
   std::vector<Idx> sp_map_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
+#ifdef ISO_HAVE_CHOLMOD
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;  // sparse factorisation
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;  // sparse factorisation
+#endif
   bool sparse_ready_ = false;
 };
 
