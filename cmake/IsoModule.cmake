@@ -23,11 +23,21 @@ function(iso_add_module name)
   endif()
 
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS "${root}/iso/${name}/*.hpp")
+  # Explicit-instantiation headers (instantiate.hpp) go to the file set "instances": installed like
+  # the others but not compiled alone by the header check, because the build compiles each of them
+  # anyway (iso_solve_instances) and compiling the engine twice costs minutes.
+  set(instances ${headers})
+  list(FILTER headers EXCLUDE REGEX "/instantiate\\.hpp$")
+  list(FILTER instances INCLUDE REGEX "/instantiate\\.hpp$")
   add_library(iso_${name} INTERFACE)
   add_library(iso::${name} ALIAS iso_${name})
   set_target_properties(iso_${name} PROPERTIES EXPORT_NAME ${name})
   target_sources(iso_${name} INTERFACE
     FILE_SET HEADERS BASE_DIRS "${root}" FILES "${root}/iso/${name}.hpp" ${headers})
+  if(instances)
+    target_sources(iso_${name} INTERFACE FILE_SET instances TYPE HEADERS BASE_DIRS "${root}" FILES ${instances})
+    set_property(TARGET iso_${name} PROPERTY INTERFACE_HEADER_SETS_TO_VERIFY HEADERS)
+  endif()
   target_compile_features(iso_${name} INTERFACE cxx_std_17)
   foreach(dep IN LISTS M_DEPENDS)
     # A dependency without a facade yet (module under construction) has no target to link.
