@@ -8,7 +8,7 @@ target_link_libraries(iso_test_main PUBLIC doctest::doctest)
 
 add_library(iso_test_support INTERFACE)
 target_include_directories(iso_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(iso_test_support INTERFACE doctest::doctest iso_solve_instances)  # engine compiled once
+target_link_libraries(iso_test_support INTERFACE doctest::doctest)
 target_compile_definitions(iso_test_support INTERFACE "ISO_DATA_DIR=\"${ISO_DATA_DIR}\"")
 if(ISO_HAVE_CERES)
   # Tests instantiate kernels with ceres::Jet (header-only part of Ceres) when it is available.
@@ -21,10 +21,10 @@ endif()
 # compiling the same backend a second time.
 if(ISO_BUILD_EXAMPLES)
   add_library(iso_test_orient STATIC support/orient_from_examples.cpp)
-  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_example_orient)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_example_orient iso_solve_instances)
 else()
   add_library(iso_test_orient STATIC support/orient.cpp)
-  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_solve_instances)
 endif()
 
 option(ISO_TEST_PCH "Precompile doctest, Eigen and the module facade for each test executable" ON)
@@ -37,7 +37,15 @@ function(iso_add_module_tests m)
   endif()
   add_executable(iso_${m}_tests ${sources} $<TARGET_OBJECTS:iso_test_main>)
   # Tests may use any module (the layering rules bind headers, not tests).
-  target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient)
+  if(m STREQUAL "ceres")
+    # The Ceres tests instantiate the engine in their own TU (no ISO_SOLVE_EXTERN_TEMPLATES): linked
+    # with libceres, the shared engine instance crashed under ASan with mismatched Eigen
+    # aligned_malloc/free (heap-buffer-overflow in ReducedSystemT::build; see docs/engineering.md).
+    target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support)
+  else()
+    # The engine compiled once (iso_solve_instances) and the one orient instantiation.
+    target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient iso_solve_instances)
+  endif()
   if(ISO_TEST_PCH AND NOT m STREQUAL "ceres")
     # Precompiled: doctest, Eigen and the module's facade. Every test TU of the module includes
     # most of it; parsing it once per executable instead of once per TU saves about a third of the
