@@ -28,6 +28,8 @@ else()
 endif()
 
 option(ISO_TEST_PCH "Precompile doctest, Eigen and the module facade for each test executable" ON)
+set(ISO_TEST_UNITY_BATCH "4" CACHE STRING
+  "Test TUs of a module compiled together (CMake unity build) per batch; 0 or 1 turns it off")
 
 # iso_add_module_tests(<module>): builds tests/<module>/*.cpp into iso_<module>_tests.
 function(iso_add_module_tests m)
@@ -53,6 +55,13 @@ function(iso_add_module_tests m)
     # tests: glog's CHECK would follow doctest's in the wrong order.
     target_precompile_headers(iso_${m}_tests PRIVATE <doctest/doctest.h> <Eigen/Dense> <iso/${m}.hpp>)
   endif()
+  if(ISO_TEST_UNITY_BATCH GREATER 1)
+    # Unity batches: a header-only library's inline functions (simulate(), the readers, resect_image,
+    # Eigen's kernels) are compiled in every TU that calls them; compiling a module's test files
+    # in batches of a few pays that once per batch. Test files keep their helpers in distinct
+    # names (anonymous namespaces are shared inside a batch).
+    set_target_properties(iso_${m}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${ISO_TEST_UNITY_BATCH})
+  endif()
   doctest_discover_tests(iso_${m}_tests TEST_PREFIX "${m}/"
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${m}")
 endfunction()
@@ -76,8 +85,10 @@ set_tests_properties("layering: the check catches the three deliberate violation
 if(ISO_CHECK_HEADERS)
   # Every public header compiles on its own: CMake verify-interface-header-sets, one TU per header.
   add_test(NAME "headers: every public header compiles on its own"
-    COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target all_verify_interface_header_sets)
-  set_tests_properties("headers: every public header compiles on its own" PROPERTIES TIMEOUT 1800 RUN_SERIAL ON)
+    COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" -j 2 --target all_verify_interface_header_sets)
+  # The longest test (~190 headers, ~4 s of parsing each): COST makes CTest start it first, so the
+  # short tests fill the other slot instead of waiting at the end.
+  set_tests_properties("headers: every public header compiles on its own" PROPERTIES TIMEOUT 1800 COST 10000)
   add_test(NAME "headers: fixture with a non-self-contained header fails"
     COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/support/header_fixture"
             "${CMAKE_CURRENT_BINARY_DIR}/header_fixture" --build-generator "${CMAKE_GENERATOR}"
@@ -92,7 +103,7 @@ if(ISO_INSTALL)
   set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-tree")
   add_test(NAME "install: cmake --install into a staging prefix"
     COMMAND "${CMAKE_COMMAND}" --install "${PROJECT_BINARY_DIR}" --prefix "${_prefix}")
-  set_tests_properties("install: cmake --install into a staging prefix" PROPERTIES FIXTURES_SETUP iso_installed)
+  set_tests_properties("install: cmake --install into a staging prefix" PROPERTIES FIXTURES_SETUP iso_installed COST 5000)
   set(_common "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}")
   add_test(NAME "install: consumer builds with find_package(iso)"
     COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
@@ -100,7 +111,7 @@ if(ISO_INSTALL)
             --build-options ${_common} "-DCMAKE_PREFIX_PATH=${_prefix}" -DISO_CONSUMER_MODE=package
             --test-command iso_consumer)
   set_tests_properties("install: consumer builds with find_package(iso)" PROPERTIES FIXTURES_REQUIRED iso_installed
-    PASS_REGULAR_EXPRESSION "iso consumer ok")
+    PASS_REGULAR_EXPRESSION "iso consumer ok" COST 4000)
   if(ISO_HAVE_CERES)
     add_test(NAME "install: consumer builds with find_package(iso COMPONENTS ceres)"
       COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
@@ -108,12 +119,12 @@ if(ISO_INSTALL)
               --build-options ${_common} "-DCMAKE_PREFIX_PATH=${_prefix}" -DISO_CONSUMER_MODE=package
               -DISO_CONSUMER_WITH_CERES=ON --test-command iso_consumer)
     set_tests_properties("install: consumer builds with find_package(iso COMPONENTS ceres)" PROPERTIES
-      FIXTURES_REQUIRED iso_installed PASS_REGULAR_EXPRESSION "iso consumer ok \\(ceres\\)")
+      FIXTURES_REQUIRED iso_installed PASS_REGULAR_EXPRESSION "iso consumer ok \\(ceres\\)" COST 4000)
   endif()
   add_test(NAME "install: consumer builds with add_subdirectory(iso)"
     COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"
             "${CMAKE_CURRENT_BINARY_DIR}/consumer-subdirectory" --build-generator "${CMAKE_GENERATOR}"
             --build-options ${_common} -DISO_CONSUMER_MODE=subdirectory "-DISO_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
             --test-command iso_consumer)
-  set_tests_properties("install: consumer builds with add_subdirectory(iso)" PROPERTIES PASS_REGULAR_EXPRESSION "iso consumer ok")
+  set_tests_properties("install: consumer builds with add_subdirectory(iso)" PROPERTIES PASS_REGULAR_EXPRESSION "iso consumer ok" COST 4000)
 endif()

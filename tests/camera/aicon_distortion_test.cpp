@@ -12,6 +12,9 @@
 #include "iso/camera/projection/principal_distance.hpp"
 #include "tests/camera/stage_checks.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_aicon_distortion_test {
+
 using iso::camera::distortion::Aicon;
 
 namespace {
@@ -106,3 +109,4 @@ TEST_CASE("aicon distortion: in the AICON chain, the principal distance and prin
   CHECK(got[1] == doctest::Approx(want[1] + p[10]).epsilon(1e-14));
   iso::test::camera::check_stage(m, n, p);
 }
+}  // namespace iso_tests_camera_aicon_distortion_test

@@ -11,6 +11,9 @@
 #include "tests/camera/stage_checks.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_bal_test {
+
 using iso::camera::BalSnavely;
 using iso::camera::projection::Bal;
 
@@ -145,3 +148,4 @@ TEST_CASE("bal stage: pixels -> ray -> pixels over a whole 1024 x 768 image incl
   double ray[3]{};
   CHECK_FALSE(bal.unproject(far_px, folded, ray).ok());
 }
+}  // namespace iso_tests_camera_bal_test

@@ -6,6 +6,9 @@
 #include "iso/camera/models.hpp"
 #include "iso/camera/registry.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_camera_test {
+
 using namespace iso::camera;
 using iso::core::StatusCode;
 
@@ -76,3 +79,4 @@ TEST_CASE("registry: lookup by name, parameter names, evaluation") {
   CHECK(registered_models().size() == 7);
   for (const auto& m : registered_models()) CHECK((m.project != nullptr && m.unproject != nullptr));
 }
+}  // namespace iso_tests_camera_camera_test

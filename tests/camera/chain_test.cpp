@@ -7,6 +7,9 @@
 #include "iso/camera/models.hpp"
 #include "tests/camera/stage_checks.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_chain_test {
+
 using namespace iso::camera;
 
 namespace {
@@ -142,3 +145,4 @@ TEST_CASE("chain: status names the failing stage and its domain") {
   CHECK(s.message().find("stage 0 (perspective)") != std::string::npos);
   CHECK(s.message().find("z > 0") != std::string::npos);
 }
+}  // namespace iso_tests_camera_chain_test

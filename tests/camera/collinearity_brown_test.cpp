@@ -14,6 +14,9 @@
 #include "tests/camera/stage_checks.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_collinearity_brown_test {
+
 using iso::camera::CollinearityBrown;
 
 namespace {
@@ -194,3 +197,4 @@ TEST_CASE("collinearity-brown kernel: equals the generic stages and Jet") {
   REQUIRE(CollinearityBrown::residual(rf.data(), uf + 3, uf + 6, uf + 9, mf, vf).ok());
   CHECK(vf[0] == doctest::Approx(v[0]).epsilon(1e-3).scale(1.0));
 }
+}  // namespace iso_tests_camera_collinearity_brown_test

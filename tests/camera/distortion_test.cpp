@@ -11,6 +11,9 @@
 #include "iso/camera/distortion/open_cv.hpp"
 #include "tests/camera/stage_checks.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_distortion_test {
+
 using namespace iso::camera;
 using iso::core::StatusCode;
 
@@ -165,3 +168,4 @@ TEST_CASE("distortion inverses: convergence status outside the fold") {
   CHECK(b[0] == 1.5);
   CHECK(b[1] == -2.5);
 }
+}  // namespace iso_tests_camera_distortion_test

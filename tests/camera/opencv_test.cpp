@@ -14,6 +14,9 @@
 
 #include "iso/camera/models.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_opencv_test {
+
 TEST_CASE("opencv fisheye: Kannala-Brandt camera equals cv::fisheye::projectPoints to 1e-9 px") {
   const auto path = std::filesystem::path(__FILE__).parent_path() / "opencv_reference.txt";
   std::ifstream in(path);
@@ -97,3 +100,4 @@ TEST_CASE("opencv: projection equals cv::projectPoints to 1e-9 px, undistortion 
   CHECK(worst < 1e-9);
   CHECK(worst_inv < 1e-11);
 }
+}  // namespace iso_tests_camera_opencv_test

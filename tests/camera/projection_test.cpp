@@ -10,6 +10,9 @@
 #include "iso/camera/projection/principal_distance.hpp"
 #include "tests/camera/stage_checks.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_camera_projection_test {
+
 using namespace iso::camera;
 using iso::core::StatusCode;
 
@@ -78,3 +81,4 @@ TEST_CASE("equidistant: image radius equals the incidence angle, near-axis serie
   double ray[3]{};
   CHECK(s.unproject(big, dummy, ray).code() == StatusCode::kOutOfDomain);
 }
+}  // namespace iso_tests_camera_projection_test

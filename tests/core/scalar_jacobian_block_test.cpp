@@ -12,6 +12,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_core_scalar_jacobian_block_test {
+
 namespace core = iso::core;
 
 namespace {
@@ -90,3 +93,4 @@ TEST_CASE("scalar traits: ceres::Jet instantiation of core kernels") {
   CHECK(core::is_finite(x));
 }
 #endif
+}  // namespace iso_tests_core_scalar_jacobian_block_test

@@ -5,6 +5,9 @@
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_core_status_test {
+
 using iso::core::InputError;
 using iso::core::Result;
 using iso::core::Status;
@@ -62,3 +65,4 @@ TEST_CASE("input error: message names source, line, column, field and value") {
   CHECK(cli.what() == "<command line>: field '--threads': expected a positive integer (value 'zero')");
   CHECK(cli.to_status().code() == StatusCode::kParseError);
 }
+}  // namespace iso_tests_core_status_test

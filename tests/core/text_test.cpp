@@ -15,6 +15,9 @@
 
 #include "iso/core/text.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_core_text_test {
+
 namespace core = iso::core;
 
 namespace {
@@ -305,3 +308,4 @@ TEST_CASE("text: read_file and write_file round trip, empty file, errors name th
   CHECK(w.message() == (dir / "no_such_dir" / "x.txt").string() + ": cannot open COLMAP cameras file for writing");
   std::filesystem::remove_all(dir);
 }
+}  // namespace iso_tests_core_text_test

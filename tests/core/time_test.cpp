@@ -2,6 +2,9 @@
 
 #include "iso/core/time.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_core_time_test {
+
 namespace core = iso::core;
 
 TEST_CASE("time: GPS week/seconds-of-week round trip") {
@@ -50,3 +53,4 @@ TEST_CASE("time: GpsSeconds arithmetic") {
   CHECK(b - a == doctest::Approx(0.0062));
   CHECK(a < b);
 }
+}  // namespace iso_tests_core_time_test

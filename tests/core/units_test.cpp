@@ -4,6 +4,9 @@
 
 #include "iso/core/units.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_core_units_test {
+
 namespace core = iso::core;
 
 TEST_CASE("units: right angles in every unit") {
@@ -53,3 +56,4 @@ TEST_CASE("units: wrap_pi maps into the half-open interval from -pi to pi") {
   CHECK(core::wrap_pi(-5 * pi / 2) == doctest::Approx(-pi / 2));
   CHECK(core::wrap_pi(0.25) == doctest::Approx(0.25));
 }
+}  // namespace iso_tests_core_units_test

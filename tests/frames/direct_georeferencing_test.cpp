@@ -8,6 +8,12 @@
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/frames/lever_arm.hpp"
 #include "iso/lie/opk.hpp"
+#ifdef ISO_TEST_HAVE_CERES
+#include <ceres/jet.h>
+#endif
+
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_direct_georeferencing_test {
 
 namespace fr = iso::frames;
 using fr::Body;
@@ -173,7 +179,6 @@ TEST_CASE("direct georeferencing: first surface hit is the visible one on a ridg
 }
 
 #ifdef ISO_TEST_HAVE_CERES
-#include <ceres/jet.h>
 TEST_CASE("direct georeferencing: plane intersection runs with ceres Jet") {
   using J = ceres::Jet<double, 1>;
   const fr::Ray<J> ray{fr::Point<Mapping, J>(J(0), J(0), J(100.0, 0)), fr::Vector<Mapping, J>(J(0.1), J(0), J(-1))};
@@ -183,3 +188,4 @@ TEST_CASE("direct georeferencing: plane intersection runs with ceres Jet") {
   CHECK(g->point.xyz.x().v[0] == doctest::Approx(0.1));  // d x / d z0
 }
 #endif
+}  // namespace iso_tests_frames_direct_georeferencing_test

@@ -5,6 +5,9 @@
 
 #include "iso/frames/elevation_grid.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_elevation_grid_test {
+
 namespace fr = iso::frames;
 
 namespace {
@@ -65,3 +68,4 @@ TEST_CASE("elevation grid: outside, no data and invalid grids give statuses") {
   CHECK(fr::ElevationGrid::create(0, 0, 1, 0, 2, 2, {1, 2, 3, 4}).status().code() == iso::core::StatusCode::kInvalidArgument);
   CHECK(fr::ElevationGrid::create(0, 0, 1, 1, 1, 2, {1, 2}).status().code() == iso::core::StatusCode::kInvalidArgument);
 }
+}  // namespace iso_tests_frames_elevation_grid_test

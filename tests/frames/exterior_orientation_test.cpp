@@ -9,6 +9,9 @@
 #include "iso/frames/projected_mapping.hpp"
 #include "iso/geodesy/utm.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_exterior_orientation_test {
+
 namespace fr = iso::frames;
 namespace geo = iso::geodesy;
 using fr::Camera;
@@ -176,3 +179,4 @@ TEST_CASE("EO: omega-phi-kappa constructor and extraction agree") {
   CHECK(fr::omega_phi_kappa(locked, iso::lie::GimbalLock::kReportError).status().code() ==
         iso::core::StatusCode::kOutOfDomain);
 }
+}  // namespace iso_tests_frames_exterior_orientation_test

@@ -7,6 +7,9 @@
 #include "iso/frames/projected_mapping.hpp"
 #include "iso/geodesy/lambert_conformal_conic.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_lambert_mapping_test {
+
 namespace fr = iso::frames;
 namespace geo = iso::geodesy;
 
@@ -50,3 +53,4 @@ TEST_CASE("Lambert-93 mapping: kappa follows the grid azimuth and nav-EO-nav is 
   CHECK(angle_diff(back->attitude.roll, -0.1) < 1e-12);
   CHECK(angle_diff(back->attitude.yaw, -1.0) < 1e-12);
 }
+}  // namespace iso_tests_frames_lambert_mapping_test

@@ -6,6 +6,9 @@
 #include "iso/frames/lever_arm.hpp"
 #include "iso/lie/opk.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_lever_arm_test {
+
 namespace fr = iso::frames;
 using fr::Body;
 using fr::Camera;
@@ -79,3 +82,4 @@ TEST_CASE("lever-arm: nadir mounting looks down with the image top forward, bore
   CHECK(std::abs(r_c_c0(1, 0) - std::sin(0.01)) < 1e-16);
   CHECK(std::abs(r_c_c0(2, 2) - 1.0) < 1e-16);
 }
+}  // namespace iso_tests_frames_lever_arm_test

@@ -7,6 +7,9 @@
 #include "iso/frames/projected_mapping.hpp"
 #include "iso/geodesy/lv95.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_lv95_mapping_test {
+
 namespace fr = iso::frames;
 namespace geo = iso::geodesy;
 using fr::Camera;
@@ -92,3 +95,4 @@ TEST_CASE("lv95 mapping: points far from Switzerland are rejected") {
   CHECK(eo.status().code() == iso::core::StatusCode::kOutOfDomain);
   CHECK(eo.status().message().find("LV95") != std::string::npos);
 }
+}  // namespace iso_tests_frames_lv95_mapping_test

@@ -9,6 +9,9 @@
 #include "iso/frames/vector.hpp"
 #include "iso/lie/so3.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_frames_transform_test {
+
 namespace fr = iso::frames;
 using fr::Body;
 using fr::Camera;
@@ -87,3 +90,4 @@ TEST_CASE("frames: float transforms") {
   CHECK(q.xyz.x() == doctest::Approx(1.f).epsilon(1e-6));
   CHECK(q.xyz.y() == doctest::Approx(3.f).epsilon(1e-6));
 }
+}  // namespace iso_tests_frames_transform_test

@@ -6,6 +6,9 @@
 #include "iso/geodesy/crs.hpp"
 #include "tests/geodesy/reference_data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_crs_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -96,3 +99,4 @@ TEST_CASE("crs: out-of-domain coordinates and NaN name the value") {
   CHECK((*paris)[0] == doctest::Approx(652000).epsilon(0.002));
   CHECK((*paris)[1] == doctest::Approx(6862000).epsilon(0.0005));
 }
+}  // namespace iso_tests_geodesy_crs_test

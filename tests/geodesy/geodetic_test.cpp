@@ -13,6 +13,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_geodetic_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -269,3 +272,4 @@ TEST_CASE("geodetic: bad input gives a status naming the value and the domain") 
   CHECK(s.code() == core::StatusCode::kOutOfDomain);
   CHECK(s.message().find("inf") != std::string::npos);
 }
+}  // namespace iso_tests_geodesy_geodetic_test

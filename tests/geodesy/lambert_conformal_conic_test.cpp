@@ -8,6 +8,9 @@
 #include "iso/geodesy/lambert_conformal_conic.hpp"
 #include "tests/geodesy/reference_data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_lambert_conformal_conic_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -144,3 +147,4 @@ TEST_CASE("lambert conformal conic: domain, bad parameters and NaN give statuses
   p.lat2 = core::deg_to_rad(95.0);
   CHECK(geo::LambertConformalConic::create(geo::kGrs80, p).status().message().find("95 deg") != std::string::npos);
 }
+}  // namespace iso_tests_geodesy_lambert_conformal_conic_test

@@ -12,6 +12,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_local_cartesian_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -144,3 +147,4 @@ TEST_CASE("local cartesian: float instantiation of points") {
   // only when the points are double; with float points expect metre-level agreement.
   CHECK((*q - p).norm() < 2.0f);
 }
+}  // namespace iso_tests_geodesy_local_cartesian_test

@@ -10,6 +10,9 @@
 #include "iso/geodesy/swiss_oblique_mercator.hpp"
 #include "tests/geodesy/reference_data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_swiss_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -212,3 +215,4 @@ TEST_CASE("helmert: PROJ gie 7-parameter cases, both conventions, and exact inve
   CHECK((cf.apply_inverse(x1) - in1).norm() < 1e-8);
   CHECK((geo::kWgs84FromCh1903Plus.apply(Eigen::Vector3d(Eigen::Vector3d::Zero())) - Eigen::Vector3d(674.374, 15.056, 405.346)).norm() == 0.0);
 }
+}  // namespace iso_tests_geodesy_swiss_test

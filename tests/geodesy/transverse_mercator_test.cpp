@@ -10,6 +10,9 @@
 #include "iso/geodesy/utm.hpp"
 #include "tests/geodesy/reference_data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_geodesy_transverse_mercator_test {
+
 namespace geo = iso::geodesy;
 namespace core = iso::core;
 namespace ref = iso::test::geodesy;
@@ -176,3 +179,4 @@ TEST_CASE("transverse mercator: UTM domain and bad input give statuses naming th
   auto p = s33->forward(core::deg_to_rad(-33.9), core::deg_to_rad(18.4));  // Cape Town, zone 34S really
   CHECK(p.ok());
 }
+}  // namespace iso_tests_geodesy_transverse_mercator_test

@@ -9,6 +9,9 @@
 #include "tests/imu/stable32_reader.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_allan_variance_test {
+
 using iso::imu::AllanKind;
 using iso::imu::DataKind;
 
@@ -121,3 +124,4 @@ TEST_CASE("Stable32 GPS 1PPS phase data: ADEV, OADEV and MDEV with confidence in
   check_file("allantools_stable32_reference/gps/stable32_OADEV_octave.txt", x, DataKind::kIntegrated, AllanKind::kOverlapping, true, true);
   check_file("allantools_stable32_reference/gps/stable32_MDEV_octave.txt", x, DataKind::kIntegrated, AllanKind::kModified, true, true);
 }
+}  // namespace iso_tests_imu_allan_variance_test

@@ -6,6 +6,9 @@
 
 #include "iso/imu.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_bad_input_test {
+
 namespace {
 bool has(const iso::core::Status& s, const char* text) { return s.message().find(text) != std::string::npos; }
 iso::imu::ImuSamples small_series(std::size_t n) {
@@ -116,3 +119,4 @@ TEST_CASE("chi-square quantiles against tabulated values") {
   const double x = iso::imu::detail::chi2_quantile(0.1587, 37.3);
   CHECK(iso::imu::detail::chi2_cdf(x, 37.3) == doctest::Approx(0.1587).epsilon(1e-12));
 }
+}  // namespace iso_tests_imu_bad_input_test

@@ -8,6 +8,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_levelling_test {
+
 namespace {
 // R_b^l (NED) of THESIS-NOTES §2 from roll, pitch, yaw.
 Eigen::Matrix3d body_to_ned(double r, double p, double y) {
@@ -78,3 +81,4 @@ TEST_CASE("levelling: Jet instantiation gives the derivative of the pitch") {
   CHECK(rp->pitch.v(0) == doctest::Approx(std::sqrt(g * g - b * b) / (g * g)).epsilon(1e-12));
 }
 #endif
+}  // namespace iso_tests_imu_levelling_test

@@ -6,6 +6,9 @@
 
 #include "tests/imu/imu_simulation.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_multi_position_calibration_test {
+
 namespace {
 // |estimate - truth| <= k sigma for each of the 9 parameters (and sigma small).
 void check_within(const Eigen::Matrix<double, 9, 1>& est, const Eigen::Matrix<double, 9, 1>& truth,
@@ -105,3 +108,4 @@ TEST_CASE("multi-position: too few static intervals, coplanar poses and missing 
   auto r4 = iso::imu::calibrate_multi_position(no_gyro, opt);
   CHECK(r4.status().message().find("gyro has 0 samples") != std::string::npos);
 }
+}  // namespace iso_tests_imu_multi_position_calibration_test

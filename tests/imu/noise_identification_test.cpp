@@ -8,6 +8,9 @@
 
 #include "iso/imu/gyro_stochastic_model.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_noise_identification_test {
+
 using iso::imu::AllanKind;
 using iso::imu::DataKind;
 
@@ -131,3 +134,4 @@ TEST_CASE("gyro model eq 4.9.2: relative attitude sigma, kappa factor and units"
   CHECK(g.omega_b_deg_per_s == doctest::Approx(10.0 / 3600.0).epsilon(1e-12));
   CHECK(g.kappa_factor == 1.5);
 }
+}  // namespace iso_tests_imu_noise_identification_test

@@ -11,6 +11,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_sensor_model_test {
+
 using iso::imu::SensorModel;
 
 namespace {
@@ -92,3 +95,4 @@ TEST_CASE("SensorModel: ceres::Jet derivatives equal the matrix T") {
   for (int i = 0; i < 3; ++i) CHECK(back(i).v(i) == doctest::Approx(1.0).epsilon(1e-14));
 }
 #endif
+}  // namespace iso_tests_imu_sensor_model_test

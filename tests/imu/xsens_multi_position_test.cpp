@@ -15,6 +15,9 @@
 #include "tests/imu/stable32_reader.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_imu_xsens_multi_position_test {
+
 namespace {
 bool load_triads(const std::string& path, std::vector<double>& t, std::vector<Eigen::Vector3d>& v) {
   const std::string text = iso::test::gunzip_to_string(path);
@@ -98,3 +101,4 @@ TEST_CASE("Xsens multi-position recording: accelerometer norm spread before and 
               sa.tail<3>().maxCoeff(), *iso::imu::tilt_error_from_bias(sa.tail<3>().maxCoeff(), 9.81744) * 180 / M_PI);
   CHECK(iso::test::rel_near(*tilt28 * 180.0 / M_PI, 1.6045, 1e-4));
 }
+}  // namespace iso_tests_imu_xsens_multi_position_test

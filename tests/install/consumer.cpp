@@ -1,6 +1,12 @@
-// Minimal integrator program: includes the umbrella header (and the Ceres module when asked) and
-// uses a few types, so that a broken install (missing header, wrong include dir) fails to build.
+// Minimal integrator program, so that a broken install (missing header, wrong include dir, missing
+// component) fails to build. The find_package build includes the umbrella header (every installed
+// public header); the ceres-component and add_subdirectory builds check only their wiring and
+// include the core facade (plus the Ceres module): parsing the umbrella takes ~30 s per build.
+#ifdef ISO_CONSUMER_UMBRELLA
 #include <iso/iso.hpp>
+#else
+#include <iso/core.hpp>
+#endif
 #ifdef ISO_CONSUMER_WITH_CERES
 #include <iso/ceres.hpp>
 #endif

@@ -39,6 +39,9 @@
 #include "iso/solve/whitened.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_aicon_network_test {
+
 using namespace iso;
 
 namespace {
@@ -271,3 +274,4 @@ TEST_CASE("aicon network: free-network adjustment reproduces AICON's s0, redunda
   CHECK(worst < 1.0);
   CHECK(worst_minimal > 3.0);  // the minimal datum's sigmas are not AICON's (the test can tell them apart)
 }
+}  // namespace iso_tests_io_aicon_network_test

@@ -14,6 +14,9 @@
 #include "iso/io/aicon.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_aicon_reader_test {
+
 using namespace iso::io;
 
 namespace {
@@ -265,3 +268,4 @@ TEST_CASE("aicon reader: mutated files are rejected with a located message or re
   CHECK(rejected > 300);  // most random edits break a field
   CHECK(accepted > 0);    // edits inside numbers or comments may leave a valid file
 }
+}  // namespace iso_tests_io_aicon_reader_test

@@ -8,6 +8,9 @@
 #include "iso/io/bal.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_bal_io_test {
+
 using iso::io::BalProblem;
 using iso::io::parse_bal;
 
@@ -125,3 +128,4 @@ TEST_CASE("BAL reader: deterministic mutations never crash and name the file") {
   }
   CHECK(failures > 100);
 }
+}  // namespace iso_tests_io_bal_io_test

@@ -12,6 +12,9 @@
 #include "iso/lie/so3.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_colmap_io_test {
+
 using namespace iso::io;
 
 namespace {
@@ -230,3 +233,4 @@ TEST_CASE("COLMAP readers: deterministic mutations never crash and name the file
   }
   CHECK(failures > 150);
 }
+}  // namespace iso_tests_io_colmap_io_test

@@ -12,6 +12,9 @@
 #include "iso/io/elevation_grid.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_elevation_grid_test {
+
 namespace io = iso::io;
 
 namespace {
@@ -215,3 +218,4 @@ TEST_CASE("io elevation grid: errors name the file, line, field and value") {
   CHECK(missing.status().code() == iso::core::StatusCode::kIoError);
   CHECK(has(missing.status().message(), "/nonexistent/dem.asc: cannot open file"));
 }
+}  // namespace iso_tests_io_elevation_grid_test

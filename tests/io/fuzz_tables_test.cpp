@@ -12,6 +12,9 @@
 
 #include "iso/io/project.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_fuzz_tables_test {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -142,3 +145,4 @@ TEST_CASE("fuzz: mutated fixture projects load to a valid block or fail naming a
   CHECK(failed > 0);
   CHECK(loaded > 0);
 }
+}  // namespace iso_tests_io_fuzz_tables_test

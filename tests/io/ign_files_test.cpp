@@ -11,6 +11,9 @@
 #include "iso/lie/opk.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_ign_files_test {
+
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 const char* kDir = "micmac_ign_aerial_ucem3/";
@@ -206,3 +209,4 @@ TEST_CASE("IGN readers: deterministic mutations never crash and name the file") 
   }
   CHECK(failures > 200);
 }
+}  // namespace iso_tests_io_ign_files_test

@@ -37,6 +37,9 @@
 #include "tests/support/data.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_ign_iso_test {
+
 namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 
@@ -186,3 +189,4 @@ TEST_CASE("IGN block: ISO with GNSS/IMU absolute control in Lambert-93 converges
                   name << " = " << v << ", golden " << it->second.first << " +- " << it->second.second);
   }
 }
+}  // namespace iso_tests_io_ign_iso_test

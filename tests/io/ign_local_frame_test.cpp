@@ -25,6 +25,9 @@
 #include "tests/support/data.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_ign_local_frame_test {
+
 namespace {
 
 // Lambert-93 point scale factor from the projection itself: projected distance of a small step
@@ -127,3 +130,4 @@ TEST_CASE("IGN block: in a local Cartesian frame the check-point height changes 
   CHECK(rl->checkpoints.mean_m.head<2>().norm() < 0.45);
   CHECK(std::abs(dz93) > 5.0);  // the projection-frame set-up of ign_iso_test.cpp (regression value 6.31 m)
 }
+}  // namespace iso_tests_io_ign_local_frame_test

@@ -8,6 +8,9 @@
 #include "iso/io/opensfm_gcp.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_opensfm_gcp_test {
+
 using iso::io::parse_opensfm_gcp_list;
 
 TEST_CASE("OpenSfM berlin gcp_list: 26 observations of 10 GCPs") {
@@ -88,3 +91,4 @@ TEST_CASE("OpenSfM gcp reader: deterministic mutations never crash and name the 
   }
   CHECK(failures > 50);
 }
+}  // namespace iso_tests_io_opensfm_gcp_test

@@ -16,6 +16,9 @@
 #include "iso/lie/so3.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_project_test {
+
 namespace io = iso::io;
 namespace fs = std::filesystem;
 
@@ -383,3 +386,4 @@ TEST_CASE("project: backend names") {
   CHECK(bad.status().code() == iso::core::StatusCode::kNotFound);
   for (const char* n : io::kPresetNames) CHECK(io::preset_config(n)->name == n);
 }
+}  // namespace iso_tests_io_project_test

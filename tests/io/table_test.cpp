@@ -8,6 +8,9 @@
 #include "iso/io/image_observations.hpp"
 #include "iso/io/table.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_table_test {
+
 namespace io = iso::io;
 
 namespace {
@@ -148,3 +151,4 @@ TEST_CASE("table: image observations write then read back bit-identical") {
     CHECK((*back)[k].line == static_cast<int>(k) + 3);
   }
 }
+}  // namespace iso_tests_io_table_test

@@ -14,6 +14,9 @@
 #include "iso/lie/opk.hpp"
 #include "iso/lie/rpy.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_io_tables_test {
+
 namespace io = iso::io;
 using iso::core::AngleUnit;
 
@@ -260,3 +263,4 @@ TEST_CASE("tables: camera file errors name the key path") {
   REQUIRE(noc.ok());
   CHECK(io::to_camera_io((*noc)[0]).status().message() == "camera 'a': parameter c_mm (principal distance) is required");
 }
+}  // namespace iso_tests_io_tables_test

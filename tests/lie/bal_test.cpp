@@ -6,6 +6,9 @@
 #include "iso/lie/mat3.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_bal_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -40,3 +43,4 @@ TEST_CASE("bal: a camera at height H looking down sees a ground point on its -z 
   lie::bal_camera_from_world(camera, east, x_c);
   CHECK(-x_c[0] / x_c[2] == doctest::Approx(0.1));
 }
+}  // namespace iso_tests_lie_bal_test

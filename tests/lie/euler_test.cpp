@@ -10,6 +10,9 @@
 #include "iso/lie/rpy.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_euler_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -290,3 +293,4 @@ TEST_CASE("opk and rpy: Jet derivatives of to(from(x)) are the identity") {
     }
 }
 #endif
+}  // namespace iso_tests_lie_euler_test

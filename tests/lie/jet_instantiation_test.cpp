@@ -6,6 +6,9 @@
 #include "iso/lie.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_jet_instantiation_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -86,3 +89,4 @@ TEST_CASE("lie: se3, quaternion, bal, interpolation and Euler kernels run with J
   CHECK(p_ned[2].a == -3.0);
 }
 #endif
+}  // namespace iso_tests_lie_jet_instantiation_test

@@ -6,6 +6,9 @@
 #include "iso/lie/so3.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_quaternion_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -81,3 +84,4 @@ TEST_CASE("quaternion: q and -q give the same angle-axis with angle at most pi")
   lie::quaternion_to_angle_axis(q, w2);
   CHECK(max_abs_diff(w2, w, 3) < 1e-15);
 }
+}  // namespace iso_tests_lie_quaternion_test

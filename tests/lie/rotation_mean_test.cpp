@@ -8,6 +8,9 @@
 #include "iso/lie/rotation_mean.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_rotation_mean_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -114,3 +117,4 @@ TEST_CASE("interpolation: slerp endpoints, constant rate about a common axis, qu
   lie::so3_interpolate(a, e, 0.3, w);
   CHECK(max_abs_diff(w, wq, 3) < 1e-14);
 }
+}  // namespace iso_tests_lie_rotation_mean_test

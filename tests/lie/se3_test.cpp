@@ -7,6 +7,9 @@
 #include "lie_test_util.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_se3_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -124,3 +127,4 @@ TEST_CASE("se3: act Jacobian matches ceres Jet") {
   CHECK(max_abs_diff(Jx, jet.data(), 18) < 1e-13);
 }
 #endif
+}  // namespace iso_tests_lie_se3_test

@@ -6,6 +6,9 @@
 #include "lie_test_util.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_so3_jacobian_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -127,3 +130,4 @@ TEST_CASE("so3: Jet through exp and log gives the identity derivative at zero an
   }
 }
 #endif
+}  // namespace iso_tests_lie_so3_jacobian_test

@@ -5,6 +5,9 @@
 #include "iso/lie/so3.hpp"
 #include "lie_test_util.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_lie_so3_test {
+
 namespace lie = iso::lie;
 using iso::test::max_abs_diff;
 
@@ -177,3 +180,4 @@ TEST_CASE("so3: float instantiation is accurate to single precision") {
   lie::so3_rotate(w, p, q, J, static_cast<float*>(nullptr));
   CHECK(std::isfinite(J[0]));
 }
+}  // namespace iso_tests_lie_so3_test

@@ -13,6 +13,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_boresight_calibration_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -150,3 +153,4 @@ TEST_CASE("boresight: bad input (no images with attitude, no attitude control, t
   REQUIRE_FALSE(f.ok());
   CHECK(f.status().message().find("IMU set 0 has 2 images with attitude and EO, need at least 3") != std::string::npos);
 }
+}  // namespace iso_tests_method_boresight_calibration_test

@@ -12,6 +12,9 @@
 #include "iso/trajectory/trajectory.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_delay_calibration_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -202,3 +205,4 @@ TEST_CASE("delay calibration: bad input (no velocities, no attitude, too few ima
   REQUIRE_FALSE(rt.ok());
   CHECK(rt.status().message().find("outside the trajectory") != std::string::npos);
 }
+}  // namespace iso_tests_method_delay_calibration_test

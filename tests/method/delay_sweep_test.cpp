@@ -27,6 +27,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_delay_sweep_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -188,3 +191,4 @@ TEST_CASE("delay sweep: at constant ground speed dt is recovered with a known le
   CHECK(std::abs(iv_wind.rho_lever_x) < std::abs(iv_const.rho_lever_x));
   CHECK(std::abs(iv_wind.dt - u.dt) < 4 * iv_wind.sigma);
 }
+}  // namespace iso_tests_method_delay_sweep_test

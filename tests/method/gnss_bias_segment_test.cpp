@@ -11,6 +11,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_gnss_bias_segment_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -79,3 +82,4 @@ TEST_CASE("orientation: a float-ambiguity bias segment spoils absolute control, 
     CHECK(std::abs(rj.w) > rel_cfg.snooping_critical_value);
   }
 }
+}  // namespace iso_tests_method_gnss_bias_segment_test

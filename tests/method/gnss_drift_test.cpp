@@ -8,6 +8,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_gnss_drift_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -69,3 +72,4 @@ TEST_CASE("orientation: GNSS shift and drift per strip are recovered and remove 
   CHECK(strips >= 3);
   CHECK(find(*a, "gnss_drift_strip0_z_m_per_s") == nullptr);
 }
+}  // namespace iso_tests_method_gnss_drift_test

@@ -17,6 +17,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_imu_sets_eo_correlation_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -327,3 +330,4 @@ TEST_CASE("orientation: EO of correlated_images in the named covariance equals a
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.status().message().find("correlated_images: no image with id 'nope'") != std::string::npos);
 }
+}  // namespace iso_tests_method_imu_sets_eo_correlation_test

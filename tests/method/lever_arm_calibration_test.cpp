@@ -15,6 +15,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_lever_arm_calibration_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -274,3 +277,4 @@ TEST_CASE("lever-arm in flight: cases I-III of Tab. 7.6 and the correlations of 
   CHECK(y0 > 0.3);
   CHECK(z0 > 0.3);
 }
+}  // namespace iso_tests_method_lever_arm_calibration_test

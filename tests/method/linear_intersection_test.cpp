@@ -8,6 +8,9 @@
 #include "iso/method/linear_intersection.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_linear_intersection_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -123,3 +126,4 @@ TEST_CASE("linear intersection: degenerate geometry gives errors naming the poin
     CHECK(r->x_in_m.z() == doctest::Approx(0.0).scale(1.0).epsilon(1e-10));
   }
 }
+}  // namespace iso_tests_method_linear_intersection_test

@@ -11,6 +11,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_orientation_priors_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -136,3 +139,4 @@ TEST_CASE("orientation: FW2, relative attitude removes a boresight error that ab
   CHECK(r->checkpoints.rms_m.norm() < 0.5 * a->checkpoints.rms_m.norm());
   CHECK(a->sigma0 > 2 * r->sigma0);  // the inconsistency shows in sigma0
 }
+}  // namespace iso_tests_method_orientation_priors_test

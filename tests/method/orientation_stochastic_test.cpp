@@ -12,6 +12,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_orientation_stochastic_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -155,3 +158,4 @@ TEST_CASE("orientation output: data snooping rejects an injected 30 sigma image 
   CHECK(std::isnan(r->image_residuals_mm[k].x()));  // rejected: not in the final adjustment
   CHECK(r->rejected.size() <= 3);                     // and (almost) nothing else
 }
+}  // namespace iso_tests_method_orientation_stochastic_test

@@ -8,6 +8,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_orientation_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -123,3 +126,4 @@ TEST_CASE("orientation: direct georeferencing with the true calibration is decim
   CHECK(d->checkpoints.rms_m.maxCoeff() < 0.5);
   CHECK(d->checkpoints.rms_m.maxCoeff() > 0.005);
 }
+}  // namespace iso_tests_method_orientation_test

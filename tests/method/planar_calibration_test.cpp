@@ -18,6 +18,9 @@
 #include "iso/solve/levenberg_marquardt.hpp"
 #include "iso/solve/linear.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_planar_calibration_test {
+
 namespace m = iso::method;
 
 namespace {
@@ -398,3 +401,4 @@ TEST_CASE("planar calibration: fisheye model (cv::fisheye) recovers K and k1..k4
   REQUIRE_FALSE(e2.ok());
   CHECK(contains(e2.status().message(), "zero_tangential does not apply to the fisheye model"));
 }
+}  // namespace iso_tests_method_planar_calibration_test

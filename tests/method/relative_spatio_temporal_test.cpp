@@ -11,6 +11,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_relative_spatio_temporal_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -71,3 +74,4 @@ TEST_CASE("orientation: relative spatio-temporal control (eqs 4.8.1-4.8.2) recov
   CHECK(r->checkpoints.rms_m.z() < 0.15);
   CHECK(a->checkpoints.rms_m.z() > 0.3);
 }
+}  // namespace iso_tests_method_relative_spatio_temporal_test

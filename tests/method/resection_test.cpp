@@ -9,6 +9,9 @@
 #include "iso/method/resection.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_resection_test {
+
 namespace m = iso::method;
 namespace sim = iso::simulation;
 
@@ -158,3 +161,4 @@ TEST_CASE("resection: too few and collinear points give errors naming the image"
     CHECK(r.status().message().rfind("resection: image index 100000 out of range", 0) == 0);
   }
 }
+}  // namespace iso_tests_method_resection_test

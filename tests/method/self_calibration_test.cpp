@@ -17,6 +17,9 @@
 #include "iso/method/self_calibration.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_method_self_calibration_test {
+
 namespace m = iso::method;
 
 namespace {
@@ -173,3 +176,4 @@ TEST_CASE("calibration comparison: differences in units of the combined sigma (T
   CHECK(std::isnan(d[1].z));
   CHECK(d[2].z == doctest::Approx(-0.1049 / 0.001));
 }
+}  // namespace iso_tests_method_self_calibration_test

@@ -8,6 +8,9 @@
 #include "iso/observation/spatio_temporal.hpp"
 #include "iso/observation/stochastic.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_observation_aerial_attitude_test {
+
 namespace obs = iso::observation;
 
 namespace {
@@ -134,3 +137,4 @@ TEST_CASE("stochastic models: eqs 4.9.1-4.9.3 by hand") {
   obs::AngularRateNoise n{3e-4, 4e-4, 0, 0};
   CHECK(obs::angular_rate_sigma(n) == doctest::Approx(5e-4));
 }
+}  // namespace iso_tests_observation_aerial_attitude_test

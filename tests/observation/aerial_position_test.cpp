@@ -13,6 +13,9 @@
 #include <ceres/jet.h>
 #endif
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_observation_aerial_position_test {
+
 namespace obs = iso::observation;
 
 namespace {
@@ -142,3 +145,4 @@ TEST_CASE("absolute position: Jet autodiff equals the analytic Jacobian") {
   }
 }
 #endif
+}  // namespace iso_tests_observation_aerial_position_test

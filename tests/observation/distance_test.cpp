@@ -8,6 +8,9 @@
 #include "iso/observation/distance.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_observation_distance_test {
+
 namespace obs = iso::observation;
 
 TEST_CASE("observation: distance residual, analytic Jacobian against central differences") {
@@ -31,3 +34,4 @@ TEST_CASE("observation: distance residual, analytic Jacobian against central dif
   CHECK_FALSE(d.evaluate(a, a, &r, ja, jb));
   CHECK_FALSE(d(a, a, &r));
 }
+}  // namespace iso_tests_observation_distance_test

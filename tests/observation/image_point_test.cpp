@@ -9,6 +9,9 @@
 #include "iso/solve/observation.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_observation_image_point_test {
+
 namespace obs = iso::observation;
 
 TEST_CASE("image point: nadir camera in ENU, THESIS-NOTES 1 check x = x0 + c (X - X0) / H") {
@@ -75,3 +78,4 @@ TEST_CASE("image point: generic model (pinhole, computer-vision frame) matches u
   CHECK(j2[2] == doctest::Approx(-1000.0 * 1.0 / 100.0));  // du/dZ = -fx X / Z^2
   CHECK(j3[0] == doctest::Approx(0.1));                     // du/dfx = X/Z
 }
+}  // namespace iso_tests_observation_image_point_test

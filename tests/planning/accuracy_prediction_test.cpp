@@ -10,6 +10,9 @@
 #include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_accuracy_prediction_test {
+
 namespace pl = iso::planning;
 namespace m = iso::method;
 namespace sim = iso::simulation;
@@ -179,3 +182,4 @@ TEST_CASE("accuracy prediction: a noisy block and an impossible datum are errors
   REQUIRE(!runs.ok());
   CHECK(runs.status().message() == "Monte Carlo: runs = 1 (need >= 2)");
 }
+}  // namespace iso_tests_planning_accuracy_prediction_test

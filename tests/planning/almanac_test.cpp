@@ -8,6 +8,9 @@
 #include "iso/planning/gps_orbit.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_almanac_test {
+
 namespace pl = iso::planning;
 namespace core = iso::core;
 
@@ -150,3 +153,4 @@ TEST_CASE("almanac: a line that does not parse is an error naming file, line, fi
     CHECK(a.status().message() == "/nonexistent/x.alm: cannot open YUMA almanac for reading (no such file)");
   }
 }
+}  // namespace iso_tests_planning_almanac_test

@@ -4,6 +4,9 @@
 #include "iso/planning/flight_pattern.hpp"
 #include "iso/planning/photo_geometry.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_bad_input_test {
+
 namespace pl = iso::planning;
 
 namespace {
@@ -91,3 +94,4 @@ TEST_CASE("a DEM that does not cover the area names the point and the DEM extent
   REQUIRE_FALSE(no_dem.ok());
   CHECK(no_dem.status().message() == "terrain following needs a DEM");
 }
+}  // namespace iso_tests_planning_bad_input_test

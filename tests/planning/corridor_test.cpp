@@ -6,6 +6,9 @@
 #include "iso/planning/close_range.hpp"
 #include "iso/planning/corridor.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_corridor_test {
+
 namespace pl = iso::planning;
 using iso::core::deg_to_rad;
 
@@ -111,3 +114,4 @@ TEST_CASE("multi-level close-range orbits aim at the object axis (Fig 3.4)") {
     CHECK(e.mapping_from_camera.determinant() == doctest::Approx(1.0));
   }
 }
+}  // namespace iso_tests_planning_corridor_test

@@ -11,6 +11,9 @@
 #include "iso/planning/export.hpp"
 #include "iso/planning/flight_pattern.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_export_test {
+
 namespace pl = iso::planning;
 using iso::core::deg_to_rad;
 using iso::core::rad_to_deg;
@@ -171,3 +174,4 @@ TEST_CASE("SVG of the plan and of a quality map") {
   const auto j = nlohmann::json::parse(*gj);
   CHECK(j["features"].size() == static_cast<std::size_t>(q->statistics().cells));
 }
+}  // namespace iso_tests_planning_export_test

@@ -9,6 +9,9 @@
 #include "iso/planning/flight_pattern.hpp"
 #include "iso/planning/mission.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_flight_pattern_test {
+
 namespace pl = iso::planning;
 using iso::core::deg_to_rad;
 
@@ -220,3 +223,4 @@ TEST_CASE("a long mission is split at line boundaries into missions within the e
   CHECK(none.status().message().find("line 0 alone needs") == 0);
   CHECK(none.status().message().find("more than the platform's endurance 10 s") != std::string::npos);
 }
+}  // namespace iso_tests_planning_flight_pattern_test

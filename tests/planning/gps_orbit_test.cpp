@@ -12,6 +12,9 @@
 #include "iso/planning/sp3.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_gps_orbit_test {
+
 namespace pl = iso::planning;
 namespace core = iso::core;
 
@@ -194,3 +197,4 @@ TEST_CASE("gps orbit: SP3 lines that do not parse are errors naming file, line, 
   REQUIRE(!c.ok());
   CHECK(c.status().message() == "a.sp3:2: field 'time system': only GPS time is supported (value 'UTC')");
 }
+}  // namespace iso_tests_planning_gps_orbit_test

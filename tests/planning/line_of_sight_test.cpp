@@ -6,6 +6,9 @@
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/planning/line_of_sight.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_line_of_sight_test {
+
 namespace pl = iso::planning;
 
 namespace {
@@ -80,3 +83,4 @@ TEST_CASE("line of sight: bad input is an error naming the value") {
   REQUIRE(!spacing.ok());
   CHECK(spacing.status().message() == "line of sight: sample spacing 0.000000 m must be > 0");
 }
+}  // namespace iso_tests_planning_line_of_sight_test

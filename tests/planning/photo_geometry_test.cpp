@@ -6,6 +6,9 @@
 
 #include "iso/planning/photo_geometry.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_photo_geometry_test {
+
 namespace pl = iso::planning;
 using iso::core::deg_to_rad;
 
@@ -107,3 +110,4 @@ TEST_CASE("turning radius of a coordinated turn is v squared over g tan bank") {
   fw.fixed_wing = false;
   CHECK(fw.turn_radius() == 0);
 }
+}  // namespace iso_tests_planning_photo_geometry_test

@@ -13,6 +13,9 @@
 #include "iso/planning/quality_map.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_quality_map_test {
+
 namespace pl = iso::planning;
 using iso::core::deg_to_rad;
 
@@ -157,3 +160,4 @@ TEST_CASE("terrain-following block on the Olinda DEM: overlap and GSD statistics
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.status().message().find("the DEM does not cover the area: AOI vertex") == 0);
 }
+}  // namespace iso_tests_planning_quality_map_test

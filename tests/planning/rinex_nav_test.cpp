@@ -6,6 +6,9 @@
 #include "iso/planning/rinex_nav.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_rinex_nav_test {
+
 namespace pl = iso::planning;
 namespace core = iso::core;
 
@@ -157,3 +160,4 @@ TEST_CASE("rinex nav: a field that does not parse is an error naming file, line,
     CHECK(nav.status().message() == "nohdr.10n: no 'RINEX VERSION / TYPE' header line");
   }
 }
+}  // namespace iso_tests_planning_rinex_nav_test

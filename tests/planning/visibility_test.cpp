@@ -14,6 +14,9 @@
 #include "iso/planning/visibility.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_planning_visibility_test {
+
 namespace pl = iso::planning;
 namespace core = iso::core;
 namespace geo = iso::geodesy;
@@ -269,3 +272,4 @@ TEST_CASE("visibility: best start time maximises the minimum count, then minimis
   REQUIRE(!bad.ok());
   CHECK(bad.status().message() == "best start time: step 0.000000 s must be > 0 and t0 <= t1 (span 60.000000 s)");
 }
+}  // namespace iso_tests_planning_visibility_test

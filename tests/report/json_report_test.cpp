@@ -12,6 +12,9 @@
 #include "fixture.hpp"
 #include "iso/report/json_report.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_json_report_test {
+
 namespace rep = iso::report;
 using nlohmann::json;
 
@@ -92,3 +95,4 @@ TEST_CASE("json report: written file equals the string, bad path gives an io err
   CHECK(s.code() == iso::core::StatusCode::kIoError);
   CHECK(s.message().find("/nonexistent-dir-of-iso-tests/r.json") != std::string::npos);
 }
+}  // namespace iso_tests_report_json_report_test

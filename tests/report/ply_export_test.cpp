@@ -10,6 +10,9 @@
 
 #include "iso/report/ply_export.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_ply_export_test {
+
 namespace rep = iso::report;
 namespace m = iso::method;
 
@@ -208,3 +211,4 @@ TEST_CASE("ply export: semi-axes mode carries a_i v_i as vertex properties") {
   CHECK(e.status().message().find("'t0'") != std::string::npos);
   CHECK(rep::write_ply(r, "/nonexistent-dir-of-iso-tests/a.ply").code() == iso::core::StatusCode::kIoError);
 }
+}  // namespace iso_tests_report_ply_export_test

@@ -8,6 +8,9 @@
 #include "iso/report/residual_plots.hpp"
 #include "xml_check.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_residual_plots_test {
+
 namespace rep = iso::report;
 
 namespace {
@@ -145,3 +148,4 @@ TEST_CASE("residual plots: radial plot and the standard set written to a directo
   std::filesystem::remove_all(dir);
   CHECK_FALSE(rep::write_residual_plots(r, "/nonexistent-dir-of-iso-tests").ok());
 }
+}  // namespace iso_tests_report_residual_plots_test

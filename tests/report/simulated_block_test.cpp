@@ -19,6 +19,9 @@
 #include "tests/support/orient.hpp"
 #include "xml_check.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_simulated_block_test {
+
 namespace m = iso::method;
 namespace rep = iso::report;
 namespace sim = iso::simulation;
@@ -118,3 +121,4 @@ TEST_CASE("simulated block: every report of a real adjustment is consistent and 
     CHECK(tie.max_sigma_m.z() >= tie.mean_sigma_m.z());
   }
 }
+}  // namespace iso_tests_report_simulated_block_test

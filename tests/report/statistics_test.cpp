@@ -6,6 +6,9 @@
 #include "fixture.hpp"
 #include "iso/report/statistics.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_statistics_test {
+
 namespace rep = iso::report;
 namespace m = iso::method;
 
@@ -100,3 +103,4 @@ TEST_CASE("report statistics: the delay in GNSS residuals v = V dt") {
   for (auto& a : r.adjusted.aerial) a.has_velocity = false;
   CHECK_FALSE(rep::delay_from_position_residuals(r).ok());
 }
+}  // namespace iso_tests_report_statistics_test

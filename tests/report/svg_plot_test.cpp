@@ -8,6 +8,9 @@
 #include "iso/report/svg_plot.hpp"
 #include "xml_check.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_svg_plot_test {
+
 namespace rep = iso::report;
 
 TEST_CASE("svg writer: well-formed document with escaped text and split polylines") {
@@ -109,3 +112,4 @@ TEST_CASE("svg writer: nice numbers and ticks") {
   for (const auto& e : x.elements) labels += e.name == "text" ? 1 : 0;
   CHECK(labels == 6 + 5 + 3);  // x ticks 0..10 step 2, y ticks -1..1 step 0.5, 2 labels + title
 }
+}  // namespace iso_tests_report_svg_plot_test

@@ -5,6 +5,9 @@
 #include "fixture.hpp"
 #include "iso/report/text_report.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_report_text_report_test {
+
 namespace rep = iso::report;
 
 namespace {
@@ -100,3 +103,4 @@ TEST_CASE("text report: writing to an impossible path returns an io error naming
   CHECK(has(s.message(), bad));
   CHECK(has(s.message(), "No such file or directory"));
 }
+}  // namespace iso_tests_report_text_report_test

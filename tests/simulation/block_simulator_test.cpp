@@ -6,6 +6,9 @@
 #include "iso/observation/image_point.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_simulation_block_simulator_test {
+
 namespace sim = iso::simulation;
 
 TEST_CASE("simulation: presets exist, unknown names are rejected with the list") {
@@ -72,3 +75,4 @@ TEST_CASE("simulation: a delay shifts the marks and the observed antenna by abou
     CHECK((a.position_in_m - ant_exp).norm() > 0.05);  // 5 m/s x 20 ms = 10 cm
   }
 }
+}  // namespace iso_tests_simulation_block_simulator_test

@@ -16,6 +16,9 @@
 #include "tests/support/data.hpp"
 #include "tests/support/orient.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_simulation_terrain_grid_test {
+
 namespace sim = iso::simulation;
 namespace m = iso::method;
 using iso::frames::ElevationGrid;
@@ -153,3 +156,4 @@ TEST_CASE("simulation terrain grid: outside the grid, no-data cells, terrain abo
   REQUIRE_FALSE(st.ok());
   CHECK(st.status().message().find("reaches the flight height 60") != std::string::npos);
 }
+}  // namespace iso_tests_simulation_terrain_grid_test

@@ -10,6 +10,9 @@
 #include "examples/solve/bal_problem.hpp"
 #include "iso/solve.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_backends_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -132,3 +135,4 @@ TEST_CASE("bad input is reported, not thrown") {
   double cam[9] = {};
   CHECK_FALSE(p.add_residual_block(o, Loss::huber(-1.0), cam, x).ok());
 }
+}  // namespace iso_tests_solve_backends_test

@@ -7,6 +7,9 @@
 #include "iso/solve.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_bal_data_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -36,3 +39,4 @@ TEST_CASE("BAL trafalgar-21: LM reaches Ceres' converged cost") {
   CHECK(s.final_cost <= 3.037864e4 * (1 + 1e-4));
   CHECK(s.final_cost > 2.9e4);
 }
+}  // namespace iso_tests_solve_bal_data_test

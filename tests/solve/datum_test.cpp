@@ -20,6 +20,9 @@
 #include "iso/solve/solve.hpp"
 #include "iso/solve/whitened.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_datum_test {
+
 using namespace iso;
 
 namespace {
@@ -204,3 +207,4 @@ TEST_CASE("datum: bad input is named") {
   CHECK(solve::fit_to_datum(line, line, solve::DatumDefect{}).status().code() == core::StatusCode::kRankDeficient);
   CHECK(solve::fit_to_datum(x, line, solve::DatumDefect{}).status().code() == core::StatusCode::kInvalidArgument);
 }
+}  // namespace iso_tests_solve_datum_test

@@ -13,6 +13,9 @@
 #include "iso/solve/whitened.hpp"
 #include "tests/support/numeric_diff.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_manifold_loss_test {
+
 using iso::core::BlockInfo;
 using iso::core::ManifoldKind;
 
@@ -158,3 +161,4 @@ TEST_CASE("Whitened applies W = L^-1 of the covariance to residuals and Jacobian
   CHECK(iso::solve::Whitened<Affine2>::from_covariance(Affine2{}, bad).status().code() ==
         iso::core::StatusCode::kInvalidArgument);
 }
+}  // namespace iso_tests_solve_manifold_loss_test

@@ -10,6 +10,9 @@
 
 #include "iso/solve.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_marginal_covariance_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -71,3 +74,4 @@ TEST_CASE("marginal covariances equal the diagonal blocks of the joint covarianc
   auto bad = marginal_covariances(p, {other});
   CHECK_FALSE(bad.ok());
 }
+}  // namespace iso_tests_solve_marginal_covariance_test

@@ -16,6 +16,9 @@
 #include "examples/solve/bal_problem.hpp"
 #include "iso/solve.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_schur_kernels_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -112,3 +115,4 @@ TEST_CASE("sparse and dense factorisation of the reduced system give the same LM
   CHECK(sc.final_cost == doctest::Approx(sd.final_cost).epsilon(1e-9));
   CHECK(max_rel_diff(dc.points, dd.points) < 1e-9);
 }
+}  // namespace iso_tests_solve_schur_kernels_test

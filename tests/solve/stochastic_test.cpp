@@ -13,6 +13,9 @@
 #include "examples/solve/bal_problem.hpp"
 #include "iso/solve.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_stochastic_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -168,3 +171,4 @@ TEST_CASE("data snooping finds the injected 5-20 sigma blunders and only them") 
     CHECK(res->statistics.sigma0 == doctest::Approx(1.0).epsilon(0.15));
   }
 }
+}  // namespace iso_tests_solve_stochastic_test

@@ -5,6 +5,9 @@
 
 #include "iso/trajectory/delay_iteration.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_trajectory_delay_iteration_test {
+
 using iso::trajectory::NavSample;
 using iso::trajectory::Trajectory;
 
@@ -74,3 +77,4 @@ TEST_CASE("trajectory: delay iteration reports estimator errors and divergence")
   REQUIRE_FALSE(d.ok());
   CHECK(d.status().code() == iso::core::StatusCode::kNumericalFailure);
 }
+}  // namespace iso_tests_trajectory_delay_iteration_test

@@ -7,6 +7,9 @@
 #include "iso/lie/so3.hpp"
 #include "iso/trajectory/trajectory.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_trajectory_trajectory_test {
+
 using iso::trajectory::NavSample;
 using iso::trajectory::Trajectory;
 
@@ -115,3 +118,4 @@ TEST_CASE("trajectory: invalid samples and queries are rejected naming index and
   REQUIRE_FALSE(ev.ok());
   CHECK(ev.status().message().find("camera event 2") != std::string::npos);
 }
+}  // namespace iso_tests_trajectory_trajectory_test
