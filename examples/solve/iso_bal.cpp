@@ -124,13 +124,16 @@ int main(int argc, char** argv) {
                 l.damping, l.step_accepted ? "ok " : "rej", l.seconds);
   std::printf("cost %.6e -> %.6e in %d iterations, %.3f s (%.2f ms per iteration): %s\n", s.initial_cost,
               s.final_cost, s.iterations, s.seconds_total, 1e3 * per_it, s.message.c_str());
-  std::printf("time: %.3f s evaluation (residuals, Jacobians), %.3f s linear solver (Schur, factorisation, back-substitution)\n",
-              s.seconds_linearize, s.seconds_linear_solver);
+  // set-up: structure, buffers and the first evaluation (the log's iteration 0)
+  const double setup = s.log.empty() ? 0.0 : s.log.front().seconds_total;
+  std::printf("time: %.3f s set-up (structure, buffers, first evaluation), %.3f s evaluation (residuals, Jacobians), "
+              "%.3f s linear solver (Schur, factorisation, back-substitution)\n",
+              setup, s.seconds_linearize, s.seconds_linear_solver);
   if (json)
     std::printf("{\"initial_cost\": %.10e, \"final_cost\": %.10e, \"iterations\": %d, \"seconds_total\": %.6f, "
                 "\"seconds_per_iteration\": %.6f, \"seconds_linearize\": %.6f, \"seconds_linear_solver\": %.6f, "
-                "\"backend\": \"%s\", \"linear\": \"%s\", \"threads\": %d}\n",
+                "\"seconds_setup\": %.6f, \"backend\": \"%s\", \"linear\": \"%s\", \"threads\": %d}\n",
                 s.initial_cost, s.final_cost, s.iterations, s.seconds_total, per_it, s.seconds_linearize,
-                s.seconds_linear_solver, backend.c_str(), linear.c_str(), threads);
+                s.seconds_linear_solver, setup, backend.c_str(), linear.c_str(), threads);
   return s.usable() ? 0 : 1;
 }

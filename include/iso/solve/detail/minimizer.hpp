@@ -192,25 +192,25 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   }
   double radius = o.initial_trust_region_radius, decrease = 2.0;
   bool relinearized = true;
-  Vec g;
+  // per-iteration vectors, allocated once (a fresh n-vector per iteration costs page faults)
+  Vec D = dfix, dx, step(st.n_dim);
+  double gmax = 0.0;
   for (int it = 1; it <= o.max_iterations; ++it) {
     const auto ti = Clock::now();
     IterationLog lg;
     lg.iteration = it;
+    const Vec& sc = lin.scale();
     if (relinearized) {
       if (o.jacobi_scaling && kind == Kind::kLevenbergMarquardt) lin.apply_jacobi_scaling(threads);
-      g = lin.gradient(threads);
+      gmax = (lin.gradient().array() / sc.array()).abs().maxCoeff();  // unscaled max |Jᵀ r|
       relinearized = false;
     }
-    const Vec& sc = lin.scale();
-    const double gmax = (g.array() / sc.array()).abs().maxCoeff();
     lg.gradient_max_norm = gmax;
     if (gmax <= o.gradient_tolerance) {
       sum.termination = Termination::kConvergence;
       sum.message = "gradient tolerance reached: max |g| = " + std::to_string(gmax);
       break;
     }
-    Vec D = dfix;
     if (kind == Kind::kLevenbergMarquardt) {
       const Vec& cn = lin.column_norms2();
       for (Idx i = 0; i < st.n_dim; ++i)
@@ -221,9 +221,8 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     const auto tb = Clock::now();
     rs.build(lin, D, threads);
     core::Status fs = rs.bad_e_block() >= 0 ? datum_status(problem, st, rs) : rs.factorize();
-    Vec dx;
     int lin_it = 0;
-    if (fs.ok()) dx = rs.solve_step(threads, lin_it, o.pcg_max_iterations, o.pcg_relative_tolerance);
+    if (fs.ok()) rs.solve_step(dx, threads, lin_it, o.pcg_max_iterations, o.pcg_relative_tolerance);
     sum.seconds_linear_solver += seconds_since(tb);
     lg.linear_iterations = lin_it;
     if (!fs.ok() || !dx.allFinite()) {
@@ -249,7 +248,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       continue;
     }
     const double model = cost - lin.model_cost(dx, threads);
-    const Vec step = dx.cwiseProduct(sc);
+    step = dx.cwiseProduct(sc);
     lg.step_norm = step.norm();
     lg.max_correction = step.cwiseAbs().maxCoeff();
     state.save();
@@ -264,7 +263,8 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     bool ok = false;
     const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
     for (int h = 0; h <= halvings; ++h) {
-      state.plus_from_saved(factor == 1.0 ? step : Vec(step * factor));
+      if (factor != 1.0) step *= 0.5;  // factor = 0.5^h
+      state.plus_from_saved(step);
       tl = Clock::now();
       ok = lin.evaluate(false, threads, new_cost);
       sum.seconds_linearize += seconds_since(tl);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/solve/detail/buffer.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/linear.hpp"
 #include "iso/solve/manifold.hpp"
@@ -39,23 +40,24 @@ struct Structure {
   std::vector<core::ManifoldKind> kind;
   int num_f = 0, num_vars = 0, nf_dim = 0, n_dim = 0;
   std::vector<char> fixed;  // per tangent coordinate
-  // active residuals
-  std::vector<int> res_id, row, slot_begin;  // slot_begin has size num_res + 1
-  std::vector<int> slot_var, slot_block;
-  std::vector<Idx> slot_jac;
-  std::vector<int> res_e_slot;  // absolute slot index of the e block or -1
+  // active residuals (per-residual / per-slot arrays on huge-page memory: see buffer.hpp)
+  BigVector<int> res_id, row, slot_begin;  // slot_begin has size num_res + 1
+  BigVector<int> slot_var, slot_block;
+  BigVector<Idx> slot_jac;
+  BigVector<int> res_e_slot;  // absolute slot index of the e block or -1
   int num_rows = 0;
   Idx jac_size = 0;
   // e blocks: residual lists and neighbour f lists (CSR)
-  std::vector<int> e_res_begin, e_res, e_nb_begin, e_nb;
-  std::vector<int> e_slot_pos;   // per absolute slot: position of its f var in the nb list of its residual's e block (-1)
+  std::vector<int> e_res_begin, e_nb_begin;
+  BigVector<int> e_res, e_nb;
+  BigVector<int> e_slot_pos;     // per absolute slot: position of its f var in the nb list of its residual's e block (-1)
   std::vector<Idx> e_pair_begin; // CSR into e_pair_off: for a <= b positions, upper-triangle order
-  std::vector<Idx> e_pair_off;
-  std::vector<Idx> w_offset;     // per nb entry (parallel to e_nb): offset into W storage
+  BigVector<Idx> e_pair_off;
+  BigVector<Idx> w_offset;       // per nb entry (parallel to e_nb): offset into W storage
   Idx w_size = 0;
   std::vector<int> free_res;     // active residuals without e block
-  std::vector<Idx> ff_begin, ff_off;  // per active residual: offsets of its f-slot pairs (s1 <= s2 in slot order)
-  std::vector<char> ff_transposed;
+  BigVector<Idx> ff_begin, ff_off;  // per active residual: offsets of its f-slot pairs (s1 <= s2 in slot order)
+  BigVector<char> ff_transposed;
   // reduced system storage
   bool dense = true;
   Idx s_size = 0;
@@ -230,6 +232,17 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   st.e_res_begin.reserve(static_cast<std::size_t>(ne) + 1);
   st.e_nb_begin.reserve(static_cast<std::size_t>(ne) + 1);
   st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  {
+    std::size_t pairs = 0, ff = 0;  // upper bounds (reserved once: no regrowth of large arrays)
+    for (const auto& lst : e_res_lists) pairs += lst.size() * (lst.size() + 1) / 2;
+    for (int i = 0; i < nr; ++i) {
+      const std::size_t k = static_cast<std::size_t>(st.slot_begin[static_cast<std::size_t>(i) + 1] - st.slot_begin[static_cast<std::size_t>(i)]);
+      ff += k * (k + 1) / 2;
+    }
+    st.e_pair_off.reserve(pairs);
+    st.ff_off.reserve(ff);
+    st.ff_transposed.reserve(ff);
+  }
   std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
     const auto& lst = e_res_lists[static_cast<std::size_t>(j)];
@@ -292,6 +305,8 @@ class LinearizationT {
     for (int v = 0; v < st.num_vars; ++v)
       for (int c = 0; c < st.tsize[static_cast<std::size_t>(v)]; ++c)
         if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(v)] + c)]) var_has_fixed_[static_cast<std::size_t>(v)] = 1;
+    g_ = Vec::Zero(st.n_dim);
+    col_norm2_ = Vec::Zero(st.n_dim);
   }
 
   /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
@@ -307,9 +322,9 @@ class LinearizationT {
       }
     }
     const int nr = static_cast<int>(st_.res_id.size());
-    std::vector<double> part(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
+    std::vector<double> part(static_cast<std::size_t>(num_chunks(nr, kGrain)), 0.0);
     std::vector<char> okv(part.size(), 1);
-    parallel_for(threads, nr, [&](int t, int b, int e) {
+    parallel_chunks(threads, nr, kGrain, [&](int t, int b, int e) {
       std::vector<double> tmp, rr;
       // parameter / Jacobian pointers of one residual: on the stack up to kStackBlocks blocks
       constexpr int kStackBlocks = 16;
@@ -428,7 +443,7 @@ class LinearizationT {
     if (!std::isfinite(cost)) return false;
     if (jacobians) {
       jacobi_applied_ = false;
-      compute_column_norms(threads);
+      compute_column_norms_and_gradient(threads);
     }
     return true;
   }
@@ -437,7 +452,7 @@ class LinearizationT {
   void apply_jacobi_scaling(int threads) {
     for (Idx c = 0; c < st_.n_dim; ++c) scale_[c] = 1.0 / (1.0 + std::sqrt(col_norm2_[c]));
     const int nr = static_cast<int>(st_.res_id.size());
-    parallel_for(threads, nr, [&](int, int b, int e) {
+    parallel_chunks(threads, nr, kGrain, [&](int, int b, int e) {
       for (int i = b; i < e; ++i) {
         const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
         for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
@@ -450,40 +465,24 @@ class LinearizationT {
         }
       }
     });
-    for (Idx c = 0; c < st_.n_dim; ++c) col_norm2_[c] *= scale_[c] * scale_[c];
+    for (Idx c = 0; c < st_.n_dim; ++c) {
+      col_norm2_[c] *= scale_[c] * scale_[c];
+      g_[c] *= scale_[c];  // (J S)ᵀ r = S Jᵀ r
+    }
     jacobi_applied_ = true;
   }
 
-  /// g = Jᵀ r (tangent, in the current scaling).
-  Vec gradient(int threads) const {
-    const int nr = static_cast<int>(st_.res_id.size());
-    const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
-    std::vector<Vec>& part = thread_parts(nt);
-    parallel_for(nt, nr, [&](int t, int b, int e) {
-      Vec& g = part[static_cast<std::size_t>(t)];
-      for (int i = b; i < e; ++i) {
-        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
-        const double* r = r_.data() + st_.row[static_cast<std::size_t>(i)];
-        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
-          const int v = st_.slot_var[static_cast<std::size_t>(s)];
-          if (v < 0) continue;
-          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
-          const double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
-          for (int row = 0; row < m; ++row)
-            for (int col = 0; col < ts; ++col) g[off + col] += J[row * ts + col] * r[row];
-        }
-      }
-    });
-    Vec g = part[0];
-    for (std::size_t t = 1; t < static_cast<std::size_t>(nt); ++t) g += part[t];
-    return g;
+  /// g = Jᵀ r (tangent, in the current scaling; computed with the Jacobians, scaled with them).
+  const Vec& gradient(int threads = 1) const {
+    static_cast<void>(threads);
+    return g_;
   }
 
   /// ½|r + J dx|² (model cost, current scaling).
   double model_cost(const Vec& dx, int threads) const {
     const int nr = static_cast<int>(st_.res_id.size());
-    std::vector<double> part(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
-    parallel_for(threads, nr, [&](int t, int b, int e) {
+    std::vector<double> part(static_cast<std::size_t>(num_chunks(nr, kGrain)), 0.0);
+    parallel_chunks(threads, nr, kGrain, [&](int t, int b, int e) {
       double c = 0;
       double y[64];
       for (int i = b; i < e; ++i) {
@@ -513,52 +512,62 @@ class LinearizationT {
     return c;
   }
 
-  const std::vector<double>& residuals() const noexcept { return r_; }
-  const std::vector<double>& jacobian_values() const noexcept { return jac_; }
+  const BigVector<double>& residuals() const noexcept { return r_; }
+  const BigVector<double>& jacobian_values() const noexcept { return jac_; }
   const Vec& column_norms2() const noexcept { return col_norm2_; }
   const Vec& scale() const noexcept { return scale_; }
   bool jacobi_applied() const noexcept { return jacobi_applied_; }
   const Structure& structure() const noexcept { return st_; }
 
  private:
-  void compute_column_norms(int threads) {
+  // |J_c|² and g = Jᵀ r in one pass over the Jacobian (residual order, per-thread partials reduced in
+  // thread order: deterministic for a fixed thread count).
+  void compute_column_norms_and_gradient(int threads) {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
-    std::vector<Vec>& part = thread_parts(nt);
+    if (parts_.size() < 2 * static_cast<std::size_t>(nt)) parts_.resize(2 * static_cast<std::size_t>(nt));
+    const double* jac = jac_.data();
+    const double* res = r_.data();
     parallel_for(nt, nr, [&](int t, int b, int e) {
-      Vec& g = part[static_cast<std::size_t>(t)];
+      Vec& n2 = t == 0 ? col_norm2_ : parts_[2 * static_cast<std::size_t>(t)];
+      Vec& g = t == 0 ? g_ : parts_[2 * static_cast<std::size_t>(t) + 1];
+      n2.setZero(st_.n_dim);
+      g.setZero(st_.n_dim);
       for (int i = b; i < e; ++i) {
         const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
+        const double* r = res + st_.row[static_cast<std::size_t>(i)];
         for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
           const int v = st_.slot_var[static_cast<std::size_t>(s)];
           if (v < 0) continue;
           const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
-          const double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
+          const double* J = jac + st_.slot_jac[static_cast<std::size_t>(s)];
+          double* pn = n2.data() + off;
+          double* pg = g.data() + off;
           for (int row = 0; row < m; ++row)
-            for (int col = 0; col < ts; ++col) g[off + col] += J[row * ts + col] * J[row * ts + col];
+            for (int c = 0; c < ts; ++c) {
+              const double x = J[row * ts + c];
+              pn[c] += x * x;
+              pg[c] += x * r[row];
+            }
         }
       }
     });
-    col_norm2_ = part[0];
-    for (std::size_t t = 1; t < static_cast<std::size_t>(nt); ++t) col_norm2_ += part[t];
+    for (int t = 1; t < nt; ++t) {
+      col_norm2_ += parts_[2 * static_cast<std::size_t>(t)];
+      g_ += parts_[2 * static_cast<std::size_t>(t) + 1];
+    }
     scale_.setOnes(st_.n_dim);
   }
 
-  // Zeroed per-thread accumulators of size n_dim, kept across calls: a fresh allocation of this
-  // size is served by mmap and costs a page fault per 4 KiB on first touch.
-  std::vector<Vec>& thread_parts(int nt) const {
-    if (parts_.size() < static_cast<std::size_t>(nt)) parts_.resize(static_cast<std::size_t>(nt));
-    for (std::size_t t = 0; t < static_cast<std::size_t>(nt); ++t) parts_[t].setZero(st_.n_dim);
-    return parts_;
-  }
+  static constexpr int kGrain = 1024;       // residual blocks per chunk
 
   const Problem& p_;
   const Structure& st_;
-  std::vector<double> r_, jac_;
+  BigVector<double> r_, jac_;
   std::vector<std::vector<double>> plus_jac_;
   std::vector<char> var_has_fixed_;
-  mutable std::vector<Vec> parts_;
-  Vec col_norm2_, scale_;
+  std::vector<Vec> parts_;  // per-thread partials (threads 1..), kept across calls
+  Vec col_norm2_, scale_, g_;
   bool jacobi_applied_ = false;
 };
 

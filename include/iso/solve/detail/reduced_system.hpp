@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/solve/detail/buffer.hpp"
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/linear.hpp"
@@ -45,6 +47,8 @@ class ReducedSystemT {
     vinv_.assign(static_cast<std::size_t>(o), 0.0);
     ge_.assign(static_cast<std::size_t>(st.n_dim - st.nf_dim), 0.0);
   }
+  ReducedSystemT(const ReducedSystemT&) = delete;  // llt_ refers to l_
+  ReducedSystemT& operator=(const ReducedSystemT&) = delete;
 
   /// Build S and the reduced gradient for N + diag(D) from the linearisation.
   void build(const Linearization& lin, const Vec& D, int threads) {
@@ -60,7 +64,7 @@ class ReducedSystemT {
     lin_ = &lin;
     const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
     const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
-    parallel_for(nt, ne, [&](int t, int b, int e) {
+    auto eliminate_range = [&](int t, int b, int e) {
       if (single_slot_ && fixed239)
         eliminate_single<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
       else if (single_slot_ && fixed236)
@@ -75,7 +79,11 @@ class ReducedSystemT {
       else
         eliminate<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
                                                                   gred[static_cast<std::size_t>(t)]);
-    });
+    };
+    // single-slot: ranges of equal Schur work (the points differ in their number of rays; the
+    // ranges are fixed for a thread count, so the result is deterministic)
+    if (single_slot_ && nt > 1) parallel_for_weighted(nt, e_cost_, eliminate_range);
+    else parallel_for(nt, ne, eliminate_range);
     const int nfree = static_cast<int>(st_.free_res.size());
     if (nfree > 0) {
       parallel_for(nt, nfree, [&](int t, int b, int e) {
@@ -117,8 +125,15 @@ class ReducedSystemT {
   core::Status factorize() {
     if (st_.nf_dim == 0 || solver_ == linear::ReducedSolver::kPcg) return {};
     if (solver_ == linear::ReducedSolver::kDense) {
-      llt_.compute(Eigen::Map<const Eigen::MatrixXd>(s_.data(), st_.nf_dim, st_.nf_dim));  // reads the lower triangle (= the stored upper blocks, transposed)
-      if (llt_.info() != Eigen::Success) return core::Status::rank_deficient("reduced normal equations are not positive definite");
+      // in place on a copy of S in huge-page memory (a fresh factor matrix per run costs ~400 page
+      // faults); reads the lower triangle (= the stored upper blocks, transposed)
+      const std::size_t nn = static_cast<std::size_t>(st_.nf_dim) * static_cast<std::size_t>(st_.nf_dim);
+      if (l_.size() != nn) l_.resize(nn);
+      std::copy(s_.begin(), s_.begin() + static_cast<std::ptrdiff_t>(nn), l_.begin());
+      Eigen::Map<Eigen::MatrixXd> lm(l_.data(), st_.nf_dim, st_.nf_dim);
+      llt_.reset();
+      llt_.emplace(lm);
+      if (llt_->info() != Eigen::Success) return core::Status::rank_deficient("reduced normal equations are not positive definite");
       return {};
     }
     if (!sparse_ready_) {
@@ -162,7 +177,7 @@ class ReducedSystemT {
   Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& B, int* iterations = nullptr, int max_it = 500,
                                 double tol = 1e-9) const {
     if (st_.nf_dim == 0) return Eigen::MatrixXd(0, B.cols());
-    if (solver_ == linear::ReducedSolver::kDense) return llt_.solve(B);
+    if (solver_ == linear::ReducedSolver::kDense) return llt_->solve(B);
     if (solver_ == linear::ReducedSolver::kSparse) return ldlt_.solve(B);
     Eigen::MatrixXd X(B.rows(), B.cols());
     int it_total = 0;
@@ -177,14 +192,25 @@ class ReducedSystemT {
 
   /// Full step: dx = -(N + D)⁻¹ g (tangent, current scaling). Precondition: build + factorize.
   Vec solve_step(int threads, int& linear_iterations, int max_it, double tol) const {
-    Vec dx = Vec::Zero(st_.n_dim);
+    Vec dx;
+    solve_step(dx, threads, linear_iterations, max_it, tol);
+    return dx;
+  }
+  /// As above into `dx` (resized to n only when its size differs: no allocation per iteration).
+  void solve_step(Vec& dx, int threads, int& linear_iterations, int max_it, double tol) const {
+    if (dx.size() != st_.n_dim) dx.resize(st_.n_dim);
     linear_iterations = 1;
     if (st_.nf_dim > 0) {
-      Eigen::MatrixXd b = -rhs_;
-      dx.head(st_.nf_dim) = solve_reduced(b, &linear_iterations, max_it, tol).col(0);
+      if (solver_ == linear::ReducedSolver::kDense) {
+        auto head = dx.head(st_.nf_dim);
+        head = -rhs_;
+        llt_->solveInPlace(head);
+      } else {
+        Eigen::MatrixXd b = -rhs_;
+        dx.head(st_.nf_dim) = solve_reduced(b, &linear_iterations, max_it, tol).col(0);
+      }
     }
     back_substitute(dx, threads);
-    return dx;
   }
 
   /// dx_e = -V⁻¹ (g_e + Wᵀ dx_f) for every e block.
@@ -286,6 +312,11 @@ class ReducedSystemT {
       f_slot_.clear();
       return;
     }
+    e_cost_.assign(static_cast<std::size_t>(ne) + 1, 0);
+    for (int j = 0; j < ne; ++j) {
+      const long long n = st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - st_.e_nb_begin[static_cast<std::size_t>(j)];
+      e_cost_[static_cast<std::size_t>(j) + 1] = e_cost_[static_cast<std::size_t>(j)] + n * (n + 1) / 2 + 2 * n + 4;
+    }
     nb_res_.assign(st_.e_nb.size(), -1);
     for (int j = 0; j < ne; ++j)
       for (int q = st_.e_res_begin[static_cast<std::size_t>(j)]; q < st_.e_res_begin[static_cast<std::size_t>(j) + 1]; ++q) {
@@ -321,16 +352,49 @@ class ReducedSystemT {
     }
   }
 
+  // X = P F (P: m x m, F: m x tf, row-major) row by row as in add_at_x (vectorised even head).
+  template <int kR, int kF, class Pm, class Fm, class Xm>
+  static void p_times_f(const Pm& p, const Fm& f, Xm& x) {
+    if constexpr (kR != Eigen::Dynamic && kF != Eigen::Dynamic) {
+      constexpr int kV = kF - kF % 2;
+      for (int i = 0; i < kR; ++i) {
+        if constexpr (kV > 0) {
+          Eigen::Matrix<double, 1, kV> acc = p(i, 0) * f.row(0).template head<kV>();
+          for (int l = 1; l < kR; ++l) acc += p(i, l) * f.row(l).template head<kV>();
+          x.row(i).template head<kV>() = acc;
+        }
+        if constexpr (kF % 2 != 0) {
+          double t = p(i, 0) * f(0, kF - 1);
+          for (int l = 1; l < kR; ++l) t += p(i, l) * f(l, kF - 1);
+          x(i, kF - 1) = t;
+        }
+      }
+    } else {
+      x.noalias() = p.lazyProduct(f);
+    }
+  }
+
   // B += Aᵀ X (A: m x ta, X: m x tb, row-major) as row updates B_r += Σ_k A_kr X_k, which vectorise
   // along the contiguous rows (the coefficient-wise lazy product does not).
   template <int kR, int kF, class A, class X, class Bm>
   static void add_at_x(const A& a, const X& x, Bm& b) {
     if constexpr (kR != Eigen::Dynamic && kF != Eigen::Dynamic) {
+      // an odd fixed row (9) is not vectorised by Eigen: the even head is (SSE2 pairs), the last
+      // column is scalar
+      constexpr int kV = kF - kF % 2;
       for (int r = 0; r < kF; ++r) {
-        Eigen::Map<Eigen::Matrix<double, 1, kF>> br(&b(r, 0));
-        Eigen::Matrix<double, 1, kF> acc = a(0, r) * x.row(0);
-        for (int k = 1; k < kR; ++k) acc += a(k, r) * x.row(k);
-        br += acc;
+        double* br = &b(r, 0);
+        if constexpr (kV > 0) {
+          Eigen::Map<Eigen::Matrix<double, 1, kV>> bv(br);
+          Eigen::Matrix<double, 1, kV> acc = a(0, r) * x.row(0).template head<kV>();
+          for (int k = 1; k < kR; ++k) acc += a(k, r) * x.row(k).template head<kV>();
+          bv += acc;
+        }
+        if constexpr (kF % 2 != 0) {
+          double t = a(0, r) * x(0, kF - 1);
+          for (int k = 1; k < kR; ++k) t += a(k, r) * x(k, kF - 1);
+          br[kF - 1] += t;
+        }
       }
     } else {
       b.noalias() += a.transpose() * x;
@@ -407,7 +471,8 @@ class ReducedSystemT {
           MatR P(sa.m, sb.m);
           P.noalias() = -Qa.lazyProduct(Eb.transpose());
           if (q == p) P.diagonal().array() += 1.0;
-          const MatF X = P.lazyProduct(Fb);
+          MatF X(sa.m, sb.tf);
+          p_times_f<kR, kF>(P, Fb, X);
           FBlock<kF> B(S + st_.e_pair_off[static_cast<std::size_t>(pp)], sa.tf, sb.tf, Eigen::OuterStride<>(sb.stride));
           ++pp;
           add_at_x<kR, kF>(Fa, X, B);  // diagonal blocks: the lower triangle is overwritten by the mirror after the build
@@ -597,13 +662,17 @@ class ReducedSystemT {
   const Linearization* lin_ = nullptr;  // the linearisation of the last build (its Jacobians stand in for W)
   bool single_slot_ = false;
   std::vector<int> f_slot_, nb_res_;  // single-slot: the f slot of each residual; residual of each nb entry
+  std::vector<long long> e_cost_;     // single-slot: prefix sums of the Schur work per e block
   linear::ReducedSolver solver_;
-  std::vector<double> s_, w_, vinv_, ge_;
-  std::vector<std::vector<double>> bufs_;
+  BigVector<double> s_;
+  std::vector<double> w_;
+  BigVector<double> vinv_, ge_;
+  std::vector<BigVector<double>> bufs_;
   std::vector<Idx> vinv_off_;
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
-  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;
+  BigVector<double> l_;  // dense: the Cholesky factor (in place of a copy of S)
+  std::optional<Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower>> llt_;
   Eigen::SparseMatrix<double> sp_;
   std::vector<Idx> sp_map_;
 #ifdef ISO_HAVE_CHOLMOD
