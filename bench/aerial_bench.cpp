@@ -1,10 +1,17 @@
-// Orientation of a full-size FW1-like aerial block (thesis Tab. 6.1: 467 images, block with cross
-// strips at two heights; simulated with known truth) with full aerial control (GNSS positions, IMU
-// attitudes, boresight free): iso's Levenberg-Marquardt (dense and sparse reduced camera system) and
-// Ceres 2.1 (DENSE_SCHUR / SPARSE_SCHUR over the same observation types, analytic Jacobians) in the
-// same run. Timed: the solver only (manual time = Summary::seconds_total); counters: ms per
-// iteration, iterations, final cost, images, image observations. Covariances and redundancy numbers
-// are off, so both sides solve the same least-squares problem from the same start.
+// Orientation of a full-size FW1 aerial block (thesis Tab. 6.1: 467 images, 12k tie points, 188k
+// image observations; simulated with known truth: block with cross strips at two heights, tie points
+// every 6.15 m measured in 67 % of the images that see them) with full aerial control (GNSS
+// positions, IMU attitudes, lever-arm and boresight free): iso's Levenberg-Marquardt (dense and
+// sparse reduced camera system) and Ceres 2.1 (DENSE_SCHUR / SPARSE_SCHUR over the same observation
+// types, analytic Jacobians) in the same run, from the same start, to convergence.
+//   Fw1Iso / Fw1Ceres: the solver only (manual time = Summary::seconds_total), no covariances.
+//   Fw1IsoWhole: the whole adjustment, orient() wall time, with the a-posteriori sigmas of the
+//     calibration parameters, of every EO and of every object point (config.covariance); counters
+//     solve_s (minimizer), sigmas_s (covariances), other_s (problem set-up, data checks, check points).
+//   Fw1CeresWhole: the same orient() call through the Ceres backend; its sigmas are computed by
+//     iso's covariance code (ceres::Covariance is not used: see the note there), so compare
+//     Fw1IsoWhole with Fw1Ceres (Ceres' solve alone) for the speed-up of the whole adjustment.
+// Counters: images, tie points, image observations, aerial observations, iterations, final cost.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -23,8 +30,10 @@ namespace {
 const iso::method::ImageBlock& fw1_block() {
   static const iso::method::ImageBlock block = [] {
     auto o = *iso::simulation::preset("fw1");
-    o.area_length_m = 800;  // FW1 size: 461 images, 12023 image observations (Tab. 6.1: 467 images)
+    o.area_length_m = 802;  // 470 images (Tab. 6.1: 467)
     o.area_width_m = 430;
+    o.tie_spacing_m = 6.15;        // 12180 tie points (Tab. 6.1: 12k)
+    o.tie_measurement_rate = 0.67;  // 188.7k image observations, 15.5 per point (Tab. 6.1: 188k)
     o.seed = 2017;
     auto s = iso::simulation::simulate(o);
     return s.ok() ? s->block : iso::method::ImageBlock{};
@@ -32,29 +41,42 @@ const iso::method::ImageBlock& fw1_block() {
   return block;
 }
 
-iso::method::OrientationConfig config() {
+iso::method::OrientationConfig config(bool sigmas) {
   auto c = iso::method::OrientationConfig::iso_full_aerial_control();
-  c.covariance = false;
+  c.covariance = sigmas;
   c.redundancy_numbers = false;
   return c;
 }
 
 iso::solve::SolverOptions options() {
   iso::solve::SolverOptions o;
-  o.max_iterations = 10;
+  o.max_iterations = 20;
   o.num_threads = 1;
   return o;
 }
 
+void block_counters(benchmark::State& state, const iso::method::ImageBlock& block) {
+  std::vector<char> measured(block.points.size(), 0);
+  for (const auto& m : block.measurements) measured[static_cast<std::size_t>(m.point)] = 1;
+  int ties = 0;
+  for (std::size_t p = 0; p < block.points.size(); ++p) ties += measured[p] && block.points[p].role == iso::method::PointRole::kTie;
+  state.counters["images"] = static_cast<double>(block.images.size());
+  state.counters["tie_points"] = ties;
+  state.counters["image_observations"] = static_cast<double>(block.measurements.size());
+  state.counters["aerial_observations"] = static_cast<double>(block.aerial.size());
+}
+
+// whole = false: time the solver only; true: the whole orient() call (with the sigmas when configured).
 template <class Orient>
-void run(benchmark::State& state, Orient&& orient) {
+void run(benchmark::State& state, bool whole, Orient&& orient) {
   const auto& block = fw1_block();
   if (block.images.empty()) {
     state.SkipWithError("simulation of the FW1 block failed");
     return;
   }
-  double per_it = 0, cost = 0;
+  double per_it = 0, cost = 0, solve_s = 0, sigmas_s = 0, total_s = 0;
   int iterations = 0;
+  bool have_sigmas = false;
   for (auto _ : state) {
     auto r = orient(block);
     if (!r.ok()) {
@@ -62,35 +84,62 @@ void run(benchmark::State& state, Orient&& orient) {
       return;
     }
     benchmark::DoNotOptimize(r->adjusted.images.data());
-    state.SetIterationTime(r->summary.seconds_total);
+    state.SetIterationTime(whole ? r->seconds : r->summary.seconds_total);
     iterations = r->summary.iterations;
-    per_it = iterations > 0 ? r->summary.seconds_total / iterations : 0;
+    solve_s = r->summary.seconds_total;
+    sigmas_s = r->seconds_covariance;
+    total_s = r->seconds;
+    per_it = iterations > 0 ? solve_s / iterations : 0;
     cost = r->summary.final_cost;
+    have_sigmas = r->has_covariance;
   }
   state.counters["ms_per_iteration"] = 1e3 * per_it;
   state.counters["iterations"] = iterations;
   state.counters["final_cost"] = cost;
-  state.counters["images"] = static_cast<double>(block.images.size());
-  state.counters["image_observations"] = static_cast<double>(block.measurements.size());
+  state.counters["solve_s"] = solve_s;
+  if (whole) {
+    state.counters["sigmas_s"] = sigmas_s;
+    state.counters["other_s"] = total_s - solve_s - sigmas_s;
+    state.counters["has_sigmas"] = have_sigmas ? 1 : 0;
+  }
+  block_counters(state, block);
 }
 
 #ifdef ISO_BENCH_HAVE_EXAMPLE_ORIENT
 void BM_Fw1Iso(benchmark::State& state, const char* backend) {
-  run(state, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(), options()); });
+  run(state, false, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(false), options()); });
 }
 BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_dense, "lm-schur-dense")->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_sparse, "lm-schur-sparse")->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_Fw1IsoWhole(benchmark::State& state, const char* backend) {
+  run(state, true, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(true), options()); });
+}
+BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_dense, "lm-schur-dense")->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_sparse, "lm-schur-sparse")->UseManualTime()->Unit(benchmark::kMillisecond);
 #endif
 
 #ifdef ISO_BENCH_HAVE_CERES
-void BM_Fw1Ceres(benchmark::State& state, ::ceres::LinearSolverType linear) {
+iso::ceres::Options ceres_options(::ceres::LinearSolverType linear) {
   iso::ceres::Options co;
   co.solver = options();
   co.linear_solver = linear;
-  run(state, [&](const iso::method::ImageBlock& b) { return iso::method::orient(b, config(), iso::ceres::Backend<>{co}); });
+  return co;
+}
+void BM_Fw1Ceres(benchmark::State& state, ::ceres::LinearSolverType linear) {
+  const auto co = ceres_options(linear);
+  run(state, false, [&](const iso::method::ImageBlock& b) { return iso::method::orient(b, config(false), iso::ceres::Backend<>{co}); });
 }
 BENCHMARK_CAPTURE(BM_Fw1Ceres, dense_schur, ::ceres::DENSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fw1Ceres, sparse_schur, ::ceres::SPARSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// Ceres' solve, then iso's covariances (ceres::Covariance on this block, 38k parameters with every
+// point block requested, is a sparse QR of the 390k x 38k Jacobian per call: not timed here).
+void BM_Fw1CeresWhole(benchmark::State& state, ::ceres::LinearSolverType linear) {
+  const auto co = ceres_options(linear);
+  run(state, true, [&](const iso::method::ImageBlock& b) { return iso::method::orient(b, config(true), iso::ceres::Backend<>{co}); });
+}
+BENCHMARK_CAPTURE(BM_Fw1CeresWhole, sparse_schur, ::ceres::SPARSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

@@ -346,23 +346,7 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   for (std::size_t q = 0; q < where.size(); ++q)
     if (res.parameters[q].free && std::find(blocks.begin(), blocks.end(), where[q].block) == blocks.end())
       blocks.push_back(where[q].block);
-  if (!blocks.empty()) {
-    auto cov = solve::covariance(problem, blocks);
-    if (!cov.ok()) return cov.status();
-    std::vector<int> qi(where.size(), -1);
-    for (std::size_t q = 0; q < where.size(); ++q) {
-      if (!res.parameters[q].free) continue;
-      const auto b = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), where[q].block) - blocks.begin());
-      qi[q] = cov->offsets[b] + where[q].coord;
-      res.parameters[q].sigma = s0 * std::sqrt(std::max(0.0, cov->q(qi[q], qi[q])));
-    }
-    const Eigen::MatrixXd rho = cov->correlation();
-    for (std::size_t a = 0; a < where.size(); ++a)
-      for (std::size_t b = a + 1; b < where.size(); ++b)
-        if (qi[a] >= 0 && qi[b] >= 0 && std::abs(rho(qi[a], qi[b])) >= config.correlation_threshold)
-          res.correlations.push_back({res.parameters[a].name, res.parameters[b].name, rho(qi[a], qi[b])});
-  }
-  // EO and object points: marginal cofactors from one factorisation.
+  // EO and object points: marginal cofactors; one linearisation and factorisation for both parts.
   std::vector<const double*> mb;
   for (std::size_t i = 0; i < x0.size(); ++i)
     if (in_problem(x0[i].data())) {
@@ -371,8 +355,24 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     }
   for (const auto& p : X)
     if (in_problem(p.data())) mb.push_back(p.data());
-  auto marg = solve::marginal_covariances(problem, mb);
-  if (!marg.ok()) return marg.status();
+  auto cov = solve::covariances(problem, blocks, mb);
+  if (!cov.ok()) return cov.status();
+  if (!blocks.empty()) {
+    const solve::Covariance& joint = cov->joint;
+    std::vector<int> qi(where.size(), -1);
+    for (std::size_t q = 0; q < where.size(); ++q) {
+      if (!res.parameters[q].free) continue;
+      const auto b = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), where[q].block) - blocks.begin());
+      qi[q] = joint.offsets[b] + where[q].coord;
+      res.parameters[q].sigma = s0 * std::sqrt(std::max(0.0, joint.q(qi[q], qi[q])));
+    }
+    const Eigen::MatrixXd rho = joint.correlation();
+    for (std::size_t a = 0; a < where.size(); ++a)
+      for (std::size_t b = a + 1; b < where.size(); ++b)
+        if (qi[a] >= 0 && qi[b] >= 0 && std::abs(rho(qi[a], qi[b])) >= config.correlation_threshold)
+          res.correlations.push_back({res.parameters[a].name, res.parameters[b].name, rho(qi[a], qi[b])});
+  }
+  const std::vector<Eigen::MatrixXd>* marg = &cov->marginal;
   res.eo_precision.assign(x0.size(), EoPrecision{});
   res.point_precision.assign(X.size(), PointPrecision{});
   std::size_t q = 0;
@@ -856,9 +856,11 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   }
   detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, res);
   if (config.covariance) {
+    const auto t_cov = std::chrono::steady_clock::now();
     core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
                                        eo_named, config, res);
     if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
+    res.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
   }
 
   // Write back.

@@ -185,6 +185,7 @@ struct OrientationResult {
   std::vector<PointPrecision> point_precision;
   bool has_covariance = false;
   double seconds = 0.0;  ///< wall time of orient()
+  double seconds_covariance = 0.0;  ///< of which the a-posteriori sigmas (config.covariance)
 };
 
 }  // namespace iso::method

@@ -73,6 +73,12 @@ struct ScenarioOptions {
   double roll_pitch_amplitude_rad = 0.03, roll_pitch_period_s = 6.0;
   // points
   double tie_spacing_m = 25.0;
+  /// Fraction in (0, 1] of the images seeing a tie point in which it is measured (automatic
+  /// matching does not find every tie point in every image: thesis FW1, Tab. 6.1, has 188k image
+  /// observations of 12k tie points, about 15.7 per point, fewer than its overlap allows). Each
+  /// (tie point, image) pair is kept with this probability, drawn from a generator of its own (the
+  /// other noise does not change with it); 1: every visible tie point is measured (no draws).
+  double tie_measurement_rate = 1.0;
   int num_control = 6;
   int num_check = 10;
   double control_sigma_m = 0.01;
@@ -194,9 +200,11 @@ inline Eigen::Matrix3d rot(const Eigen::Vector3d& w) { return lie::rotation_from
 /// (out_of_domain), terrain at or above the flight height.
 inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   if (!(o.height_m > 0) || !(o.area_length_m > 0) || !(o.forward_overlap > 0 && o.forward_overlap < 1) ||
-      !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0))
+      !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0) ||
+      !(o.tie_measurement_rate > 0 && o.tie_measurement_rate <= 1))
     return core::Status::invalid_argument("scenario '" + o.name + "': heights, sizes, speed and spacing must be > 0, "
-                                          "overlaps in (0, 1)");
+                                          "overlaps in (0, 1), tie_measurement_rate in (0, 1] (is " +
+                                          std::to_string(o.tie_measurement_rate) + ")");
   if (!(o.navigation_rate_hz >= 0) || !std::isfinite(o.navigation_rate_hz) || !(o.navigation_margin_s >= 0) ||
       !(o.navigation_margin_s <= 25.0) || !(o.navigation_correlation_s > 0))
     return core::Status::invalid_argument("scenario '" + o.name + "': navigation_rate_hz = " +
@@ -460,6 +468,8 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   // point is the inverse: camera::distortion::Brown<>::project (Newton).
   const double sigma_mm = o.image_sigma_px * o.pixel_mm;
   const camera::distortion::Brown<> brown;
+  std::mt19937_64 match_rng(o.seed ^ 0x5851f42d4c957f2dULL);  // tie_measurement_rate draws (own stream)
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::size_t i = 0; i < sim.truth.images.size(); ++i) {
     const auto& im = sim.truth.images[i];
     const Eigen::Matrix3d R = detail::rot(im.w_m_from_c);
@@ -472,6 +482,9 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
         continue;
       double measured_reduced[2];
       if (!brown.project(ideal_reduced, o.io.data() + 3, measured_reduced).ok()) continue;  // outside the fold
+      if (o.tie_measurement_rate < 1 && sim.truth.points[p].role == method::PointRole::kTie &&
+          !(unit(match_rng) < o.tie_measurement_rate))
+        continue;  // not matched in this image
       const double mx = o.io[1] + measured_reduced[0], my = o.io[2] + measured_reduced[1];
       method::ImageMeasurement m;
       m.image = static_cast<int>(i);

@@ -21,6 +21,7 @@
 #include "iso/core/status.hpp"
 #include "iso/solve/detail/minimizer.hpp"
 #include "iso/solve/detail/normal_equations.hpp"
+#include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/detail/reduced_system.hpp"
 #include "iso/solve/problem.hpp"
 
@@ -30,6 +31,10 @@ struct CovarianceOptions {
   int num_threads = 1;
   /// Reduced system solved sparse above this size (dense below).
   int dense_limit = 2000;
+  /// Also dense up to 2 dense_limit when the block pattern of S fills at least this fraction of
+  /// the matrix (aerial blocks with long tie-point tracks over two flying heights: S of FW1 is 39 %
+  /// full and its sparse factor 75 %, so a sparse factorisation gains nothing).
+  double dense_fill = 0.25;
 };
 
 /// Joint cofactor matrix of the requested blocks, in request order.
@@ -64,11 +69,14 @@ struct NormalSystemT {
   std::unique_ptr<ReducedSystemT<Lazy>> rs;
   double cost = 0;
 
-  core::Status setup(const Problem& problem, int threads, int dense_limit) {
-    core::Status s = build_structure<Lazy>(problem, true, true, st);
+  core::Status setup(const Problem& problem, int threads, int dense_limit, double dense_fill = 2.0) {
+    // the block-sparse structure first: its size and fill decide; rebuilt dense for small or full systems
+    core::Status s = build_structure<Lazy>(problem, true, false, st);
     if (!s.ok()) return s;
-    if (st.nf_dim > dense_limit) {
-      s = build_structure<Lazy>(problem, true, false, st);
+    const double nf = static_cast<double>(st.nf_dim);
+    if (st.nf_dim <= dense_limit ||
+        (st.nf_dim <= 2.0 * dense_limit && 2.0 * static_cast<double>(st.s_size) >= dense_fill * nf * nf)) {
+      s = build_structure<Lazy>(problem, true, true, st);
       if (!s.ok()) return s;
     }
     lin = std::make_unique<LinearizationT<Lazy>>(problem, st);
@@ -110,6 +118,83 @@ struct NormalSystemT {
         if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(a)] + i)])
           X.col(col_off[static_cast<std::size_t>(a)] + i).setZero();
     return X;
+  }
+
+  /// Marginal Q of var v (f or e) from S⁻¹ on the pattern of S (`zs`, ReducedSystem::inverse_on_pattern):
+  /// Q_aa = (S⁻¹)_aa for a kept block; for an eliminated block j with neighbours p, q and
+  /// W_p = N_{f_p e_j}: Q_jj = V_j⁻¹ + V_j⁻¹ (Σ_pq W_pᵀ (S⁻¹)_pq W_q) V_j⁻¹. Fixed coordinates: zero.
+  Eigen::MatrixXd marginal(int v, const std::vector<double>& zs, std::vector<Eigen::MatrixXd>& wbuf) const {
+    using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    using Blk = Eigen::Map<const RowMat, 0, Eigen::OuterStride<>>;
+    const int tv = st.tsize[static_cast<std::size_t>(v)];
+    Eigen::MatrixXd Q;
+    if (v < st.num_f) {
+      Q = Blk(zs.data() + st.diag_off[static_cast<std::size_t>(v)], tv, tv, Eigen::OuterStride<>(st.stride(v)));
+    } else {
+      const int j = v - st.num_f;
+      const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], n = st.e_nb_begin[static_cast<std::size_t>(j) + 1] - p0;
+      if (st.uniform_e == 3 && st.uniform_f == 3) {
+        Q = marginal3(j, zs);
+      } else {
+      wbuf.resize(static_cast<std::size_t>(n));
+      for (int p = 0; p < n; ++p) wbuf[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);  // once per neighbour
+      const Idx pp0 = st.e_pair_begin[static_cast<std::size_t>(j)];
+      Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(tv, tv), Z;
+      for (int q = 0; q < n; ++q) {
+        const int bq = st.e_nb[static_cast<std::size_t>(p0 + q)], tq = st.tsize[static_cast<std::size_t>(bq)];
+        Z.setZero(tv, tq);
+        for (int p = 0; p < n; ++p) {
+          const int ap = st.e_nb[static_cast<std::size_t>(p0 + p)], ta = st.tsize[static_cast<std::size_t>(ap)];
+          const int lo = std::min(p, q), hi = std::max(p, q);
+          const Idx pp = pp0 + static_cast<Idx>(lo) * n - static_cast<Idx>(lo) * (lo - 1) / 2 + (hi - lo);  // (lo, hi) in upper-triangle order
+          const int blo = st.e_nb[static_cast<std::size_t>(p0 + lo)], bhi = st.e_nb[static_cast<std::size_t>(p0 + hi)];
+          const Blk X(zs.data() + st.e_pair_off[static_cast<std::size_t>(pp)], st.tsize[static_cast<std::size_t>(blo)],
+                      st.tsize[static_cast<std::size_t>(bhi)], Eigen::OuterStride<>(st.stride(bhi)));
+          if (p <= q) Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X;
+          else Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X.transpose();
+          (void)ta;
+        }
+        inner.noalias() += Z * wbuf[static_cast<std::size_t>(q)];
+      }
+      const Eigen::MatrixXd Vi = rs->vinv(j);
+      Q = Vi + Vi * inner * Vi;
+      }
+    }
+    const int o = st.offset[static_cast<std::size_t>(v)];
+    for (int r = 0; r < tv; ++r)
+      if (st.fixed[static_cast<std::size_t>(o + r)]) {
+        Q.row(r).setZero();
+        Q.col(r).setZero();
+      }
+    return Q;
+  }
+
+  /// `marginal` of eliminated block j when every block has 3 coordinates (points; X0 and w of an
+  /// aerial block): fixed-size products, no allocation per pair.
+  Eigen::MatrixXd marginal3(int j, const std::vector<double>& zs) const {
+    using M3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+    using Blk = Eigen::Map<const M3, 0, Eigen::OuterStride<>>;
+    const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], n = st.e_nb_begin[static_cast<std::size_t>(j) + 1] - p0;
+    std::vector<M3, Eigen::aligned_allocator<M3>> W(static_cast<std::size_t>(n));
+    for (int p = 0; p < n; ++p) W[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);
+    const Idx pp0 = st.e_pair_begin[static_cast<std::size_t>(j)];
+    M3 inner = M3::Zero();
+    for (int q = 0; q < n; ++q) {
+      M3 Z = M3::Zero();
+      const int bq = st.e_nb[static_cast<std::size_t>(p0 + q)];
+      for (int p = 0; p < n; ++p) {
+        const int lo = std::min(p, q), hi = std::max(p, q);
+        const Idx pp = pp0 + static_cast<Idx>(lo) * n - static_cast<Idx>(lo) * (lo - 1) / 2 + (hi - lo);
+        const int bhi = p <= q ? bq : st.e_nb[static_cast<std::size_t>(p0 + p)];
+        const Blk X(zs.data() + st.e_pair_off[static_cast<std::size_t>(pp)], 3, 3, Eigen::OuterStride<>(st.stride(bhi)));
+        if (p <= q) Z.noalias() += W[static_cast<std::size_t>(p)].transpose().lazyProduct(X);
+        else Z.noalias() += W[static_cast<std::size_t>(p)].transpose().lazyProduct(X.transpose());
+      }
+      inner.noalias() += Z.lazyProduct(W[static_cast<std::size_t>(q)]);
+    }
+    const M3 Vi = rs->vinv(j);
+    const M3 Q = Vi + Vi.lazyProduct(inner).lazyProduct(Vi);
+    return Q;
   }
 
   /// G_j = Σ_p X[rows, cols of nb_p] ... helper: U_j = Σ_p X_{(:), nb_p}ᵀ ... (see covariance()).
@@ -228,22 +313,81 @@ core::Result<Covariance> covariance(const Problem& problem, const std::vector<co
   return out;
 }
 
+/// Joint cofactor matrix of some blocks and marginal ones of (many) others, from ONE linearisation
+/// and factorisation (what an adjustment report needs: the calibration parameters jointly, every
+/// EO and object point marginally).
+struct Covariances {
+  Covariance joint;                     ///< of `joint` blocks (request order); empty without
+  std::vector<Eigen::MatrixXd> marginal;  ///< Q_bb of each `marginal` block (request order)
+};
+
+/// Joint Q of `joint` and marginal Q_bb of `marginal` (tangent spaces). The marginals come from S⁻¹
+/// on the block pattern of the reduced system (selected inversion of the sparse factor, see
+/// ReducedSystem::inverse_on_pattern; the full inverse only for a dense system): Q_aa for a kept
+/// block, V_j⁻¹ + V_j⁻¹ (Σ_pq W_pᵀ (S⁻¹)_pq W_q) V_j⁻¹ for an eliminated one (Schur path, per point).
+/// The joint part solves S for the columns of its kept blocks (and of the kept blocks observing its
+/// eliminated ones), as `covariance`.
+template <class Lazy = void>
+core::Result<Covariances> covariances(const Problem& problem, const std::vector<const double*>& joint,
+                                      const std::vector<const double*>& marginal, const CovarianceOptions& options = {}) {
+  detail::NormalSystemT<Lazy> ns;
+  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit, options.dense_fill);
+  if (!s.ok()) return s.with_context("covariances");
+  Covariances out;
+  if (!joint.empty()) {
+    detail::CovarianceColumnsT<Lazy> cc;
+    if (s = cc.compute(problem, ns, joint); !s.ok()) return s;
+    int n = 0;
+    for (std::size_t i = 0; i < joint.size(); ++i) {
+      out.joint.blocks.push_back(problem.block_id(joint[i]));
+      out.joint.offsets.push_back(n);
+      out.joint.sizes.push_back(cc.sizes[i]);
+      n += cc.sizes[i];
+    }
+    out.joint.q = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t i = 0; i < joint.size(); ++i)
+      for (std::size_t k = i; k < joint.size(); ++k) {
+        const Eigen::MatrixXd B = cc.pair(ns, i, k);
+        out.joint.q.block(out.joint.offsets[i], out.joint.offsets[k], B.rows(), B.cols()) = B;
+        if (k != i) out.joint.q.block(out.joint.offsets[k], out.joint.offsets[i], B.cols(), B.rows()) = B.transpose();
+      }
+  }
+  if (marginal.empty()) return out;
+  std::vector<int> vars;
+  vars.reserve(marginal.size());
+  for (const double* b : marginal) {
+    const int id = problem.block_id(b);
+    if (id < 0) return core::Status::not_found("covariances: unknown parameter block");
+    vars.push_back(ns.st.var_of_block[static_cast<std::size_t>(id)]);
+  }
+  const std::vector<double> zs = ns.rs->inverse_on_pattern();
+  out.marginal.resize(marginal.size());
+  const int nt = std::max(1, options.num_threads);
+  detail::parallel_for(nt, static_cast<int>(marginal.size()), [&](int, int b, int e) {
+    std::vector<Eigen::MatrixXd> wbuf;
+    for (int i = b; i < e; ++i) {
+      const int v = vars[static_cast<std::size_t>(i)];
+      if (v < 0) {
+        const int t = problem.parameter_block(problem.block_id(marginal[static_cast<std::size_t>(i)])).info.tangent_size;
+        out.marginal[static_cast<std::size_t>(i)] = Eigen::MatrixXd::Zero(t, t);
+      } else {
+        out.marginal[static_cast<std::size_t>(i)] = ns.marginal(v, zs, wbuf);
+      }
+    }
+  });
+  return out;
+}
+
 /// Marginal cofactor matrices Q_bb (tangent space, one per requested block, request order) sharing
 /// one factorisation: the per-point precision of a block with many object points without the joint
-/// matrix. Memory: nf_dim x (columns of the kept blocks observing the requested ones).
+/// matrix (`covariances` with no joint blocks).
 template <class Lazy = void>
 core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances(const Problem& problem,
                                                                 const std::vector<const double*>& blocks,
                                                                 const CovarianceOptions& options = {}) {
-  detail::NormalSystemT<Lazy> ns;
-  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit);
-  if (!s.ok()) return s.with_context("marginal_covariances");
-  detail::CovarianceColumnsT<Lazy> cc;
-  if (s = cc.compute(problem, ns, blocks); !s.ok()) return s;
-  std::vector<Eigen::MatrixXd> out;
-  out.reserve(blocks.size());
-  for (std::size_t i = 0; i < blocks.size(); ++i) out.push_back(cc.pair(ns, i, i));
-  return out;
+  auto c = covariances<Lazy>(problem, {}, blocks, options);
+  if (!c.ok()) return core::Status(c.status()).with_context("marginal_covariances");
+  return std::move(c->marginal);
 }
 
 #ifdef ISO_SOLVE_EXTERN_TEMPLATES
@@ -253,6 +397,8 @@ extern template core::Result<Covariance> covariance<void>(const Problem&, const 
 extern template core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances<void>(const Problem&,
                                                                                      const std::vector<const double*>&,
                                                                                      const CovarianceOptions&);
+extern template core::Result<Covariances> covariances<void>(const Problem&, const std::vector<const double*>&,
+                                                            const std::vector<const double*>&, const CovarianceOptions&);
 #endif
 
 }  // namespace iso::solve

@@ -40,6 +40,8 @@ template core::Result<Covariance> covariance<void>(const Problem&, const std::ve
 template core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances<void>(const Problem&,
                                                                               const std::vector<const double*>&,
                                                                               const CovarianceOptions&);
+template core::Result<Covariances> covariances<void>(const Problem&, const std::vector<const double*>&,
+                                                     const std::vector<const double*>&, const CovarianceOptions&);
 template core::Result<Statistics> statistics<void>(const Problem&, const StatisticsOptions&);
 template double detail::excluded_w<void>(const Problem&, ResidualId, double);
 template core::Result<Eigen::MatrixXd> similarity_null_space<void>(const std::vector<Eigen::Vector3d>&, DatumDefect);

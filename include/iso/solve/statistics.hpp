@@ -81,16 +81,18 @@ core::Result<Statistics> statistics(const Problem& problem, const StatisticsOpti
       Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(te, te);
       auto& list = qef[static_cast<std::size_t>(j)];
       list.resize(static_cast<std::size_t>(p1 - p0));
+      std::vector<Eigen::MatrixXd> wb(static_cast<std::size_t>(p1 - p0));  // W_p once per neighbour (not per pair)
+      for (int p = p0; p < p1; ++p) wb[static_cast<std::size_t>(p - p0)] = ns.rs->w_block(p);
       for (int q = p0; q < p1; ++q) {
         const int bq = st.e_nb[static_cast<std::size_t>(q)], tq = st.tsize[static_cast<std::size_t>(bq)];
         Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(te, tq);
         for (int p = p0; p < p1; ++p) {
           const int ap = st.e_nb[static_cast<std::size_t>(p)];
-          Z.noalias() += ns.rs->w_block(p).transpose() *
+          Z.noalias() += wb[static_cast<std::size_t>(p - p0)].transpose() *
                          X.block(st.offset[static_cast<std::size_t>(ap)], st.offset[static_cast<std::size_t>(bq)], st.tsize[static_cast<std::size_t>(ap)], tq);
         }
         list[static_cast<std::size_t>(q - p0)] = -Vi * Z;
-        inner.noalias() += Z * ns.rs->w_block(q);
+        inner.noalias() += Z * wb[static_cast<std::size_t>(q - p0)];
       }
       qee[static_cast<std::size_t>(j)] = Vi + Vi * inner * Vi;
     }

@@ -60,6 +60,8 @@ class ReducedSystemT {
     lin_ = &lin;
     const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
     const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
+    // aerial blocks: image points on X0 and w (two 3-blocks per residual), points of 3
+    const bool fixed233 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 3;
     parallel_for(nt, ne, [&](int t, int b, int e) {
       if (single_slot_ && fixed239)
         eliminate_single<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
@@ -72,6 +74,8 @@ class ReducedSystemT {
         eliminate<2, 3, 9>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
       else if (fixed236)
         eliminate<2, 3, 6>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (fixed233)
+        eliminate<2, 3, 3>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
       else
         eliminate<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
                                                                   gred[static_cast<std::size_t>(t)]);
@@ -200,19 +204,173 @@ class ReducedSystemT {
       });
       return;
     }
+    const bool fixed33 = st_.uniform_e == 3 && st_.uniform_f == 3;
     parallel_for(threads, ne, [&](int, int b, int e) {
-      for (int j = b; j < e; ++j) {
-        const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
-        Vec acc = Eigen::Map<const Vec>(ge_.data() + (off - st_.nf_dim), te);
-        for (int p = st_.e_nb_begin[static_cast<std::size_t>(j)]; p < st_.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p) {
-          const int a = st_.e_nb[static_cast<std::size_t>(p)], ta = st_.tsize[static_cast<std::size_t>(a)];
-          Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> W(
-              w_.data() + st_.w_offset[static_cast<std::size_t>(p)], ta, te);
-          acc.noalias() += W.transpose() * dx.segment(st_.offset[static_cast<std::size_t>(a)], ta);
-        }
-        dx.segment(off, te).noalias() = -(vinv(j) * acc);
-      }
+      if (fixed33) back_substitute_general<3, 3>(dx, b, e);
+      else back_substitute_general<Eigen::Dynamic, Eigen::Dynamic>(dx, b, e);
     });
+  }
+
+  /// S⁻¹ on the stored block pattern of S (the layout of the S buffer: every block of st.pairs, or
+  /// the full matrix in dense mode), from the factorisation of the last factorize(). Sparse: the
+  /// Takahashi recurrence on the Cholesky factor L (its entries only, never the dense inverse):
+  /// with P S Pᵀ = L D Lᵀ (L unit lower) and Z = (P S Pᵀ)⁻¹, for j = n-1 .. 0 and R_j the rows of
+  /// column j of L below the diagonal,
+  ///   Z_ij = -Σ_{k∈R_j} Z_ik L_kj  (i ∈ R_j),   Z_jj = 1/d_j - Σ_{k∈R_j} L_kj Z_kj,
+  /// where every Z_ik needed lies in the pattern of L (the rows of a column form a clique of the
+  /// filled graph). Cost of the order of the factorisation (CHOLMOD: per supernode, dense blocks).
+  /// Dense: the same recurrence by column blocks (the full inverse).
+  std::vector<double> inverse_on_pattern() const {
+    std::vector<double> out(s_.size(), 0.0);
+    const Idx n = st_.nf_dim;
+    if (n == 0) return out;
+    if (solver_ == linear::ReducedSolver::kDense) {
+      // the same recurrence on the dense factor S = L Lᵀ, by column blocks of kB from the last:
+      // U = L_RJ L_JJ⁻¹, Z_RJ = -Z_RR U, Z_JJ = L_JJ⁻ᵀ L_JJ⁻¹ - Uᵀ Z_RJ (GEMM; a third of the
+      // flops of solving S X = I)
+      constexpr Idx kB = 128;
+      const Eigen::MatrixXd& L = llt_.matrixLLT();
+      Eigen::MatrixXd X(n, n), Wi, U;
+      for (Idx j0 = ((n - 1) / kB) * kB; j0 >= 0; j0 -= kB) {
+        const Idx nc = std::min(kB, n - j0), r0 = j0 + nc, nr = n - r0;
+        Wi = L.block(j0, j0, nc, nc).template triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(nc, nc));
+        X.block(j0, j0, nc, nc).noalias() = Wi.transpose() * Wi;
+        if (nr == 0) continue;
+        U.noalias() = L.block(r0, j0, nr, nc) * Wi;
+        X.block(r0, j0, nr, nc).noalias() = -(X.block(r0, r0, nr, nr) * U);
+        X.block(j0, r0, nc, nr) = X.block(r0, j0, nr, nc).transpose();
+        X.block(j0, j0, nc, nc).noalias() -= U.transpose() * X.block(r0, j0, nr, nc);
+      }
+      if (st_.dense) {
+        Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
+        return out;
+      }
+      for (const auto& pr : st_.pairs) {
+        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+        Eigen::Map<RowMat>(out.data() + pr.off, ta, tb) =
+            X.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb);
+      }
+      return out;
+    }
+    if (solver_ == linear::ReducedSolver::kPcg) {
+      Eigen::MatrixXd X = solve_reduced(Eigen::MatrixXd::Identity(n, n));
+      if (st_.dense) {
+        Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
+        return out;
+      }
+      for (const auto& pr : st_.pairs) {
+        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+        Eigen::Map<RowMat>(out.data() + pr.off, ta, tb) =
+            X.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb);
+      }
+      return out;
+    }
+#ifdef ISO_HAVE_CHOLMOD
+    // Supernodal form of the recurrence on CHOLMOD's factor (P S Pᵀ = L Lᵀ, supernodes of columns
+    // D with rows R below): U = L_RD L_DD⁻¹, Z_RD = -Z_RR U, Z_DD = L_DD⁻ᵀ L_DD⁻¹ - Uᵀ Z_RD; Z_RR
+    // is gathered from the supernodes of later columns (R is a clique of the filled graph).
+    const cholmod_factor* f = const_cast<CholmodFactor&>(ldlt_).factor();
+    const int ns = static_cast<int>(f->nsuper);
+    const auto* super = static_cast<const int*>(f->super);
+    const auto* pi = static_cast<const int*>(f->pi);
+    const auto* px = static_cast<const int*>(f->px);
+    const auto* Ls = static_cast<const int*>(f->s);
+    const auto* Lx = static_cast<const double*>(f->x);
+    const auto* perm = static_cast<const int*>(f->Perm);
+    std::vector<double> Z(f->xsize, 0.0);
+    std::vector<int> col_super(static_cast<std::size_t>(n)), map(static_cast<std::size_t>(n), -1);
+    std::vector<Idx> new_of(static_cast<std::size_t>(n));
+    for (Idx k = 0; k < n; ++k) new_of[static_cast<std::size_t>(perm[k])] = k;
+    for (int sn = 0; sn < ns; ++sn)
+      for (int k = super[sn]; k < super[sn + 1]; ++k) col_super[static_cast<std::size_t>(k)] = sn;
+    using Mat = Eigen::MatrixXd;
+    using CMap = Eigen::Map<const Mat, 0, Eigen::OuterStride<>>;
+    using ZMap = Eigen::Map<Mat, 0, Eigen::OuterStride<>>;
+    Mat Zrr, U, Zrd, Wi;
+    for (int sn = ns - 1; sn >= 0; --sn) {
+      const int nc = super[sn + 1] - super[sn], nsrow = pi[sn + 1] - pi[sn], nr = nsrow - nc;
+      const int* rows = Ls + pi[sn];
+      const CMap Lb(Lx + px[sn], nsrow, nc, Eigen::OuterStride<>(nsrow));
+      Wi = Lb.topRows(nc).template triangularView<Eigen::Lower>().solve(Mat::Identity(nc, nc));
+      ZMap Zb(Z.data() + px[sn], nsrow, nc, Eigen::OuterStride<>(nsrow));
+      if (nr == 0) {
+        Zb.topRows(nc).noalias() = Wi.transpose() * Wi;
+        continue;
+      }
+      U.noalias() = Lb.bottomRows(nr) * Wi;
+      Zrr.resize(nr, nr);
+      for (int t = 0; t < nr;) {
+        const int s2 = col_super[static_cast<std::size_t>(rows[nc + t])];
+        const int nsrow2 = pi[s2 + 1] - pi[s2];
+        const int* rows2 = Ls + pi[s2];
+        for (int q = 0; q < nsrow2; ++q) map[static_cast<std::size_t>(rows2[q])] = q;
+        for (; t < nr && col_super[static_cast<std::size_t>(rows[nc + t])] == s2; ++t) {
+          const double* zc = Z.data() + px[s2] + static_cast<Idx>(rows[nc + t] - super[s2]) * nsrow2;
+          for (int u = t; u < nr; ++u) Zrr(u, t) = Zrr(t, u) = zc[map[static_cast<std::size_t>(rows[nc + u])]];
+        }
+        for (int q = 0; q < nsrow2; ++q) map[static_cast<std::size_t>(rows2[q])] = -1;
+      }
+      Zrd.noalias() = -Zrr * U;
+      Zb.bottomRows(nr) = Zrd;
+      Zb.topRows(nc).noalias() = Wi.transpose() * Wi;
+      Zb.topRows(nc).noalias() -= U.transpose() * Zrd;
+    }
+    auto zat = [&](Idx r, Idx c) -> double {  // Z of the permuted indices of S entry (r, c)
+      Idx i = new_of[static_cast<std::size_t>(r)], k = new_of[static_cast<std::size_t>(c)];
+      if (i < k) std::swap(i, k);
+      const int sn = col_super[static_cast<std::size_t>(k)], nsrow = pi[sn + 1] - pi[sn];
+      const int* b = Ls + pi[sn] + (k - super[sn]);  // rows of the supernode, sorted, from row k on
+      const int* e = Ls + pi[sn + 1];
+      const int* it = std::lower_bound(b, e, static_cast<int>(i));
+      return it != e && *it == i ? Z[static_cast<std::size_t>(px[sn] + (k - super[sn]) * nsrow + (it - (Ls + pi[sn])))] : 0.0;
+    };
+#else
+    // unit lower factor, strictly lower CSC (rows sorted), d, and the permutation new_of[old]
+    std::vector<Idx> cp, ri;
+    std::vector<double> lx, d;
+    std::vector<Idx> new_of(static_cast<std::size_t>(n));
+    unit_factor(cp, ri, lx, d, new_of);
+    std::vector<double> z(lx.size(), 0.0), zd(static_cast<std::size_t>(n), 0.0), sacc;
+    std::vector<Idx> pos(static_cast<std::size_t>(n), -1);
+    for (Idx j = n - 1; j >= 0; --j) {
+      const Idx p0 = cp[static_cast<std::size_t>(j)], p1 = cp[static_cast<std::size_t>(j) + 1], m = p1 - p0;
+      for (Idx t = 0; t < m; ++t) pos[static_cast<std::size_t>(ri[static_cast<std::size_t>(p0 + t)])] = t;
+      sacc.assign(static_cast<std::size_t>(m), 0.0);
+      for (Idx tk = 0; tk < m; ++tk) {  // column k of Z restricted to the rows R_j
+        const Idx k = ri[static_cast<std::size_t>(p0 + tk)];
+        const double lk = lx[static_cast<std::size_t>(p0 + tk)];
+        sacc[static_cast<std::size_t>(tk)] += zd[static_cast<std::size_t>(k)] * lk;
+        for (Idx q = cp[static_cast<std::size_t>(k)]; q < cp[static_cast<std::size_t>(k) + 1]; ++q) {
+          const Idx ti = pos[static_cast<std::size_t>(ri[static_cast<std::size_t>(q)])];
+          if (ti < 0) continue;
+          sacc[static_cast<std::size_t>(ti)] += z[static_cast<std::size_t>(q)] * lk;                                      // Z_ik L_kj, i > k
+          sacc[static_cast<std::size_t>(tk)] += z[static_cast<std::size_t>(q)] * lx[static_cast<std::size_t>(p0 + ti)];  // Z_ki L_ij
+        }
+      }
+      double djj = 1.0 / d[static_cast<std::size_t>(j)];
+      for (Idx t = 0; t < m; ++t) {
+        z[static_cast<std::size_t>(p0 + t)] = -sacc[static_cast<std::size_t>(t)];
+        djj += sacc[static_cast<std::size_t>(t)] * lx[static_cast<std::size_t>(p0 + t)];
+      }
+      zd[static_cast<std::size_t>(j)] = djj;
+      for (Idx t = 0; t < m; ++t) pos[static_cast<std::size_t>(ri[static_cast<std::size_t>(p0 + t)])] = -1;
+    }
+    auto zat = [&](Idx r, Idx c) -> double {  // Z of the permuted indices of S entry (r, c)
+      Idx i = new_of[static_cast<std::size_t>(r)], k = new_of[static_cast<std::size_t>(c)];
+      if (i == k) return zd[static_cast<std::size_t>(i)];
+      if (i < k) std::swap(i, k);
+      const auto b = ri.begin() + cp[static_cast<std::size_t>(k)], e = ri.begin() + cp[static_cast<std::size_t>(k) + 1];
+      const auto it = std::lower_bound(b, e, i);
+      return it != e && *it == i ? z[static_cast<std::size_t>(it - ri.begin())] : 0.0;  // off the pattern of L: S_rc = 0 there too
+    };
+#endif
+    for (const auto& pr : st_.pairs) {
+      const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+      const int oa = st_.offset[static_cast<std::size_t>(pr.a)], ob = st_.offset[static_cast<std::size_t>(pr.b)];
+      for (int r = 0; r < ta; ++r)
+        for (int c = 0; c < tb; ++c) out[static_cast<std::size_t>(pr.off + static_cast<Idx>(r) * tb + c)] = zat(oa + r, ob + c);
+    }
+    return out;
   }
 
   Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> vinv(int j) const {
@@ -294,6 +452,54 @@ class ReducedSystemT {
         nb_res_[static_cast<std::size_t>(st_.e_nb_begin[static_cast<std::size_t>(j)] + pos)] = i;
       }
   }
+
+  template <int kE, int kF>
+  void back_substitute_general(Vec& dx, int jb, int je) const {
+    using VecE = Eigen::Matrix<double, kE, 1>;
+    using MatW = Eigen::Matrix<double, kF, kE, Eigen::RowMajor>;
+    using MatV = Eigen::Matrix<double, kE, kE, Eigen::RowMajor>;
+    for (int j = jb; j < je; ++j) {
+      const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+      VecE acc = Eigen::Map<const VecE>(ge_.data() + (off - st_.nf_dim), te);
+      for (int p = st_.e_nb_begin[static_cast<std::size_t>(j)]; p < st_.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p) {
+        const int a = st_.e_nb[static_cast<std::size_t>(p)], ta = st_.tsize[static_cast<std::size_t>(a)];
+        Eigen::Map<const MatW> W(w_.data() + st_.w_offset[static_cast<std::size_t>(p)], ta, te);
+        acc.noalias() += W.transpose().lazyProduct(Eigen::Map<const Eigen::Matrix<double, kF, 1>>(dx.data() + st_.offset[static_cast<std::size_t>(a)], ta));
+      }
+      Eigen::Map<VecE>(dx.data() + off, te).noalias() =
+          -(Eigen::Map<const MatV>(vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te).lazyProduct(acc));
+    }
+  }
+
+#ifndef ISO_HAVE_CHOLMOD
+  // SimplicialLDLT's factor as P S Pᵀ = L D Lᵀ: L unit lower, strictly lower CSC with sorted rows,
+  // new_of[old index] = permuted index.
+  void unit_factor(std::vector<Idx>& cp, std::vector<Idx>& ri, std::vector<double>& lx, std::vector<double>& d,
+                   std::vector<Idx>& new_of) const {
+    const Idx n = st_.nf_dim;
+    cp.assign(static_cast<std::size_t>(n) + 1, 0);
+    d.assign(static_cast<std::size_t>(n), 0.0);
+    ri.clear();
+    lx.clear();
+    const auto& L = ldlt_.matrixL().nestedExpression();
+    const auto& P = ldlt_.permutationP();
+    for (Idx k = 0; k < n; ++k) new_of[static_cast<std::size_t>(k)] = P.indices()[k];
+    std::vector<std::pair<Idx, double>> col;
+    for (Idx j = 0; j < n; ++j) {
+      col.clear();
+      for (typename Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+        if (it.row() > j) col.emplace_back(it.row(), it.value());
+      std::sort(col.begin(), col.end());
+      for (const auto& [r, v] : col) {
+        ri.push_back(r);
+        lx.push_back(v);
+      }
+      cp[static_cast<std::size_t>(j) + 1] = static_cast<Idx>(ri.size());
+    }
+    const Vec dd = ldlt_.vectorD();
+    for (Idx j = 0; j < n; ++j) d[static_cast<std::size_t>(j)] = dd[j];
+  }
+#endif
 
   // Single-slot back-substitution dx_e = -V⁻¹ (g_e + Σ E_kᵀ F_k dx_f) (Wᵀ dx_f from the Jacobians).
   template <int kR, int kE, int kF>
@@ -607,7 +813,11 @@ class ReducedSystemT {
   Eigen::SparseMatrix<double> sp_;
   std::vector<Idx> sp_map_;
 #ifdef ISO_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;  // sparse factorisation
+  // CHOLMOD's supernodal LLᵀ, with access to its factor (selected inversion, inverse_on_pattern)
+  struct CholmodFactor : Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+    cholmod_factor* factor() { return this->m_cholmodFactor; }
+  };
+  CholmodFactor ldlt_;  // sparse factorisation
 #else
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;  // sparse factorisation
 #endif
