@@ -10,7 +10,7 @@ if(ISO_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:iso_simulate> -DADJUST=$<TARGET_FILE:iso_adjust>
             -DSCENARIO=fw1 -DDELAY_MS=10 -DLOW=0.009 -DHIGH=0.011 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw1_delay
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.cmake)
-  set_tests_properties("example: iso_adjust recovers the 10 ms delay of iso_simulate fw1" PROPERTIES TIMEOUT 300)
+  set_tests_properties("example: iso_adjust recovers the 10 ms delay of iso_simulate fw1" PROPERTIES TIMEOUT 300 COST 3000)
   # Each bad argument: exit code 1 and the message, both checked by cmake/expect_exit.cmake.
   function(iso_simulate_bad name regex)
     string(JOIN "|" _cmd "$<TARGET_FILE:iso_simulate>" ${ARGN})

@@ -16,6 +16,9 @@
 #include "iso/solve/detail/parallel.hpp"
 #include "tests/support/data.hpp"
 
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_threads_test {
+
 using namespace iso::solve;
 
 namespace {
@@ -150,3 +153,4 @@ TEST_CASE("huge-page buffers hold their values and large ones are 2 MiB aligned"
   CHECK(copy.size() == 10);
   CHECK(copy[0] == 0.0);
 }
+}  // namespace iso_tests_solve_threads_test

@@ -31,7 +31,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +38,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/rotation_mean.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -335,15 +335,12 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
 /// Per set: delta (deg) with sigma, the residual RMS (deg), images and outliers; one line per set.
 inline std::string format_boresight(const BoresightCalibration& c) {
   std::string s = "boresight (" + c.method + "), delta about the camera axes [deg]:\n";
-  char buf[256];
   const double d = 57.29577951308232;
   for (const auto& e : c.sets) {
-    std::snprintf(buf, sizeof buf,
-                  "  set %d: %8.4f %8.4f %8.4f  sigma %.4f %.4f %.4f  residual RMS %.4f %.4f %.4f  (%d images, %d rejected)\n",
+    s += core::format("  set %d: %8.4f %8.4f %8.4f  sigma %.4f %.4f %.4f  residual RMS %.4f %.4f %.4f  (%d images, %d rejected)\n",
                   e.set, d * e.delta_rad.x(), d * e.delta_rad.y(), d * e.delta_rad.z(), d * e.sigma_rad.x(),
                   d * e.sigma_rad.y(), d * e.sigma_rad.z(), d * e.residual_rms_rad.x(), d * e.residual_rms_rad.y(),
                   d * e.residual_rms_rad.z(), e.num_images, e.num_outliers);
-    s += buf;
   }
   return s;
 }

@@ -39,7 +39,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string>
 #include <utility>
@@ -50,6 +49,7 @@
 #include <Eigen/LU>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/lever_arm.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -353,10 +353,9 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
     bool free;
     double sigma;
   };
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "known lever-arm, weighted (sigma %.0f mm)", 1e3 * options.known_sigma_m);
-  const Case cases[3] = {{"I", buf, options.known_lever_arm_m, true, options.known_sigma_m},
-                         {"II", "unknown lever-arm, estimated (prior 0 +- " + std::to_string(options.unknown_sigma_m).substr(0, 4) + " m)",
+  const Case cases[3] = {{"I", core::format("known lever-arm, weighted (sigma %.0f mm)", 1e3 * options.known_sigma_m),
+                          options.known_lever_arm_m, true, options.known_sigma_m},
+                         {"II", core::format("unknown lever-arm, estimated (prior 0 +- %.2f m)", options.unknown_sigma_m),
                           Eigen::Vector3d::Zero(), true, options.unknown_sigma_m},
                          {"III", "lever-arm not considered (0, fixed)", Eigen::Vector3d::Zero(), false, 0.0}};
   for (const Case& c : cases) {
@@ -409,31 +408,26 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
 /// lever-arm (mm) with sigmas, then the Tab. 7.7 correlations (%).
 inline std::string format_lever_arm_table(const LeverArmInFlightReport& rep) {
   std::string s;
-  char buf[256];
   s += "case  description                                     ChP mean X/Y/Z [mm]   ChP RMS X/Y/Z [mm]    lever-arm x/y/z [mm] (sigma)\n";
   for (const auto& r : rep.rows) {
-    std::snprintf(buf, sizeof buf, "%-5s %-47s %5.0f %5.0f %5.0f     %5.0f %5.0f %5.0f     ", r.id.c_str(), r.description.c_str(),
+    s += core::format("%-5s %-47s %5.0f %5.0f %5.0f     %5.0f %5.0f %5.0f     ", r.id.c_str(), r.description.c_str(),
                   1e3 * r.checkpoints.mean_m.x(), 1e3 * r.checkpoints.mean_m.y(), 1e3 * r.checkpoints.mean_m.z(),
                   1e3 * r.checkpoints.rms_m.x(), 1e3 * r.checkpoints.rms_m.y(), 1e3 * r.checkpoints.rms_m.z());
-    s += buf;
     if (r.lever_arm_estimated) {
-      std::snprintf(buf, sizeof buf, "%5.0f %5.0f %5.0f (%.0f %.0f %.0f)", 1e3 * r.lever_arm_m.x(), 1e3 * r.lever_arm_m.y(),
-                    1e3 * r.lever_arm_m.z(), 1e3 * r.sigma_m.x(), 1e3 * r.sigma_m.y(), 1e3 * r.sigma_m.z());
-      s += buf;
+      s += core::format("%5.0f %5.0f %5.0f (%.0f %.0f %.0f)", 1e3 * r.lever_arm_m.x(), 1e3 * r.lever_arm_m.y(),
+                        1e3 * r.lever_arm_m.z(), 1e3 * r.sigma_m.x(), 1e3 * r.sigma_m.y(), 1e3 * r.sigma_m.z());
     } else {
       s += "    -     -     -";
     }
     s += "\n      IO:";
     for (const auto& p : r.io) {
-      std::snprintf(buf, sizeof buf, " %s %.4f (%.4f)", p.name.c_str(), p.value, p.sigma);
-      s += buf;
+      s += core::format(" %s %.4f (%.4f)", p.name.c_str(), p.value, p.sigma);
     }
     s += "\n";
   }
   s += "correlations of case I (Tab. 7.7):\n";
   for (const auto& c : rep.correlations) {
-    std::snprintf(buf, sizeof buf, "  %-16s - %-16s %4.0f %%\n", c.a.c_str(), c.b.c_str(), 100 * c.rho);
-    s += buf;
+    s += core::format("  %-16s - %-16s %4.0f %%\n", c.a.c_str(), c.b.c_str(), 100 * c.rho);
   }
   return s;
 }
