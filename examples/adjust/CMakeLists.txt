@@ -9,7 +9,6 @@ iso_add_example(make_demo_project make_demo_project.cpp LIBS iso::io iso::simula
 
 add_executable(iso_adjust iso_adjust.cpp)
 target_link_libraries(iso_adjust PRIVATE iso_example_orient iso::io iso::report)
-iso_example_use_pch(iso_adjust)
 if(ISO_BUILD_TESTS)
   add_test(NAME "example: iso_adjust on the demo project"
     COMMAND iso_adjust "${_demo}" --json "${_out}/report.json" --report "${_out}/report.md" --svg "${_out}/svg"

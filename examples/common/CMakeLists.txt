@@ -4,7 +4,3 @@ add_library(iso_example_orient STATIC orient_backends.cpp orient_lm_schur_dense.
                                       orient_gn_schur_dense.cpp)
 target_include_directories(iso_example_orient PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(iso_example_orient PUBLIC iso::method iso_solve_instances)
-if(ISO_EXAMPLE_PCH)
-  target_link_libraries(iso_example_orient PRIVATE iso_example_flags)
-  target_precompile_headers(iso_example_orient REUSE_FROM iso_example_pch)
-endif()

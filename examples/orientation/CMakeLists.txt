@@ -2,7 +2,6 @@
 # example_runner.cpp is the shared driver; method::orient is instantiated in examples/common.
 add_library(iso_example_orientation_runner STATIC example_runner.cpp)
 target_link_libraries(iso_example_orientation_runner PUBLIC iso_example_orient iso::method iso::simulation)
-iso_example_use_pch(iso_example_orientation_runner)
 foreach(name indirect_so iso_absolute_position iso_relative_position iso_full_aerial_control
              iso_relative_attitude fast_at spatio_temporal_delay)
   iso_add_example(${name} ${name}.cpp LIBS iso_example_orientation_runner)

@@ -237,6 +237,21 @@ class ReducedSystemT {
     });
   }
 
+  // A dense n x n inverse X of S, written into the storage of S's pattern (the full matrix when
+  // S is stored dense, else the row-major blocks of the pattern pairs).
+  void scatter_on_pattern(const Eigen::MatrixXd& X, std::vector<double>& out) const {
+    const Idx n = st_.nf_dim;
+    if (st_.dense) {
+      Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
+      return;
+    }
+    for (const auto& pr : st_.pairs) {
+      const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+      Eigen::Map<RowMat>(out.data() + pr.off, ta, tb) =
+          X.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb);
+    }
+  }
+
   /// S⁻¹ on the stored block pattern of S (the layout of the S buffer: every block of st.pairs, or
   /// the full matrix in dense mode), from the factorisation of the last factorize(). Sparse: the
   /// Takahashi recurrence on the Cholesky factor L (its entries only, never the dense inverse):
@@ -267,28 +282,12 @@ class ReducedSystemT {
         X.block(j0, r0, nc, nr) = X.block(r0, j0, nr, nc).transpose();
         X.block(j0, j0, nc, nc).noalias() -= U.transpose() * X.block(r0, j0, nr, nc);
       }
-      if (st_.dense) {
-        Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
-        return out;
-      }
-      for (const auto& pr : st_.pairs) {
-        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
-        Eigen::Map<RowMat>(out.data() + pr.off, ta, tb) =
-            X.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb);
-      }
+      scatter_on_pattern(X, out);
       return out;
     }
     if (solver_ == linear::ReducedSolver::kPcg) {
       Eigen::MatrixXd X = solve_reduced(Eigen::MatrixXd::Identity(n, n));
-      if (st_.dense) {
-        Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
-        return out;
-      }
-      for (const auto& pr : st_.pairs) {
-        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
-        Eigen::Map<RowMat>(out.data() + pr.off, ta, tb) =
-            X.block(st_.offset[static_cast<std::size_t>(pr.a)], st_.offset[static_cast<std::size_t>(pr.b)], ta, tb);
-      }
+      scatter_on_pattern(X, out);
       return out;
     }
 #ifdef ISO_HAVE_CHOLMOD
