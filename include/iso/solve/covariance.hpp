@@ -136,28 +136,26 @@ struct NormalSystemT {
       if (st.uniform_e == 3 && st.uniform_f == 3) {
         Q = marginal3(j, zs);
       } else {
-      wbuf.resize(static_cast<std::size_t>(n));
-      for (int p = 0; p < n; ++p) wbuf[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);  // once per neighbour
-      const Idx pp0 = st.e_pair_begin[static_cast<std::size_t>(j)];
-      Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(tv, tv), Z;
-      for (int q = 0; q < n; ++q) {
-        const int bq = st.e_nb[static_cast<std::size_t>(p0 + q)], tq = st.tsize[static_cast<std::size_t>(bq)];
-        Z.setZero(tv, tq);
-        for (int p = 0; p < n; ++p) {
-          const int ap = st.e_nb[static_cast<std::size_t>(p0 + p)], ta = st.tsize[static_cast<std::size_t>(ap)];
-          const int lo = std::min(p, q), hi = std::max(p, q);
-          const Idx pp = pp0 + static_cast<Idx>(lo) * n - static_cast<Idx>(lo) * (lo - 1) / 2 + (hi - lo);  // (lo, hi) in upper-triangle order
-          const int blo = st.e_nb[static_cast<std::size_t>(p0 + lo)], bhi = st.e_nb[static_cast<std::size_t>(p0 + hi)];
-          const Blk X(zs.data() + st.e_pair_off[static_cast<std::size_t>(pp)], st.tsize[static_cast<std::size_t>(blo)],
-                      st.tsize[static_cast<std::size_t>(bhi)], Eigen::OuterStride<>(st.stride(bhi)));
-          if (p <= q) Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X;
-          else Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X.transpose();
-          (void)ta;
+        wbuf.resize(static_cast<std::size_t>(n));
+        for (int p = 0; p < n; ++p) wbuf[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);  // once per neighbour
+        const Idx pp0 = st.e_pair_begin[static_cast<std::size_t>(j)];
+        Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(tv, tv), Z;
+        for (int q = 0; q < n; ++q) {
+          const int bq = st.e_nb[static_cast<std::size_t>(p0 + q)], tq = st.tsize[static_cast<std::size_t>(bq)];
+          Z.setZero(tv, tq);
+          for (int p = 0; p < n; ++p) {
+            const int lo = std::min(p, q), hi = std::max(p, q);
+            const Idx pp = pp0 + static_cast<Idx>(lo) * n - static_cast<Idx>(lo) * (lo - 1) / 2 + (hi - lo);  // (lo, hi) in upper-triangle order
+            const int blo = st.e_nb[static_cast<std::size_t>(p0 + lo)], bhi = st.e_nb[static_cast<std::size_t>(p0 + hi)];
+            const Blk X(zs.data() + st.e_pair_off[static_cast<std::size_t>(pp)], st.tsize[static_cast<std::size_t>(blo)],
+                        st.tsize[static_cast<std::size_t>(bhi)], Eigen::OuterStride<>(st.stride(bhi)));
+            if (p <= q) Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X;
+            else Z.noalias() += wbuf[static_cast<std::size_t>(p)].transpose() * X.transpose();
+          }
+          inner.noalias() += Z * wbuf[static_cast<std::size_t>(q)];
         }
-        inner.noalias() += Z * wbuf[static_cast<std::size_t>(q)];
-      }
-      const Eigen::MatrixXd Vi = rs->vinv(j);
-      Q = Vi + Vi * inner * Vi;
+        const Eigen::MatrixXd Vi = rs->vinv(j);
+        Q = Vi + Vi * inner * Vi;
       }
     }
     const int o = st.offset[static_cast<std::size_t>(v)];

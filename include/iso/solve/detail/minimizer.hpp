@@ -263,7 +263,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     bool ok = false;
     const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
     for (int h = 0; h <= halvings; ++h) {
-      if (factor != 1.0) step *= 0.5;  // factor = 0.5^h
+      if (h > 0) step *= 0.5;  // step = factor * (the full step), factor = 0.5^h
       state.plus_from_saved(step);
       tl = Clock::now();
       ok = lin.evaluate(false, threads, new_cost);

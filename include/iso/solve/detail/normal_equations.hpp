@@ -473,8 +473,7 @@ class LinearizationT {
   }
 
   /// g = Jᵀ r (tangent, in the current scaling; computed with the Jacobians, scaled with them).
-  const Vec& gradient(int threads = 1) const {
-    static_cast<void>(threads);
+  const Vec& gradient() const noexcept {
     return g_;
   }
 
