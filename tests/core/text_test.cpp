@@ -55,6 +55,19 @@ TEST_CASE("text: format_double and parse_double round trip extreme doubles bitwi
   CHECK(out == "x=2.5");
 }
 
+TEST_CASE("text: to_text keeps small values in messages, integers as std::to_string") {
+  // std::to_string(double) is "%f": 1e-05 would read "0.000010" and 2.5e-8 "0.000000"
+  CHECK(core::to_text(1e-5) == "1e-05");
+  CHECK(core::to_text(2.5e-8) == "2.5e-08");
+  CHECK(core::to_text(0.25) == "0.25");
+  CHECK(core::to_text(18000.0) == "18000");
+  CHECK(core::to_text(-0.001f) == "-0.001");  // shortest for a float, not its double value
+  CHECK(core::to_text(0.1L) == "0.1");
+  CHECK(core::to_text(42) == "42");
+  CHECK(core::to_text(std::size_t{7}) == "7");
+  CHECK(core::to_text(-3LL) == "-3");
+}
+
 TEST_CASE("text: parse_double accepts sign, decimal and scientific forms") {
   CHECK(*core::parse_double("+7") == 7.0);
   CHECK(*core::parse_double("-1.5e-3") == -1.5e-3);
@@ -156,6 +169,7 @@ TEST_CASE("text: numbers do not depend on the C locale") {
   CHECK(*core::parse_double("1.5") == 1.5);
   CHECK(why_double("1,5") == "not a number (unexpected ',5' after '1')");
   CHECK(core::format_double(1.5) == "1.5");
+  CHECK(core::to_text(1.5) == "1.5");
   CHECK(*core::parse_int("-12") == -12);
   std::locale::global(saved_cpp);
   std::setlocale(LC_ALL, saved.c_str());

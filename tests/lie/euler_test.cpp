@@ -107,6 +107,47 @@ TEST_CASE("opk: to_opk inverts from_opk to 1e-12 rad over a grid away from the g
   CHECK(worst_R < 1e-15);
 }
 
+TEST_CASE("opk: the right-tangent Jacobian equals central differences of to_opk(R exp([d]x))") {
+  // oracle: (opk(R exp(h e_j)) - opk(R exp(-h e_j))) / 2h, the perturbation built with so3_exp
+  const double h = 1e-6;
+  double worst = 0;
+  int n = 0;
+  for (double om : {-170.0, -35.0, 0.0, 2.0, 91.0})
+    for (double ph : {-80.0, -3.0, 0.0, 0.5, 45.0, 85.0})
+      for (double ka : {-150.0, -90.0, 0.0, 12.0, 179.0}) {
+        const lie::Opk<double> a{om * kDeg, ph * kDeg, ka * kDeg};
+        const Eigen::Matrix3d R = lie::from_opk(a.omega, a.phi, a.kappa);
+        const Eigen::Matrix3d J = lie::opk_from_right_tangent_jacobian(a);
+        for (int j = 0; j < 3; ++j) {
+          Eigen::Vector3d d = Eigen::Vector3d::Zero();
+          d[j] = h;
+          Eigen::Matrix3d Ep, Em;
+          const Eigen::Vector3d dm = -d;
+          lie::so3_exp(d.data(), Ep.data());
+          lie::so3_exp(dm.data(), Em.data());
+          // so3_exp writes row-major; Eigen's default is column-major: transpose back
+          const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Rp = R * Ep.transpose(), Rm = R * Em.transpose();
+          lie::Opk<double> ap{}, am{};
+          REQUIRE(lie::to_opk(Rp.data(), &ap).ok());
+          REQUIRE(lie::to_opk(Rm.data(), &am).ok());
+          auto wrap = [](double x) { return std::remainder(x, 2 * kPi); };
+          const Eigen::Vector3d fd(wrap(ap.omega - am.omega) / (2 * h), (ap.phi - am.phi) / (2 * h),
+                                   wrap(ap.kappa - am.kappa) / (2 * h));
+          worst = std::max(worst, (J.col(j) - fd).cwiseAbs().maxCoeff() / std::max(1.0, J.col(j).cwiseAbs().maxCoeff()));
+          ++n;
+        }
+      }
+  CHECK(n == 450);
+  CHECK(worst < 1e-7);
+  // by hand at the identity: d = (dω, dφ, dκ); at φ = 0, κ = 90°: dω = -d_y, dφ = d_x
+  CHECK(max_abs_diff(lie::opk_from_right_tangent_jacobian(lie::Opk<double>{0, 0, 0}).eval().data(),
+                     Eigen::Matrix3d::Identity().eval().data(), 9) < 1e-15);
+  const Eigen::Matrix3d J90 = lie::opk_from_right_tangent_jacobian(lie::Opk<double>{0.3, 0, kPi / 2});
+  CHECK(std::abs(J90(0, 1) + 1) < 1e-15);
+  CHECK(std::abs(J90(1, 0) - 1) < 1e-15);
+  CHECK(std::abs(J90(0, 0)) < 1e-15);
+}
+
 TEST_CASE("opk: gimbal lock at phi = +-90 deg follows the documented choice or reports") {
   for (double sign : {1.0, -1.0}) {
     double R[9], R2[9];

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "iso/lie/opk.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/boresight_calibration.hpp"
 #include "iso/simulation/block_simulator.hpp"
@@ -275,10 +276,26 @@ TEST_CASE("orientation: EO of correlated_images in the named covariance equals a
     J.col(q) = (whitened(adj, tp) - whitened(adj, tm)) / (2 * hq);
   }
   const Eigen::MatrixXd N = J.transpose() * J;
-  const Eigen::MatrixXd Q = N.ldlt().solve(Eigen::MatrixXd::Identity(N.rows(), N.cols()));
+  Eigen::MatrixXd Q = N.ldlt().solve(Eigen::MatrixXd::Identity(N.rows(), N.cols()));
   std::size_t im = 0;
   while (adj.images[im].id != id) ++im;
   const Eigen::Index e = static_cast<Eigen::Index>(4 + 6 * im);
+  // the named attitude is reported as omega-phi-kappa (eq 4.2.2): carry the tangent rows of Q over
+  // with central differences of to_opk(R exp([d]x)) (independent of the library's closed form)
+  auto opk_at = [&](const Eigen::Vector3d& d) {
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Rd = rot(adj.images[im].w_m_from_c) * rot(d);
+    iso::lie::Opk<double> a{};
+    REQUIRE(iso::lie::to_opk(Rd.data(), &a).ok());
+    return Eigen::Vector3d(a.omega, a.phi, a.kappa);
+  };
+  Eigen::Matrix3d Jopk;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d h = 1e-6 * Eigen::Vector3d::Unit(k);
+    Jopk.col(k) = (opk_at(h) - opk_at(-h)) / 2e-6;
+  }
+  CHECK((Jopk - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3);  // w ~ 0.01 rad: J is not I
+  Q.middleRows(e + 3, 3) = (Jopk * Q.middleRows(e + 3, 3)).eval();
+  Q.middleCols(e + 3, 3) = (Q.middleCols(e + 3, 3) * Jopk.transpose()).eval();
   // parameter name -> row of Q
   const std::vector<std::pair<std::string, Eigen::Index>> rows = {
       {"c_mm", 0},          {"lever_arm_x_m", 1},     {"lever_arm_y_m", 2},     {"lever_arm_z_m", 3},
@@ -318,11 +335,13 @@ TEST_CASE("orientation: EO of correlated_images in the named covariance equals a
   const m::EoPrecision& ep = r->eo_precision[im];
   const char* xyz[3] = {"X0_m", "Y0_m", "Z0_m"};
   const char* opk[3] = {"omega_rad", "phi_rad", "kappa_rad"};
+  const Eigen::Vector3d opk0 = opk_at(Eigen::Vector3d::Zero());
   for (int k = 0; k < 3; ++k) {
     CHECK(param(*r, id + "/" + xyz[k])->sigma == doctest::Approx(ep.sigma_x0_m[k]).epsilon(1e-8));
-    CHECK(param(*r, id + "/" + opk[k])->sigma == doctest::Approx(ep.sigma_w_rad[k]).epsilon(1e-8));
+    CHECK(param(*r, id + "/" + opk[k])->sigma == doctest::Approx(ep.sigma_opk_rad[k]).epsilon(1e-8));
+    CHECK(ep.sigma_w_rad[k] == doctest::Approx(std::sqrt(ep.covariance_w_rad2(k, k))).epsilon(1e-12));
     CHECK(param(*r, id + "/" + xyz[k])->value == adj.images[im].x0_in_m[k]);
-    CHECK(param(*r, id + "/" + opk[k])->value == adj.images[im].w_m_from_c[k]);
+    CHECK(param(*r, id + "/" + opk[k])->value == doctest::Approx(opk0[k]).epsilon(1e-12));
   }
   // an unknown image id names it
   cfg.correlated_images = {id, "nope"};

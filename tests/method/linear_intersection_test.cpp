@@ -101,7 +101,8 @@ TEST_CASE("linear intersection: degenerate geometry gives errors naming the poin
     auto r = m::intersect_point_linear(b, 0);
     REQUIRE_FALSE(r.ok());
     CHECK(r.status().code() == iso::core::StatusCode::kRankDeficient);
-    CHECK(r.status().message() == "linear intersection of point 'P': rays nearly parallel (max angle 0.000000 rad < 0.001000)");
+    CHECK(r.status().message().rfind("linear intersection of point 'P': rays nearly parallel (max angle ", 0) == 0);
+    CHECK(r.status().message().find(" rad < 0.001)") != std::string::npos);
     auto inf = m::intersect_point_linear(b, std::vector<int>{0, 1}, 0.0);
     REQUIRE_FALSE(inf.ok());
     CHECK(inf.status().message() == "linear intersection of point 'P': the solution is at infinity (parallel rays)");

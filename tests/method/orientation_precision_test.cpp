@@ -50,7 +50,7 @@ TEST_CASE("orientation precision: marginal EO sigmas equal the joint covariance 
       REQUIRE(px->sigma > 0);
       REQUIRE(pw->sigma > 0);
       CHECK(e.sigma_x0_m[k] == doctest::Approx(px->sigma).epsilon(1e-9));
-      CHECK(e.sigma_w_rad[k] == doctest::Approx(pw->sigma).epsilon(1e-9));
+      CHECK(e.sigma_opk_rad[k] == doctest::Approx(pw->sigma).epsilon(1e-9));
     }
   }
   // the measured fraction of tie-point rays is the configured one (the simulation option)

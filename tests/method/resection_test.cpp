@@ -153,7 +153,8 @@ TEST_CASE("resection: too few and collinear points give errors naming the image"
     REQUIRE_FALSE(r.ok());
     CHECK(r.status().code() == iso::core::StatusCode::kRankDeficient);
     CHECK(r.status().message().rfind("resection of image 'img2': the " + std::to_string(k) +
-                                     " known points are (nearly) collinear (spread ratio 0.000000 < 0.001000)", 0) == 0);
+                                     " known points are (nearly) collinear (spread ratio ", 0) == 0);
+    CHECK(r.status().message().find(" < 0.001): the pose is undetermined") != std::string::npos);
   }
   SUBCASE("image index out of range") {
     auto r = m::resect_image(b, 100000);

@@ -165,8 +165,8 @@ TEST_CASE("accuracy prediction: a noisy block and an impossible datum are errors
   auto far = pl::set_control_layout(lay, {at, {5000, 0}}, Eigen::Vector3d::Constant(0.01), 40.0);
   REQUIRE(!far.ok());
   CHECK(far.code() == iso::core::StatusCode::kOutOfDomain);
-  CHECK(far.message().find("control layout: GCP 1 wanted at (5000.000000, 0.000000) m: nearest point measured in >= 2 images is ") == 0);
-  CHECK(far.message().find(" m away (limit 40.000000 m)") != std::string::npos);
+  CHECK(far.message().find("control layout: GCP 1 wanted at (5000, 0) m: nearest point measured in >= 2 images is ") == 0);
+  CHECK(far.message().find(" m away (limit 40 m)") != std::string::npos);
   CHECK(!pl::set_control_layout(lay, {}, Eigen::Vector3d::Constant(0.01), 40.0).ok());
   CHECK(!pl::set_control_layout(lay, {at}, Eigen::Vector3d(0.01, 0.0, 0.01), 40.0).ok());
   auto twice = pl::set_control_layout(lay, {at, at + Eigen::Vector2d(0.1, 0)}, Eigen::Vector3d::Constant(0.01), 40.0);

@@ -169,7 +169,7 @@ TEST_CASE("gps orbit: ephemeris outside its validity is an error") {
   auto x = pl::ecef_from_ephemeris(e, core::GpsSeconds{1000.0 + 5 * 3600.0});
   REQUIRE(!x.ok());
   CHECK(x.status().code() == core::StatusCode::kOutOfDomain);
-  CHECK(x.status().message() == "ephemeris of G7: t - toe = 18000.000000 s beyond the allowed +-14400.000000 s");
+  CHECK(x.status().message() == "ephemeris of G7: t - toe = 18000 s beyond the allowed +-14400 s");
 }
 
 TEST_CASE("gps orbit: SP3 lines that do not parse are errors naming file, line, field and text") {

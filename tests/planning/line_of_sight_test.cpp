@@ -75,12 +75,12 @@ TEST_CASE("line of sight: bad input is an error naming the value") {
   CHECK(empty.status().message() == "line of sight: empty path");
   auto outside = pl::line_of_sight(dem, Eigen::Vector2d(1000, 0), {{0, 0, 450}});
   REQUIRE(!outside.ok());
-  CHECK(outside.status().message().find("line of sight: operator position: elevation grid: point (1000.000000, 0.000000) "
+  CHECK(outside.status().message().find("line of sight: operator position: elevation grid: point (1000, 0) "
                                         "outside the grid") == 0);
   pl::LineOfSightOptions opt;
   opt.sample_spacing_m = 0;
   auto spacing = pl::line_of_sight(dem, Eigen::Vector2d(0, 0), {{0, 0, 450}}, opt);
   REQUIRE(!spacing.ok());
-  CHECK(spacing.status().message() == "line of sight: sample spacing 0.000000 m must be > 0");
+  CHECK(spacing.status().message() == "line of sight: sample spacing 0 m must be > 0");
 }
 }  // namespace iso_tests_planning_line_of_sight_test

@@ -139,7 +139,7 @@ TEST_CASE("rinex nav: a field that does not parse is an error naming file, line,
   {
     auto nav = pl::parse_rinex_nav(with(good, "0.483528291807D-02", "0.148352829180D+01"), "bad.10n");
     REQUIRE(!nav.ok());
-    CHECK(nav.status().message() == "bad.10n:5: field 'e': eccentricity must be in [0, 1) (value '1.483528')");
+    CHECK(nav.status().message() == "bad.10n:5: field 'e': eccentricity must be in [0, 1) (value '1.4835282918')");
   }
   {
     const std::string truncated = good.substr(0, good.find("    0.341670000000D+06"));

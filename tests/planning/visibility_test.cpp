@@ -270,6 +270,6 @@ TEST_CASE("visibility: best start time maximises the minimum count, then minimis
   CHECK(best->min_visible > worst_count);  // the choice matters with a 30 deg mask
   auto bad = pl::best_start_time(positions, t0, t0 + 60.0, 0.0, path, opt);
   REQUIRE(!bad.ok());
-  CHECK(bad.status().message() == "best start time: step 0.000000 s must be > 0 and t0 <= t1 (span 60.000000 s)");
+  CHECK(bad.status().message() == "best start time: step 0 s must be > 0 and t0 <= t1 (span 60 s)");
 }
 }  // namespace iso_tests_planning_visibility_test

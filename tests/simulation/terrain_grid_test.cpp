@@ -132,7 +132,7 @@ TEST_CASE("simulation terrain grid: outside the grid, no-data cells, terrain abo
   auto off = sim::simulate(o);
   REQUIRE_FALSE(off.ok());
   CHECK(off.status().code() == iso::core::StatusCode::kOutOfDomain);
-  CHECK(off.status().message().find("terrain grid origin (E, N) = (0.000000, 0.000000) m under the block centre: elevation grid: point") !=
+  CHECK(off.status().message().find("terrain grid origin (E, N) = (0, 0) m under the block centre: elevation grid: point") !=
         std::string::npos);
 
   // origin inside, but 60 m from the eastern node edge: the 160 m cr1 block leaves the grid

@@ -22,6 +22,7 @@
 #include "iso/camera/stage.hpp"
 #include "iso/core/jacobian.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::camera {
 
@@ -67,7 +68,7 @@ constexpr Direction chain_direction() {
   return corr ? Direction::kCorrectsMeasurement : dist ? Direction::kDistortsPrediction : Direction::kExact;
 }
 inline core::Status stage_context(core::Status s, std::size_t index, std::string_view name) {
-  s.with_context("stage " + std::to_string(index) + " (" + std::string(name) + ")");
+  s.with_context("stage " + core::to_text(index) + " (" + std::string(name) + ")");
   return s;
 }
 }  // namespace detail

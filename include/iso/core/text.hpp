@@ -23,6 +23,9 @@
 /// - Nothing allocates on success except the functions returning std::string or std::vector.
 /// - `format(fmt, ...)` is printf with the "C" locale's decimal point whatever `setlocale` says
 ///   (reports, exports and messages must not turn 1.5 into "1,5" inside a host application).
+/// - Error messages write numbers with `to_text(v)` (shortest round trip for floating values),
+///   never `std::to_string(double)`, which is "%f": it prints 1e-05 as "0.000010", 2e-7 as
+///   "0.000000", and follows the C locale.
 ///
 /// Example:
 /// \code
@@ -49,6 +52,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 #include "iso/core/status.hpp"
@@ -215,6 +219,23 @@ inline std::string format_double(double v) {
   std::string s;
   append_double(v, &s);
   return s;
+}
+
+/// A number as text for messages: integers as std::to_string; floating values by their shortest
+/// round-trip form in their own type (format_double for double), so 1e-05 stays "1e-05" and 0.25
+/// is "0.25" in every locale (std::to_string uses "%f": "0.000010", and the C locale's decimal
+/// point).
+template <class T>
+std::string to_text(T v) {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, long double>) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ec == std::errc() ? r.ptr : buf);
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return format_double(v);
+  } else {
+    return std::to_string(v);
+  }
 }
 
 namespace text_detail {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::core {
 
@@ -34,9 +35,9 @@ struct GpsWeekTime {
 };
 
 inline Result<GpsSeconds> from_week_time(const GpsWeekTime& wt) {
-  if (wt.week < 0) return Status::invalid_argument("GPS week must be >= 0 (value " + std::to_string(wt.week) + ")");
+  if (wt.week < 0) return Status::invalid_argument("GPS week must be >= 0 (value " + to_text(wt.week) + ")");
   if (!(wt.sow >= 0.0 && wt.sow < kSecondsPerWeek))
-    return Status::out_of_domain("seconds of week must be in [0, 604800) (value " + std::to_string(wt.sow) + ")");
+    return Status::out_of_domain("seconds of week must be in [0, 604800) (value " + to_text(wt.sow) + ")");
   return GpsSeconds{wt.week * kSecondsPerWeek + wt.sow};
 }
 
@@ -90,12 +91,12 @@ inline int gps_minus_utc_seconds(std::int64_t utc_day_since_1970) noexcept {
 /// UTC calendar -> GPS seconds. Validates the fields; dates before the GPS epoch are rejected.
 inline Result<GpsSeconds> from_utc(const UtcCalendar& c) {
   static constexpr int kDaysIn[] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (c.month < 1 || c.month > 12) return Status::invalid_argument("month must be 1..12 (value " + std::to_string(c.month) + ")");
-  if (c.day < 1 || c.day > kDaysIn[c.month - 1]) return Status::invalid_argument("day out of range (value " + std::to_string(c.day) + ")");
+  if (c.month < 1 || c.month > 12) return Status::invalid_argument("month must be 1..12 (value " + to_text(c.month) + ")");
+  if (c.day < 1 || c.day > kDaysIn[c.month - 1]) return Status::invalid_argument("day out of range (value " + to_text(c.day) + ")");
   if (c.hour < 0 || c.hour > 23 || c.minute < 0 || c.minute > 59 || !(c.second >= 0.0 && c.second < 61.0))
     return Status::invalid_argument("time of day out of range");
   const bool leap_year = (c.year % 4 == 0 && c.year % 100 != 0) || c.year % 400 == 0;
-  if (c.month == 2 && c.day == 29 && !leap_year) return Status::invalid_argument("February 29 in a non-leap year " + std::to_string(c.year));
+  if (c.month == 2 && c.day == 29 && !leap_year) return Status::invalid_argument("February 29 in a non-leap year " + to_text(c.year));
   const std::int64_t day = days_from_civil(c.year, static_cast<unsigned>(c.month), static_cast<unsigned>(c.day));
   const std::int64_t gps_epoch_day = days_from_civil(1980, 1, 6);
   if (day < gps_epoch_day) return Status::out_of_domain("UTC date before the GPS epoch 1980-01-06");

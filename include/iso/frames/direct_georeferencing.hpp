@@ -22,6 +22,7 @@
 
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/frames/frame.hpp"
 #include "iso/frames/rotation.hpp"
@@ -83,7 +84,7 @@ core::Result<GroundIntersection<T>> intersect_plane(const Ray<T>& ray, const Poi
   const T s = normal.xyz.dot(on_plane.xyz - ray.origin.xyz) / nd;
   if (!(core::value_of(s) > 0))
     return core::Status::out_of_domain("intersect_plane: the plane is behind the camera (s = " +
-                                       std::to_string(static_cast<double>(core::value_of(s))) + ")");
+                                       core::to_text(static_cast<double>(core::value_of(s))) + ")");
   GroundIntersection<T> g;
   g.point = ray.at(s);
   g.scale = s;
@@ -114,14 +115,14 @@ struct DemIntersectionOptions {
 };
 
 namespace detail {
-inline std::string xy_text(double x, double y) { return "(" + std::to_string(x) + ", " + std::to_string(y) + ")"; }
+inline std::string xy_text(double x, double y) { return "(" + core::to_text(x) + ", " + core::to_text(y) + ")"; }
 
 inline core::Result<GroundIntersection<double>> dem_iterative_scale(const Ray<double>& ray, const ElevationGrid& dem,
                                                                     const DemIntersectionOptions& opt) {
   const Eigen::Vector3d o = ray.origin.xyz, d = ray.direction.xyz;
   if (!(d.z() < 0))
     return core::Status::out_of_domain("intersect_dem: the ray does not point downwards (d_z = " +
-                                       std::to_string(d.z()) + "), the iterative scale needs d_z < 0");
+                                       core::to_text(d.z()) + "), the iterative scale needs d_z < 0");
   auto z0 = dem.height_at(o.x(), o.y());
   double z = z0.ok() ? *z0 : 0.5 * (dem.min_height() + dem.max_height());
   double last_change = std::numeric_limits<double>::infinity();
@@ -129,7 +130,7 @@ inline core::Result<GroundIntersection<double>> dem_iterative_scale(const Ray<do
   for (int it = 1; it <= opt.max_iterations; ++it) {
     const double s = (z - o.z()) / d.z();
     if (!(s > 0))
-      return core::Status::out_of_domain("intersect_dem: the terrain is above the camera (s = " + std::to_string(s) + ")");
+      return core::Status::out_of_domain("intersect_dem: the terrain is above the camera (s = " + core::to_text(s) + ")");
     const Eigen::Vector3d p = o + s * d;
     auto h = dem.height_at(p.x(), p.y());
     if (!h.ok()) return core::Status(h.status()).with_context("intersect_dem: the iterated ray left the DEM");
@@ -145,13 +146,13 @@ inline core::Result<GroundIntersection<double>> dem_iterative_scale(const Ray<do
     growing = change > last_change ? growing + 1 : 0;
     if (growing >= 5)
       return core::Status::numerical_failure("intersect_dem: the iterative scale diverges (height change " +
-                                             std::to_string(change) + " m growing for 5 iterations): terrain slope "
+                                             core::to_text(change) + " m growing for 5 iterations): terrain slope "
                                              "steeper than the ray; use DemIntersection::kFirstSurface");
     last_change = change;
   }
   return core::Status::not_converged("intersect_dem: iterative scale not converged after " +
-                                     std::to_string(opt.max_iterations) + " iterations (last height change " +
-                                     std::to_string(last_change) + " m)");
+                                     core::to_text(opt.max_iterations) + " iterations (last height change " +
+                                     core::to_text(last_change) + " m)");
 }
 
 inline core::Result<GroundIntersection<double>> dem_first_surface(const Ray<double>& ray, const ElevationGrid& dem,
@@ -174,15 +175,15 @@ inline core::Result<GroundIntersection<double>> dem_first_surface(const Ray<doub
     }
   }
   if (o.z() < dem.min_height())
-    return core::Status::out_of_domain("intersect_dem: the ray origin (z = " + std::to_string(o.z()) +
-                                       " m) is below the lowest terrain (" + std::to_string(dem.min_height()) +
+    return core::Status::out_of_domain("intersect_dem: the ray origin (z = " + core::to_text(o.z()) +
+                                       " m) is below the lowest terrain (" + core::to_text(dem.min_height()) +
                                        " m): are DEM and ray in the same mapping frame?");
   if (d.z() < 0) {
     s_a = std::max(s_a, (dem.max_height() - o.z()) / d.z());
     s_b = std::min(s_b, (dem.min_height() - o.z()) / d.z());
   } else if (o.z() > dem.max_height()) {
     return core::Status::out_of_domain("intersect_dem: the ray does not point downwards (d_z = " +
-                                       std::to_string(d.z()) + ") and starts above the highest terrain");
+                                       core::to_text(d.z()) + ") and starts above the highest terrain");
   }
   if (!(s_a <= s_b) || !std::isfinite(s_b))
     return core::Status::out_of_domain("intersect_dem: the ray misses the DEM (no part of it above the grid "
@@ -244,8 +245,8 @@ inline core::Result<GroundIntersection<double>> dem_first_surface(const Ray<doub
   if (std::abs(gs) > opt.tolerance_m &&
       std::abs(sq - sp) > 4 * std::numeric_limits<double>::epsilon() * std::max(std::abs(sp), std::abs(sq)))
     return core::Status::not_converged("intersect_dem: refinement not converged after " +
-                                       std::to_string(opt.max_iterations) + " iterations (height residual " +
-                                       std::to_string(gs) + " m)");
+                                       core::to_text(opt.max_iterations) + " iterations (height residual " +
+                                       core::to_text(gs) + " m)");
   GroundIntersection<double> g;
   g.scale = s;
   g.point = ray.at(s);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::frames {
 
@@ -30,17 +31,17 @@ class ElevationGrid {
   static core::Result<ElevationGrid> create(double x0, double y0, double dx, double dy, int cols, int rows,
                                             std::vector<double> heights) {
     if (cols < 2 || rows < 2)
-      return core::Status::invalid_argument("elevation grid: need at least 2 x 2 nodes, got " + std::to_string(cols) +
-                                            " x " + std::to_string(rows));
+      return core::Status::invalid_argument("elevation grid: need at least 2 x 2 nodes, got " + core::to_text(cols) +
+                                            " x " + core::to_text(rows));
     if (!std::isfinite(x0) || !std::isfinite(y0))
       return core::Status::invalid_argument("elevation grid: origin is not finite");
     if (!std::isfinite(dx) || !(dx > 0))
-      return core::Status::invalid_argument("elevation grid: dx = " + std::to_string(dx) + " m (must be > 0)");
+      return core::Status::invalid_argument("elevation grid: dx = " + core::to_text(dx) + " m (must be > 0)");
     if (!std::isfinite(dy) || dy == 0)
-      return core::Status::invalid_argument("elevation grid: dy = " + std::to_string(dy) + " m (must be != 0)");
+      return core::Status::invalid_argument("elevation grid: dy = " + core::to_text(dy) + " m (must be != 0)");
     if (heights.size() != static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows))
-      return core::Status::invalid_argument("elevation grid: " + std::to_string(heights.size()) +
-                                            " heights for " + std::to_string(cols) + " x " + std::to_string(rows) +
+      return core::Status::invalid_argument("elevation grid: " + core::to_text(heights.size()) +
+                                            " heights for " + core::to_text(cols) + " x " + core::to_text(rows) +
                                             " nodes");
     ElevationGrid g;
     g.x0_ = x0, g.y0_ = y0, g.dx_ = dx, g.dy_ = dy, g.cols_ = cols, g.rows_ = rows;
@@ -73,19 +74,19 @@ class ElevationGrid {
   /// no-data node.
   core::Result<Sample> sample(double x, double y) const {
     if (!std::isfinite(x) || !std::isfinite(y) || !contains(x, y))
-      return core::Status::out_of_domain("elevation grid: point (" + std::to_string(x) + ", " + std::to_string(y) +
-                                         ") outside the grid [" + std::to_string(x_min()) + ", " +
-                                         std::to_string(x_max()) + "] x [" + std::to_string(y_min()) + ", " +
-                                         std::to_string(y_max()) + "] m");
+      return core::Status::out_of_domain("elevation grid: point (" + core::to_text(x) + ", " + core::to_text(y) +
+                                         ") outside the grid [" + core::to_text(x_min()) + ", " +
+                                         core::to_text(x_max()) + "] x [" + core::to_text(y_min()) + ", " +
+                                         core::to_text(y_max()) + "] m");
     const double u = (x - x0_) / dx_, v = (y - y0_) / dy_;
     const int j = std::clamp(static_cast<int>(std::floor(u)), 0, cols_ - 2);
     const int i = std::clamp(static_cast<int>(std::floor(v)), 0, rows_ - 2);
     const double fu = u - j, fv = v - i;
     const double h00 = node(j, i), h10 = node(j + 1, i), h01 = node(j, i + 1), h11 = node(j + 1, i + 1);
     if (!std::isfinite(h00) || !std::isfinite(h10) || !std::isfinite(h01) || !std::isfinite(h11))
-      return core::Status::out_of_domain("elevation grid: no data around (" + std::to_string(x) + ", " +
-                                         std::to_string(y) + ") (cell column " + std::to_string(j) + ", row " +
-                                         std::to_string(i) + ")");
+      return core::Status::out_of_domain("elevation grid: no data around (" + core::to_text(x) + ", " +
+                                         core::to_text(y) + ") (cell column " + core::to_text(j) + ", row " +
+                                         core::to_text(i) + ")");
     Sample s;
     s.height = (1 - fu) * (1 - fv) * h00 + fu * (1 - fv) * h10 + (1 - fu) * fv * h01 + fu * fv * h11;
     s.dh_dx = ((1 - fv) * (h10 - h00) + fv * (h11 - h01)) / dx_;

@@ -62,7 +62,7 @@ class Crs {
       if ((c > 32600 && c <= 32660) || (c > 32700 && c <= 32760)) {
         auto utm = Utm::create(static_cast<int>(c % 100), c < 32700, kWgs84);
         if (!utm.ok()) return utm.status();
-        return Crs(CrsKind::kUtm, "EPSG:" + std::to_string(c), Payload{*utm});
+        return Crs(CrsKind::kUtm, "EPSG:" + core::to_text(c), Payload{*utm});
       }
       return core::Status::not_found("unknown CRS '" + t + "' (supported: " + kSupported + ")");
     }
@@ -74,7 +74,7 @@ class Crs {
         const std::string item(core::trim(std::string_view(rest).substr(0, comma)));
         auto parsed = core::parse_double(item);
         if (!parsed)
-          return core::Status::parse_error("CRS '" + t + "': origin value " + std::to_string(i + 1) + " '" + item + "': " +
+          return core::Status::parse_error("CRS '" + t + "': origin value " + core::to_text(i + 1) + " '" + item + "': " +
                                            parsed.status().message() + " (expected local:LAT,LON,H in deg, deg, m)");
         v[i] = *parsed;
         if ((comma == std::string::npos) != (i == 2))
@@ -110,7 +110,7 @@ class Crs {
   core::Result<Geodetic<double>> to_wgs84(const Eigen::Vector3d& c) const {
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(c[i]))
-        return core::Status::out_of_domain(name_ + ": coordinate " + std::to_string(i + 1) + " = " + detail::num(c[i]) +
+        return core::Status::out_of_domain(name_ + ": coordinate " + core::to_text(i + 1) + " = " + detail::num(c[i]) +
                                            " is not finite");
     switch (kind_) {
       case CrsKind::kGeographic: {

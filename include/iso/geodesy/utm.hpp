@@ -13,6 +13,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/detail/format.hpp"
 #include "iso/geodesy/ellipsoid.hpp"
@@ -26,7 +27,7 @@ class Utm {
   /// Zone 1..60, north or south hemisphere, on `ell` (WGS 84 for EPSG:326zz/327zz).
   static core::Result<Utm> create(int zone, bool north, const Ellipsoid& ell = kWgs84) {
     if (zone < 1 || zone > 60)
-      return core::Status::invalid_argument("UTM zone " + std::to_string(zone) + " outside [1, 60]");
+      return core::Status::invalid_argument("UTM zone " + core::to_text(zone) + " outside [1, 60]");
     TransverseMercatorParams p;
     p.lon0 = core::deg_to_rad(-183.0 + 6.0 * zone);
     p.k0 = 0.9996;
@@ -43,7 +44,7 @@ class Utm {
   int zone() const noexcept { return zone_; }
   bool north() const noexcept { return north_; }
   const TransverseMercator& projection() const noexcept { return tm_; }
-  std::string name() const { return "UTM zone " + std::to_string(zone_) + (north_ ? "N" : "S"); }
+  std::string name() const { return "UTM zone " + core::to_text(zone_) + (north_ ? "N" : "S"); }
 
   /// Domain of this zone (see the file comment).
   core::Status check(double lat, double lon) const {

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/imu/equivalent_degrees_of_freedom.hpp"
 #include "iso/imu/power_law_noise.hpp"
 
@@ -123,7 +124,7 @@ inline core::Result<std::vector<AllanPoint>> allan_deviation(const std::vector<d
                                                              std::vector<int> factors = {},
                                                              const AllanOptions& opt = {}) {
   if (samples.size() < 3)
-    return core::Status::invalid_argument("allan_deviation: series too short: " + std::to_string(samples.size()) +
+    return core::Status::invalid_argument("allan_deviation: series too short: " + core::to_text(samples.size()) +
                                           " samples (need at least 3)");
   if (!(tau0_s > 0.0) || !std::isfinite(tau0_s)) {
     std::ostringstream os;
@@ -142,15 +143,15 @@ inline core::Result<std::vector<AllanPoint>> allan_deviation(const std::vector<d
   if (factors.empty()) factors = octave_averaging_factors(samples.size(), kind, est);
   if (factors.empty())
     return core::Status::invalid_argument("allan_deviation: series too short for any averaging factor (" +
-                                          std::to_string(samples.size()) + " samples)");
+                                          core::to_text(samples.size()) + " samples)");
   std::vector<AllanPoint> out;
   out.reserve(factors.size());
   int last_alpha = 0;
   bool have_alpha = false;
   for (int m : factors) {
     if (m < 1 || detail::allan_terms(n_phase, m, est) < 1) {
-      return core::Status::invalid_argument("allan_deviation: averaging factor m = " + std::to_string(m) +
-                                            " leaves no term for " + std::to_string(n_phase) +
+      return core::Status::invalid_argument("allan_deviation: averaging factor m = " + core::to_text(m) +
+                                            " leaves no term for " + core::to_text(n_phase) +
                                             " integrated samples (valid: 1 <= m and at least one term)");
     }
     AllanPoint p;

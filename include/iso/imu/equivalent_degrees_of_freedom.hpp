@@ -27,6 +27,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/imu/detail/chi_square.hpp"
 
 namespace iso::imu {
@@ -96,18 +97,18 @@ inline bool greenhall_table(int table, int alpha, int d, double& a0, double& a1)
 /// Greenhall-Riley EDF (see file comment). alpha in [-4, 2] with alpha + 2 d > 1, d in 1..3, m >= 1,
 /// n_phase = number of phase samples (frequency samples + 1). Errors name the offending value.
 inline core::Result<double> edf_greenhall(int alpha, int d, int m, long n_phase, bool overlapping, bool modified) {
-  if (d < 1 || d > 3) return core::Status::invalid_argument("edf_greenhall: d must be 1..3 (value " + std::to_string(d) + ")");
+  if (d < 1 || d > 3) return core::Status::invalid_argument("edf_greenhall: d must be 1..3 (value " + core::to_text(d) + ")");
   if (alpha < -4 || alpha > 2 || alpha + 2 * d <= 1)
-    return core::Status::out_of_domain("edf_greenhall: noise exponent alpha = " + std::to_string(alpha) +
-                                       " outside [-4, 2] or alpha + 2d <= 1 for d = " + std::to_string(d));
-  if (m < 1) return core::Status::invalid_argument("edf_greenhall: averaging factor m must be >= 1 (value " + std::to_string(m) + ")");
+    return core::Status::out_of_domain("edf_greenhall: noise exponent alpha = " + core::to_text(alpha) +
+                                       " outside [-4, 2] or alpha + 2d <= 1 for d = " + core::to_text(d));
+  if (m < 1) return core::Status::invalid_argument("edf_greenhall: averaging factor m must be >= 1 (value " + core::to_text(m) + ")");
   const double F = modified ? 1.0 : static_cast<double>(m);
   const double S = overlapping ? static_cast<double>(m) : 1.0;
   const double N = static_cast<double>(n_phase);
   const double L = m / F + static_cast<double>(m) * d;
   if (N < L + 0.0)
-    return core::Status::invalid_argument("edf_greenhall: " + std::to_string(n_phase) + " phase samples are fewer than the "
-                                          "filter length " + std::to_string(static_cast<long>(L)) + " for m = " + std::to_string(m));
+    return core::Status::invalid_argument("edf_greenhall: " + core::to_text(n_phase) + " phase samples are fewer than the "
+                                          "filter length " + core::to_text(static_cast<long>(L)) + " for m = " + core::to_text(m));
   const double M = 1.0 + std::floor(S * (N - L) / m);
   const double J = std::min(M, (d + 1) * S);
   const double kJmax = 100.0;
@@ -158,8 +159,8 @@ inline core::Result<double> edf_greenhall(int alpha, int d, int m, long n_phase,
     inv = (kA0[d] - 0.5 * d / r) / M;
   }
   if (!(inv > 0.0) || !std::isfinite(inv))
-    return core::Status::numerical_failure("edf_greenhall: non-positive 1/edf for alpha " + std::to_string(alpha) +
-                                           ", m " + std::to_string(m) + ", N " + std::to_string(n_phase));
+    return core::Status::numerical_failure("edf_greenhall: non-positive 1/edf for alpha " + core::to_text(alpha) +
+                                           ", m " + core::to_text(m) + ", N " + core::to_text(n_phase));
   return 1.0 / inv;
 }
 
@@ -171,10 +172,10 @@ struct DeviationInterval {
 inline core::Result<DeviationInterval> confidence_interval(double deviation, double edf,
                                                            double confidence = kOneSigmaConfidence) {
   if (!(edf > 0.0) || !std::isfinite(edf))
-    return core::Status::invalid_argument("confidence_interval: edf must be positive (value " + std::to_string(edf) + ")");
+    return core::Status::invalid_argument("confidence_interval: edf must be positive (value " + core::to_text(edf) + ")");
   if (!(confidence > 0.0 && confidence < 1.0))
     return core::Status::invalid_argument("confidence_interval: confidence must be in (0, 1) (value " +
-                                          std::to_string(confidence) + ")");
+                                          core::to_text(confidence) + ")");
   const double pl = 0.5 * (1.0 - confidence), ph = 1.0 - pl;
   const double chi_l = detail::chi2_quantile(pl, edf), chi_h = detail::chi2_quantile(ph, edf);
   return DeviationInterval{deviation * std::sqrt(edf / chi_h), deviation * std::sqrt(edf / chi_l)};

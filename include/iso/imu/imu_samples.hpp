@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::imu {
 
@@ -47,16 +48,16 @@ inline core::Status check_triads(const std::vector<Eigen::Vector3d>& v, const ch
 inline core::Status validate_samples(const ImuSamples& s, std::size_t min_samples, bool gyro_optional = true) {
   const std::size_t n = s.time_s.size();
   if (s.accel.size() != n) {
-    return core::Status::invalid_argument("ImuSamples: accel has " + std::to_string(s.accel.size()) +
-                                          " samples but time_s has " + std::to_string(n));
+    return core::Status::invalid_argument("ImuSamples: accel has " + core::to_text(s.accel.size()) +
+                                          " samples but time_s has " + core::to_text(n));
   }
   if (!(gyro_optional && s.gyro.empty()) && s.gyro.size() != n) {
-    return core::Status::invalid_argument("ImuSamples: gyro has " + std::to_string(s.gyro.size()) +
-                                          " samples but time_s has " + std::to_string(n));
+    return core::Status::invalid_argument("ImuSamples: gyro has " + core::to_text(s.gyro.size()) +
+                                          " samples but time_s has " + core::to_text(n));
   }
   if (n < min_samples) {
-    return core::Status::invalid_argument("ImuSamples: series too short: " + std::to_string(n) +
-                                          " samples (need at least " + std::to_string(min_samples) + ")");
+    return core::Status::invalid_argument("ImuSamples: series too short: " + core::to_text(n) +
+                                          " samples (need at least " + core::to_text(min_samples) + ")");
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.time_s[i])) {

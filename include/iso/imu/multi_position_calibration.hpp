@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/imu/detail/levenberg_marquardt.hpp"
 #include "iso/imu/gyro_model.hpp"
 #include "iso/imu/imu_samples.hpp"
@@ -286,7 +287,7 @@ core::Result<MultiPositionCalibration> calibrate_multi_position(const ImuSamples
     auto acc = calibrate_accelerometer(det->intervals, opt.gravity_mps2, opt.initial_accel, opt.min_static_intervals,
                                        opt.max_iterations);
     if (!acc.ok()) {
-      last = acc.status().with_context("calibrate_multi_position (threshold factor " + std::to_string(fct) + ")");
+      last = acc.status().with_context("calibrate_multi_position (threshold factor " + core::to_text(fct) + ")");
       continue;
     }
     if (!best || acc->s0 < best->accel.s0) {

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/imu/allan_variance.hpp"
 
 namespace iso::imu {
@@ -112,15 +113,15 @@ template <class Lazy = void>
 core::Result<NoiseCoefficients> identify_noise(const std::vector<AllanPoint>& c,
                                                       const NoiseIdentificationOptions& opt = {}) {
   if (c.size() < 5)
-    return core::Status::invalid_argument("identify_noise: " + std::to_string(c.size()) +
+    return core::Status::invalid_argument("identify_noise: " + core::to_text(c.size()) +
                                           " Allan points (need at least 5)");
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!(c[i].deviation > 0.0) || !std::isfinite(c[i].deviation) || !(c[i].tau_s > 0.0) || !std::isfinite(c[i].tau_s))
-      return core::Status::invalid_argument("identify_noise: point " + std::to_string(i) + " has tau " +
-                                            std::to_string(c[i].tau_s) + " s, deviation " +
-                                            std::to_string(c[i].deviation) + " (both must be positive)");
+      return core::Status::invalid_argument("identify_noise: point " + core::to_text(i) + " has tau " +
+                                            core::to_text(c[i].tau_s) + " s, deviation " +
+                                            core::to_text(c[i].deviation) + " (both must be positive)");
     if (i > 0 && !(c[i].tau_s > c[i - 1].tau_s))
-      return core::Status::invalid_argument("identify_noise: tau not increasing at point " + std::to_string(i));
+      return core::Status::invalid_argument("identify_noise: tau not increasing at point " + core::to_text(i));
   }
   const std::size_t n = c.size();
   std::vector<double> lt(n), ls(n), slope(n);
@@ -155,7 +156,7 @@ core::Result<NoiseCoefficients> identify_noise(const std::vector<AllanPoint>& c,
   }
   if (out.arw_points == 0)
     return core::Status::not_found("identify_noise: no point on the -1/2 slope (angle random walk) before the minimum at tau " +
-                                   std::to_string(c[imin].tau_s) + " s; slopes start at " + std::to_string(slope[0]));
+                                   core::to_text(c[imin].tau_s) + " s; slopes start at " + core::to_text(slope[0]));
   out.angle_random_walk = std::exp(sum / out.arw_points);
   // RRW: +1/2 slope after the minimum.
   sum = 0.0;

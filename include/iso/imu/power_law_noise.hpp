@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::imu {
 
@@ -84,7 +85,7 @@ double lag1_autocorrelation(const std::vector<double>& v) {
 template <class Lazy = void>
 core::Result<PowerLawNoise> identify_power_law_noise(const std::vector<double>& samples, DataKind kind, int m,
                                                             int max_differences = 2) {
-  if (m < 1) return core::Status::invalid_argument("identify_power_law_noise: m must be >= 1 (value " + std::to_string(m) + ")");
+  if (m < 1) return core::Status::invalid_argument("identify_power_law_noise: m must be >= 1 (value " + core::to_text(m) + ")");
   std::vector<double> v;
   if (kind == DataKind::kIntegrated) {
     for (std::size_t i = 0; i < samples.size(); i += static_cast<std::size_t>(m)) v.push_back(samples[i]);
@@ -97,8 +98,8 @@ core::Result<PowerLawNoise> identify_power_law_noise(const std::vector<double>& 
     }
   }
   if (v.size() < 30)
-    return core::Status::invalid_argument("identify_power_law_noise: " + std::to_string(v.size()) +
-                                          " samples at averaging factor m = " + std::to_string(m) + " (need >= 30)");
+    return core::Status::invalid_argument("identify_power_law_noise: " + core::to_text(v.size()) +
+                                          " samples at averaging factor m = " + core::to_text(m) + " (need >= 30)");
   v = detail::detrend(v, kind == DataKind::kIntegrated ? 2 : 1);
   PowerLawNoise out;
   for (int d = 0;; ++d) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/imu/imu_samples.hpp"
 
 namespace iso::imu {
@@ -72,8 +73,8 @@ core::Result<StaticDetection> detect_static_intervals(const ImuSamples& s,
   StaticDetection out;
   out.window_samples = 2 * half + 1;
   if (static_cast<std::size_t>(out.window_samples) > n) {
-    return core::Status::invalid_argument("detect_static_intervals: window of " + std::to_string(out.window_samples) +
-                                          " samples longer than the series (" + std::to_string(n) + " samples)");
+    return core::Status::invalid_argument("detect_static_intervals: window of " + core::to_text(out.window_samples) +
+                                          " samples longer than the series (" + core::to_text(n) + " samples)");
   }
   // Prefix sums of the centred data (numerically stable variances).
   const Eigen::Vector3d c = s.accel.front();
@@ -101,8 +102,8 @@ core::Result<StaticDetection> detect_static_intervals(const ImuSamples& s,
         std::upper_bound(s.time_s.begin(), s.time_s.end(), t_end) - s.time_s.begin());
     if (e < static_cast<std::size_t>(out.window_samples)) {
       return core::Status::invalid_argument("detect_static_intervals: initial static interval holds " +
-                                            std::to_string(e) + " samples, fewer than the window (" +
-                                            std::to_string(out.window_samples) + ")");
+                                            core::to_text(e) + " samples, fewer than the window (" +
+                                            core::to_text(out.window_samples) + ")");
     }
     out.reference_variance = var_norm(0, e);
     if (!(out.reference_variance > 0.0)) {

@@ -227,8 +227,8 @@ core::Status field_count(const Where& w, const std::vector<Field>& f, std::size_
   const int idx = f.size() < expected ? static_cast<int>(f.size()) + 1 : static_cast<int>(expected) + 1;
   const std::string_view val = f.size() > expected ? f[expected].text : std::string_view();
   return error(w, idx, f.size() < expected ? "missing" : "extra", val,
-               std::string(what) + ": expected " + std::to_string(expected) + " fields, found " +
-                   std::to_string(f.size()));
+               std::string(what) + ": expected " + core::to_text(expected) + " fields, found " +
+                   core::to_text(f.size()));
 }
 
 template <class Lazy = void>
@@ -297,8 +297,8 @@ core::Result<std::vector<AiconCamera>> parse_aicon_ior(std::string_view text, co
         if (cam.rows_px <= 0) return error(w, 4, "rows", f[3].text, "must be > 0", core::StatusCode::kOutOfDomain);
         for (const auto& c : cams)
           if (c.id == cam.id)
-            return error(Where{&source, cam.line}, 1, "camera", std::to_string(cam.id),
-                         "duplicate camera id (first on line " + std::to_string(c.line) + ")");
+            return error(Where{&source, cam.line}, 1, "camera", core::to_text(cam.id),
+                         "duplicate camera id (first on line " + core::to_text(c.line) + ")");
         cams.push_back(cam);
         break;
       }
@@ -342,7 +342,7 @@ core::Result<std::vector<AiconImage>> parse_aicon_eor(std::string_view text, con
     if (s = parse_int(w, f[10], "orientation_status", &im.orientation_status); !s.ok()) return s;
     auto [it, fresh] = seen.emplace(im.id, n);
     if (!fresh)
-      return error(w, 1, "image", f[0].text, "duplicate image id (first on line " + std::to_string(it->second) + ")");
+      return error(w, 1, "image", f[0].text, "duplicate image id (first on line " + core::to_text(it->second) + ")");
     out.push_back(im);
   }
   return out;
@@ -418,7 +418,7 @@ core::Result<std::vector<AiconObjectPoint>> parse_aicon_obc(std::string_view tex
     }
     auto [it, fresh] = seen.emplace(p.id, n);
     if (!fresh)
-      return error(w, 1, "point", f[0].text, "duplicate point id (first on line " + std::to_string(it->second) + ")");
+      return error(w, 1, "point", f[0].text, "duplicate point id (first on line " + core::to_text(it->second) + ")");
     out.push_back(std::move(p));
   }
   return out;
@@ -510,11 +510,11 @@ core::Status check_aicon_project(const AiconProject& p, const std::string& eor_s
   for (const auto& o : p.object_points) pts.emplace(o.id, o.line);
   for (const auto& i : p.images)
     if (!cams.count(i.camera_id))
-      return core::input_error(eor_source, i.line, 2, "camera", std::to_string(i.camera_id),
+      return core::input_error(eor_source, i.line, 2, "camera", core::to_text(i.camera_id),
                                "camera not defined in the .ior file").to_status();
   for (const auto& m : p.image_points)
     if (!imgs.count(m.image_id))
-      return core::input_error(phc_source, m.line, 1, "image", std::to_string(m.image_id),
+      return core::input_error(phc_source, m.line, 1, "image", core::to_text(m.image_id),
                                "image not defined in the .eor file").to_status();
   for (const auto& b : p.scale_bars) {
     if (!pts.count(b.from))
@@ -603,7 +603,7 @@ core::Result<AiconNetwork> select_aicon_network(const AiconProject& p) {
     if (!p.object_points[i].active()) continue;
     if (rays[i] < 2)
       return core::input_error("obc", p.object_points[i].line, 1, "point", p.object_points[i].id,
-                               "active object point with " + std::to_string(rays[i]) +
+                               "active object point with " + core::to_text(rays[i]) +
                                    " active ray(s); at least 2 are needed (deactivate it: status 0)",
                                core::StatusCode::kOutOfDomain)
           .to_status();

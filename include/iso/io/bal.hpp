@@ -61,7 +61,7 @@ inline core::Result<BalProblem> parse_bal(std::string_view text, const std::stri
     if (!r) {
       std::string what = r.status().message();
       if (what.rfind("integer out of range", 0) != 0)
-        what += ", expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        what += ", expected an integer in [" + core::to_text(lo) + ", " + core::to_text(hi) + "]";
       failure = err(name(), tok, what);
       return false;
     }
@@ -91,9 +91,9 @@ inline core::Result<BalProblem> parse_bal(std::string_view text, const std::stri
   // allocating, naming them.
   const std::int64_t values = 4 * no + 9 * nc + 3 * np;
   if (2 * values > static_cast<std::int64_t>(text.size()) + 1)
-    return core::input_error(source, 1, 0, "header", std::to_string(nc) + " " + std::to_string(np) + " " + std::to_string(no),
-                             "header counts need " + std::to_string(values) + " values but the file has only " +
-                                 std::to_string(text.size()) + " bytes (truncated file or wrong counts)")
+    return core::input_error(source, 1, 0, "header", core::to_text(nc) + " " + core::to_text(np) + " " + core::to_text(no),
+                             "header counts need " + core::to_text(values) + " values but the file has only " +
+                                 core::to_text(text.size()) + " bytes (truncated file or wrong counts)")
         .to_status();
   BalProblem d;
   d.num_cameras = static_cast<int>(nc);
@@ -102,7 +102,7 @@ inline core::Result<BalProblem> parse_bal(std::string_view text, const std::stri
   d.point_index.resize(static_cast<std::size_t>(no));
   d.observations.resize(2 * static_cast<std::size_t>(no));
   for (std::size_t i = 0; i < static_cast<std::size_t>(no); ++i) {
-    auto at = [i](const char* what) { return [what, i] { return std::string(what) + " of observation " + std::to_string(i); }; };
+    auto at = [i](const char* what) { return [what, i] { return std::string(what) + " of observation " + core::to_text(i); }; };
     std::int64_t c = 0, p = 0;
     if (!get_int(at("camera_index"), 0, nc - 1, &c) || !get_int(at("point_index"), 0, np - 1, &p)) return failure;
     d.camera_index[i] = static_cast<int>(c);
@@ -112,17 +112,17 @@ inline core::Result<BalProblem> parse_bal(std::string_view text, const std::stri
   static constexpr const char* kCam[9] = {"w1", "w2", "w3", "t1", "t2", "t3", "f", "k1", "k2"};
   d.cameras.resize(9 * static_cast<std::size_t>(nc));
   for (std::size_t k = 0; k < d.cameras.size(); ++k)
-    if (!get_double([k] { return std::string(kCam[k % 9]) + " of camera " + std::to_string(k / 9); }, &d.cameras[k]))
+    if (!get_double([k] { return std::string(kCam[k % 9]) + " of camera " + core::to_text(k / 9); }, &d.cameras[k]))
       return failure;
   static constexpr const char* kPt[3] = {"X", "Y", "Z"};
   d.points.resize(3 * static_cast<std::size_t>(np));
   for (std::size_t k = 0; k < d.points.size(); ++k)
-    if (!get_double([k] { return std::string(kPt[k % 3]) + " of point " + std::to_string(k / 3); }, &d.points[k]))
+    if (!get_double([k] { return std::string(kPt[k % 3]) + " of point " + core::to_text(k / 3); }, &d.points[k]))
       return failure;
   if (tk.next(&tok))
     return err("after the last point", tok,
-               "counts do not match the data: more values than the header declares (" + std::to_string(nc) +
-                   " cameras, " + std::to_string(np) + " points, " + std::to_string(no) + " observations)");
+               "counts do not match the data: more values than the header declares (" + core::to_text(nc) +
+                   " cameras, " + core::to_text(np) + " points, " + core::to_text(no) + " observations)");
   return d;
 }
 
@@ -139,19 +139,19 @@ inline core::Result<std::string> to_bal_text(const BalProblem& d) {
   if (d.num_cameras <= 0 || d.num_points <= 0 || no == 0 || d.point_index.size() != no ||
       d.observations.size() != 2 * no || d.cameras.size() != 9 * static_cast<std::size_t>(d.num_cameras) ||
       d.points.size() != 3 * static_cast<std::size_t>(d.num_points))
-    return core::Status::invalid_argument("to_bal_text: inconsistent sizes (cameras " + std::to_string(d.num_cameras) +
-                                          ", points " + std::to_string(d.num_points) + ", observations " +
-                                          std::to_string(no) + ")");
+    return core::Status::invalid_argument("to_bal_text: inconsistent sizes (cameras " + core::to_text(d.num_cameras) +
+                                          ", points " + core::to_text(d.num_points) + ", observations " +
+                                          core::to_text(no) + ")");
   std::string out;
   out.reserve(no * 48 + (d.cameras.size() + d.points.size()) * 26 + 64);
-  out += std::to_string(d.num_cameras) + " " + std::to_string(d.num_points) + " " + std::to_string(no) + "\n";
+  out += core::to_text(d.num_cameras) + " " + core::to_text(d.num_points) + " " + core::to_text(no) + "\n";
   for (std::size_t i = 0; i < no; ++i) {
     if (d.camera_index[i] < 0 || d.camera_index[i] >= d.num_cameras || d.point_index[i] < 0 ||
         d.point_index[i] >= d.num_points)
-      return core::Status::invalid_argument("to_bal_text: observation " + std::to_string(i) + " has an index out of range");
-    out += std::to_string(d.camera_index[i]);
+      return core::Status::invalid_argument("to_bal_text: observation " + core::to_text(i) + " has an index out of range");
+    out += core::to_text(d.camera_index[i]);
     out += ' ';
-    out += std::to_string(d.point_index[i]);
+    out += core::to_text(d.point_index[i]);
     out += ' ';
     core::append_double(d.observations[2 * i], &out);
     out += ' ';

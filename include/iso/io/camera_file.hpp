@@ -32,6 +32,7 @@
 #include "iso/camera/sensor.hpp"
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/io/detail/json.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/method/image_block.hpp"
@@ -114,7 +115,7 @@ core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j,
     std::vector<CameraRecord> out;
     for (std::size_t k = 0; k < list->size(); ++k) {
       const detail::Json& c = (*list)[k];
-      const std::string p = lp + "[" + std::to_string(k) + "]";
+      const std::string p = lp + "[" + core::to_text(k) + "]";
       if (auto s = jr.object(c, p, {"id", "model", "parameters", "sensor", "free", "prior_sigma"}); !s.ok()) return s;
       CameraRecord rec;
       if (auto s = jr.string(c, p, "id", &rec.id, true); !s.ok()) return s;
@@ -165,7 +166,7 @@ core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j,
           if (px > 0 && mm > 0 && pixel > 0) {
             if (std::abs(px * pixel - mm) > 1e-6 * mm)
               return jr.error(detail::join(sp, name), nullptr,
-                              "sensor size " + detail::format_double(mm) + " mm contradicts " + std::to_string(px) +
+                              "sensor size " + detail::format_double(mm) + " mm contradicts " + core::to_text(px) +
                                   " px * " + detail::format_double(pixel) + " mm");
           } else if (px > 0 && mm > 0) {
             pixel = mm / px;
@@ -193,7 +194,7 @@ core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j,
         }
         if (!v.is_array()) return jr.error(kp, &v, "expected an array of parameter names");
         for (std::size_t q = 0; q < v.size(); ++q) {
-          const std::string ip = kp + "[" + std::to_string(q) + "]";
+          const std::string ip = kp + "[" + core::to_text(q) + "]";
           if (!v[q].is_string()) return jr.error(ip, &v[q], "expected a parameter name");
           const std::string n = v[q].get<std::string>();
           if (auto s = detail::check_param_name(jr, rec.model, n, ip); !s.ok()) return s;

@@ -142,8 +142,8 @@ template <class Lazy = void>
 core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
   const auto& p = c.params;
   if (static_cast<int>(p.size()) != colmap_num_params(c.model))
-    return core::Status::invalid_argument("to_iso_camera: camera " + std::to_string(c.id) + " model '" + c.model +
-                                          "' with " + std::to_string(p.size()) + " parameters");
+    return core::Status::invalid_argument("to_iso_camera: camera " + core::to_text(c.id) + " model '" + c.model +
+                                          "' with " + core::to_text(p.size()) + " parameters");
   auto opencv = [](double fx, double fy, double cx, double cy, double k1, double k2, double p1, double p2) {
     IsoCameraModel m;
     m.model = "opencv";
@@ -155,7 +155,7 @@ core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
   if (c.model == "SIMPLE_RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], 0, 0, 0);
   if (c.model == "RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], p[4], 0, 0);
   if (c.model == "OPENCV") return opencv(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
-  return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + std::to_string(c.id) +
+  return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + core::to_text(c.id) +
                                    " has no iso counterpart (supported: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV)");
 }
 
@@ -191,16 +191,16 @@ core::Result<std::vector<ColmapCamera>> parse_colmap_cameras(std::string_view te
       return err(source, n, f[3].column, "HEIGHT", f[3].text, "expected an integer in [1, 1000000]");
     if (static_cast<int>(f.size()) != 4 + np)
       return err(source, n, f.back().column, "PARAMS", "",
-                 "model " + c.model + " has " + std::to_string(np) + " parameters, found " + std::to_string(f.size() - 4));
+                 "model " + c.model + " has " + core::to_text(np) + " parameters, found " + core::to_text(f.size() - 4));
     for (std::size_t k = 4; k < f.size(); ++k) {
       double v = 0;
       if (!detail::number(f[k].text, &v))
-        return err(source, n, f[k].column, "PARAMS[" + std::to_string(k - 4) + "]", f[k].text, "expected a finite number");
+        return err(source, n, f[k].column, "PARAMS[" + core::to_text(k - 4) + "]", f[k].text, "expected a finite number");
       c.params.push_back(v);
     }
     c.line = n;
     if (auto it = seen.find(c.id); it != seen.end())
-      return err(source, n, f[0].column, "CAMERA_ID", f[0].text, "duplicate camera id (first on line " + std::to_string(it->second) + ")");
+      return err(source, n, f[0].column, "CAMERA_ID", f[0].text, "duplicate camera id (first on line " + core::to_text(it->second) + ")");
     seen[c.id] = n;
     out.push_back(std::move(c));
     return {};
@@ -222,10 +222,10 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
       ColmapImage& im = out.back();
       if (f.size() % 3 != 0)
         return err(source, n, f.back().column, "POINTS2D", "",
-                   "expected triples 'X Y POINT3D_ID', found " + std::to_string(f.size()) + " fields");
+                   "expected triples 'X Y POINT3D_ID', found " + core::to_text(f.size()) + " fields");
       for (std::size_t k = 0; k < f.size(); k += 3) {
         ColmapPoint2D p;
-        const std::string at = "[" + std::to_string(k / 3) + "]";
+        const std::string at = "[" + core::to_text(k / 3) + "]";
         if (!detail::number(f[k].text, &p.x))
           return err(source, n, f[k].column, "POINTS2D" + at + ".X", f[k].text, "expected a finite number");
         if (!detail::number(f[k + 1].text, &p.y))
@@ -240,7 +240,7 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
     if (colmap_detail::skip(f)) return {};
     if (f.size() != 10)
       return err(source, n, f.back().column, "IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME", "",
-                 "expected 10 fields, found " + std::to_string(f.size()) + " (image names must not contain spaces)");
+                 "expected 10 fields, found " + core::to_text(f.size()) + " (image names must not contain spaces)");
     ColmapImage im;
     if (!detail::integer(f[0].text, 1, colmap_detail::kMaxId, &im.id))
       return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "expected a positive integer");
@@ -253,13 +253,13 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
     im.tvec = {v[4], v[5], v[6]};
     if (std::abs(im.qvec.norm() - 1.0) > 1e-6)
       return err(source, n, f[1].column, "QW QX QY QZ", f[1].text,
-                 "quaternion norm " + std::to_string(im.qvec.norm()) + " is not 1 (tolerance 1e-6)");
+                 "quaternion norm " + core::to_text(im.qvec.norm()) + " is not 1 (tolerance 1e-6)");
     if (!detail::integer(f[8].text, 1, colmap_detail::kMaxId, &im.camera_id))
       return err(source, n, f[8].column, "CAMERA_ID", f[8].text, "expected a positive integer");
     im.name = std::string(f[9].text);
     im.line = n;
     if (auto it = seen.find(im.id); it != seen.end())
-      return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "duplicate image id (first on line " + std::to_string(it->second) + ")");
+      return err(source, n, f[0].column, "IMAGE_ID", f[0].text, "duplicate image id (first on line " + core::to_text(it->second) + ")");
     seen[im.id] = n;
     out.push_back(std::move(im));
     expect_points = true;
@@ -268,7 +268,7 @@ core::Result<std::vector<ColmapImage>> parse_colmap_images(std::string_view text
   if (!st.ok()) return st;
   if (expect_points)  // last image without its POINTS2D line (COLMAP always writes it)
     return err(source, out.back().line + 1, 0, "POINTS2D", "", "file truncated: missing the POINTS2D line of image " +
-                                                                 std::to_string(out.back().id));
+                                                                 core::to_text(out.back().id));
   return out;
 }
 
@@ -282,7 +282,7 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
     if (colmap_detail::skip(f)) return {};
     if (f.size() < 8 || (f.size() - 8) % 2 != 0)
       return err(source, n, f.back().column, "POINT3D_ID X Y Z R G B ERROR TRACK[]", "",
-                 "expected 8 fields and (IMAGE_ID POINT2D_IDX) pairs, found " + std::to_string(f.size()) + " fields");
+                 "expected 8 fields and (IMAGE_ID POINT2D_IDX) pairs, found " + core::to_text(f.size()) + " fields");
     ColmapPoint3D p;
     if (!detail::integer(f[0].text, 1, colmap_detail::kMaxId * 4, &p.id))
       return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "expected a positive integer");
@@ -303,7 +303,7 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
       return err(source, n, f[7].column, "ERROR", f[7].text, "expected a finite number >= 0");
     for (std::size_t k = 8; k < f.size(); k += 2) {
       ColmapTrackElement e;
-      const std::string at = "TRACK[" + std::to_string((k - 8) / 2) + "]";
+      const std::string at = "TRACK[" + core::to_text((k - 8) / 2) + "]";
       if (!detail::integer(f[k].text, 1, colmap_detail::kMaxId, &e.image_id))
         return err(source, n, f[k].column, at + ".IMAGE_ID", f[k].text, "expected a positive integer");
       if (!detail::integer(f[k + 1].text, 0, colmap_detail::kMaxId, &e.point2d_idx))
@@ -312,7 +312,7 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
     }
     p.line = n;
     if (auto it = seen.find(p.id); it != seen.end())
-      return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "duplicate point id (first on line " + std::to_string(it->second) + ")");
+      return err(source, n, f[0].column, "POINT3D_ID", f[0].text, "duplicate point id (first on line " + core::to_text(it->second) + ")");
     seen[p.id] = n;
     out.push_back(std::move(p));
     return {};
@@ -332,7 +332,7 @@ core::Status check_colmap_model(const ColmapModel& m, const std::string& images_
   std::map<long long, const ColmapImage*> ims;
   for (const auto& im : m.images) {
     if (cams.count(im.camera_id) == 0)
-      return err(images_source, im.line, 0, "CAMERA_ID", std::to_string(im.camera_id), "no such camera in cameras.txt");
+      return err(images_source, im.line, 0, "CAMERA_ID", core::to_text(im.camera_id), "no such camera in cameras.txt");
     ims[im.id] = &im;
   }
   std::map<long long, const ColmapPoint3D*> pts;
@@ -341,20 +341,20 @@ core::Status check_colmap_model(const ColmapModel& m, const std::string& images_
     for (std::size_t k = 0; k < p.track.size(); ++k) {
       const auto& e = p.track[k];
       auto it = ims.find(e.image_id);
-      const std::string at = "TRACK[" + std::to_string(k) + "]";
-      if (it == ims.end()) return err(points_source, p.line, 0, at + ".IMAGE_ID", std::to_string(e.image_id), "no such image in images.txt");
+      const std::string at = "TRACK[" + core::to_text(k) + "]";
+      if (it == ims.end()) return err(points_source, p.line, 0, at + ".IMAGE_ID", core::to_text(e.image_id), "no such image in images.txt");
       const auto& p2 = it->second->points2d;
       if (e.point2d_idx >= static_cast<long long>(p2.size()) || p2[static_cast<std::size_t>(e.point2d_idx)].point3d_id != p.id)
-        return err(points_source, p.line, 0, at + ".POINT2D_IDX", std::to_string(e.point2d_idx),
-                   "image " + std::to_string(e.image_id) + " has no 2D point of this index referring to point " +
-                       std::to_string(p.id));
+        return err(points_source, p.line, 0, at + ".POINT2D_IDX", core::to_text(e.point2d_idx),
+                   "image " + core::to_text(e.image_id) + " has no 2D point of this index referring to point " +
+                       core::to_text(p.id));
     }
   }
   for (const auto& im : m.images)
     for (std::size_t k = 0; k < im.points2d.size(); ++k)
       if (im.points2d[k].point3d_id > 0 && pts.count(im.points2d[k].point3d_id) == 0)
-        return err(images_source, im.line + 1, 0, "POINTS2D[" + std::to_string(k) + "].POINT3D_ID",
-                   std::to_string(im.points2d[k].point3d_id), "no such point in points3D.txt");
+        return err(images_source, im.line + 1, 0, "POINTS2D[" + core::to_text(k) + "].POINT3D_ID",
+                   core::to_text(im.points2d[k].point3d_id), "no such point in points3D.txt");
   return {};
 }
 
@@ -392,31 +392,31 @@ ColmapText to_colmap_text(const ColmapModel& m) {
   ColmapText t;
   auto g = [](double v) { return core::format_double(v); };
   t.cameras = "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
-              "# Number of cameras: " + std::to_string(m.cameras.size()) + "\n";
+              "# Number of cameras: " + core::to_text(m.cameras.size()) + "\n";
   for (const auto& c : m.cameras) {
-    t.cameras += std::to_string(c.id) + " " + c.model + " " + std::to_string(c.width) + " " + std::to_string(c.height);
+    t.cameras += core::to_text(c.id) + " " + c.model + " " + core::to_text(c.width) + " " + core::to_text(c.height);
     for (double v : c.params) t.cameras += " " + g(v);
     t.cameras += "\n";
   }
   t.images = "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
-             "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " + std::to_string(m.images.size()) + "\n";
+             "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " + core::to_text(m.images.size()) + "\n";
   for (const auto& im : m.images) {
-    t.images += std::to_string(im.id);
+    t.images += core::to_text(im.id);
     for (int k = 0; k < 4; ++k) t.images += " " + g(im.qvec[k]);
     for (int k = 0; k < 3; ++k) t.images += " " + g(im.tvec[k]);
-    t.images += " " + std::to_string(im.camera_id) + " " + im.name + "\n";
+    t.images += " " + core::to_text(im.camera_id) + " " + im.name + "\n";
     for (std::size_t k = 0; k < im.points2d.size(); ++k)
-      t.images += (k ? " " : "") + g(im.points2d[k].x) + " " + g(im.points2d[k].y) + " " + std::to_string(im.points2d[k].point3d_id);
+      t.images += (k ? " " : "") + g(im.points2d[k].x) + " " + g(im.points2d[k].y) + " " + core::to_text(im.points2d[k].point3d_id);
     t.images += "\n";
   }
   t.points3d = "# 3D point list with one line of data per point:\n"
                "#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n"
-               "# Number of points: " + std::to_string(m.points.size()) + "\n";
+               "# Number of points: " + core::to_text(m.points.size()) + "\n";
   for (const auto& p : m.points) {
-    t.points3d += std::to_string(p.id) + " " + g(p.xyz.x()) + " " + g(p.xyz.y()) + " " + g(p.xyz.z());
-    for (int c : p.rgb) t.points3d += " " + std::to_string(c);
+    t.points3d += core::to_text(p.id) + " " + g(p.xyz.x()) + " " + g(p.xyz.y()) + " " + g(p.xyz.z());
+    for (int c : p.rgb) t.points3d += " " + core::to_text(c);
     t.points3d += " " + g(p.error);
-    for (const auto& e : p.track) t.points3d += " " + std::to_string(e.image_id) + " " + std::to_string(e.point2d_idx);
+    for (const auto& e : p.track) t.points3d += " " + core::to_text(e.image_id) + " " + core::to_text(e.point2d_idx);
     t.points3d += "\n";
   }
   return t;
@@ -441,7 +441,7 @@ struct ColmapBlockOptions {
 template <class Lazy = void>
 core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
-  if (!(s > 0)) return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
+  if (!(s > 0)) return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0, got " + core::to_text(s));
   ColmapModel m;
   std::vector<double> half_w(b.cameras.size()), half_h(b.cameras.size());
   for (std::size_t k = 0; k < b.cameras.size(); ++k) {
@@ -449,7 +449,7 @@ core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlo
     for (int j = 3; j < 8; ++j)
       if (c.io[static_cast<std::size_t>(j)] != 0)
         return core::Status::unsupported("to_colmap: camera '" + c.id + "' has " + method::CameraIo::kNames[static_cast<std::size_t>(j)] +
-                                         " = " + std::to_string(c.io[static_cast<std::size_t>(j)]) +
+                                         " = " + core::to_text(c.io[static_cast<std::size_t>(j)]) +
                                          "; the thesis distortion has no COLMAP equivalent (only K1..P2 = 0 is exported)");
     if (!(c.width_mm > 0) || !(c.height_mm > 0))
       return core::Status::invalid_argument("to_colmap: camera '" + c.id + "' needs its sensor format (width_mm, height_mm)");
@@ -516,8 +516,8 @@ core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlo
 template <class Lazy = void>
 core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
-  if (!(s > 0)) return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0, got " + std::to_string(s));
-  if (!(o.sigma_px > 0)) return core::Status::invalid_argument("from_colmap: sigma_px must be > 0, got " + std::to_string(o.sigma_px));
+  if (!(s > 0)) return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0, got " + core::to_text(s));
+  if (!(o.sigma_px > 0)) return core::Status::invalid_argument("from_colmap: sigma_px must be > 0, got " + core::to_text(o.sigma_px));
   method::ImageBlock b;
   std::map<long long, int> cam_index;
   for (const auto& c : m.cameras) {
@@ -527,12 +527,12 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
     const std::size_t off = iso->model == "opencv" ? 12 : 0;
     for (std::size_t k = 0; k < off; ++k)
       if (p[k] != 0)
-        return core::Status::unsupported("from_colmap: camera " + std::to_string(c.id) + " (" + c.model +
+        return core::Status::unsupported("from_colmap: camera " + core::to_text(c.id) + " (" + c.model +
                                          ") has distortion; the thesis camera cannot represent it exactly");
     if (p[off] != p[off + 1])
-      return core::Status::unsupported("from_colmap: camera " + std::to_string(c.id) + " has fx != fy (non-square pixels)");
+      return core::Status::unsupported("from_colmap: camera " + core::to_text(c.id) + " has fx != fy (non-square pixels)");
     method::CameraIo io;
-    io.id = "camera" + std::to_string(c.id);
+    io.id = "camera" + core::to_text(c.id);
     io.io[0] = p[off] * s;
     io.io[1] = (p[off + 2] - 0.5 * static_cast<double>(c.width)) * s;
     io.io[2] = -(p[off + 3] - 0.5 * static_cast<double>(c.height)) * s;
@@ -544,7 +544,7 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
   std::map<long long, int> point_index;
   for (const auto& p : m.points) {
     method::ObjectPoint q;
-    q.id = std::to_string(p.id);
+    q.id = core::to_text(p.id);
     q.x_in_m = p.xyz;
     q.has_estimate = true;
     point_index[p.id] = static_cast<int>(b.points.size());
@@ -554,8 +554,8 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
   for (const auto& ci : m.images) {
     auto cam = cam_index.find(ci.camera_id);
     if (cam == cam_index.end())
-      return core::Status::not_found("from_colmap: image " + std::to_string(ci.id) + " refers to camera " +
-                                     std::to_string(ci.camera_id) + " which does not exist");
+      return core::Status::not_found("from_colmap: image " + core::to_text(ci.id) + " refers to camera " +
+                                     core::to_text(ci.camera_id) + " which does not exist");
     const ColmapCamera& cc = m.cameras[static_cast<std::size_t>(cam->second)];
     method::Image im;
     im.id = ci.name;
@@ -570,8 +570,8 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
       if (p2.point3d_id < 0) continue;
       auto pt = point_index.find(p2.point3d_id);
       if (pt == point_index.end())
-        return core::Status::not_found("from_colmap: image " + std::to_string(ci.id) + " refers to 3D point " +
-                                       std::to_string(p2.point3d_id) + " which does not exist");
+        return core::Status::not_found("from_colmap: image " + core::to_text(ci.id) + " refers to 3D point " +
+                                       core::to_text(p2.point3d_id) + " which does not exist");
       method::ImageMeasurement mm;
       mm.image = image;
       mm.point = pt->second;

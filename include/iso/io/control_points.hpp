@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/io/table.hpp"
 #include "iso/method/image_block.hpp"
@@ -103,7 +104,7 @@ core::Result<std::vector<ControlPointRecord>> control_points_from_table(const Ta
     }
     auto [it, inserted] = seen.emplace(rec.id, rec.line);
     if (!inserted)
-      return t.error(r, "id", "duplicate point id (first on line " + std::to_string(it->second) + ")", rec.id,
+      return t.error(r, "id", "duplicate point id (first on line " + core::to_text(it->second) + ")", rec.id,
                      core::StatusCode::kInvalidArgument)
           .to_status();
     out.push_back(std::move(rec));

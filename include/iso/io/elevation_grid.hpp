@@ -98,7 +98,7 @@ core::Result<frames::ElevationGrid> parse_esri_ascii_grid(std::string_view text,
     const std::string name = kNames[key];
     if (line_of[key] > 0)
       return fail(line_no, tok[0].column, name, tok[0].text,
-                  "header key given twice (first on line " + std::to_string(line_of[key]) + ")");
+                  "header key given twice (first on line " + core::to_text(line_of[key]) + ")");
     if (tok.size() != 2)
       return fail(line_no, tok.size() < 2 ? tok[0].column : tok[2].column, name,
                   tok.size() < 2 ? std::string_view() : tok[2].text,
@@ -121,29 +121,29 @@ core::Result<frames::ElevationGrid> parse_esri_ascii_grid(std::string_view text,
     }
     line_of[key] = line_no;
   }
-  const std::string where = have_data_line ? "before the data on line " + std::to_string(line_no) : "no data lines";
+  const std::string where = have_data_line ? "before the data on line " + core::to_text(line_no) : "no data lines";
   auto missing = [&](const std::string& name, const std::string& why) {
     return fail(0, 0, name, "", "missing header key (" + why + "; " + where + ")");
   };
   if (!line_of[kNcols]) return missing("ncols", "number of columns");
   if (!line_of[kNrows]) return missing("nrows", "number of rows");
   if (line_of[kXCorner] && line_of[kXCenter])
-    return fail(line_of[kXCenter], 1, "xllcenter", "", "both xllcorner (line " + std::to_string(line_of[kXCorner]) +
+    return fail(line_of[kXCenter], 1, "xllcenter", "", "both xllcorner (line " + core::to_text(line_of[kXCorner]) +
                                                              ") and xllcenter given, expected one");
   if (line_of[kYCorner] && line_of[kYCenter])
-    return fail(line_of[kYCenter], 1, "yllcenter", "", "both yllcorner (line " + std::to_string(line_of[kYCorner]) +
+    return fail(line_of[kYCenter], 1, "yllcenter", "", "both yllcorner (line " + core::to_text(line_of[kYCorner]) +
                                                              ") and yllcenter given, expected one");
   if (!line_of[kXCorner] && !line_of[kXCenter]) return missing("xllcorner", "or xllcenter");
   if (!line_of[kYCorner] && !line_of[kYCenter]) return missing("yllcorner", "or yllcenter");
   if (line_of[kCellsize] && (line_of[kDx] || line_of[kDy]))
     return fail(line_of[line_of[kDx] ? kDx : kDy], 1, line_of[kDx] ? "dx" : "dy", "",
-                "both cellsize (line " + std::to_string(line_of[kCellsize]) + ") and dx/dy given, expected one");
+                "both cellsize (line " + core::to_text(line_of[kCellsize]) + ") and dx/dy given, expected one");
   if (!line_of[kCellsize] && !(line_of[kDx] && line_of[kDy]))
     return missing(line_of[kDx] ? "dy" : line_of[kDy] ? "dx" : "cellsize", "cellsize, or dx and dy");
   const int cols = ivalue[kNcols], rows = ivalue[kNrows];
   constexpr long long kMaxNodes = 100000000LL;  // 800 MB of doubles
   if (static_cast<long long>(cols) * rows > kMaxNodes)
-    return fail(line_of[kNcols], 1, "ncols", std::to_string(cols) + " x " + std::to_string(rows),
+    return fail(line_of[kNcols], 1, "ncols", core::to_text(cols) + " x " + core::to_text(rows),
                 "grid too large (more than 1e8 nodes)", core::StatusCode::kInvalidArgument);
   const double dx = line_of[kCellsize] ? value[kCellsize] : value[kDx];
   const double step_y = line_of[kCellsize] ? value[kCellsize] : value[kDy];
@@ -163,30 +163,30 @@ core::Result<frames::ElevationGrid> parse_esri_ascii_grid(std::string_view text,
     if (tok.empty()) continue;
     if (row == rows)
       return fail(line_no, tok[0].column, "height", tok[0].text,
-                  "too many rows: the header declares nrows = " + std::to_string(rows) + " (line " +
-                      std::to_string(line_of[kNrows]) + ")");
+                  "too many rows: the header declares nrows = " + core::to_text(rows) + " (line " +
+                      core::to_text(line_of[kNrows]) + ")");
     if (tok.size() != static_cast<std::size_t>(cols)) {
       const bool too_many = tok.size() > static_cast<std::size_t>(cols);
       const Token& t = too_many ? tok[static_cast<std::size_t>(cols)] : tok.back();
       return fail(line_no, t.column, "height", t.text,
-                  "grid row " + std::to_string(row + 1) + " has " + std::to_string(tok.size()) + " values, expected ncols = " +
-                      std::to_string(cols) + (too_many ? " (too many values)" : " (short row)"));
+                  "grid row " + core::to_text(row + 1) + " has " + core::to_text(tok.size()) + " values, expected ncols = " +
+                      core::to_text(cols) + (too_many ? " (too many values)" : " (short row)"));
     }
     for (int j = 0; j < cols; ++j) {
       const Token& t = tok[static_cast<std::size_t>(j)];
       double d = 0;
       if (std::string why = detail::parse_double(t.text, &d); !why.empty())
         return fail(line_no, t.column, "height", t.text,
-                    "grid row " + std::to_string(row + 1) + ", column " + std::to_string(j + 1) + ": " + why);
+                    "grid row " + core::to_text(row + 1) + ", column " + core::to_text(j + 1) + ": " + why);
       if (has_nodata && d == nodata) d = std::numeric_limits<double>::quiet_NaN();
       h[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(j)] = d;
     }
     ++row;
   }
   if (row < rows)
-    return fail(line_no, 0, "nrows", std::to_string(rows),
-                "file ends after " + std::to_string(row) + " grid rows, the header (line " +
-                    std::to_string(line_of[kNrows]) + ") declares " + std::to_string(rows));
+    return fail(line_no, 0, "nrows", core::to_text(rows),
+                "file ends after " + core::to_text(row) + " grid rows, the header (line " +
+                    core::to_text(line_of[kNrows]) + ") declares " + core::to_text(rows));
   auto g = frames::ElevationGrid::create(x0, y_north, dx, -step_y, cols, rows, std::move(h));
   if (!g.ok()) {
     core::Status s = g.status();

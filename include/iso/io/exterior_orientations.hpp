@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/io/detail/nav_columns.hpp"
 #include "iso/io/detail/text.hpp"
@@ -100,8 +101,8 @@ core::Result<std::vector<ExteriorOrientationRecord>> exterior_orientations_from_
     auto [it, inserted] = seen.emplace(std::make_pair(rec.image, rec.set), rec.line);
     if (!inserted)
       return t.error(r, "image",
-                     "duplicate image id in navigation set " + std::to_string(rec.set) + " (first on line " +
-                         std::to_string(it->second) + ")",
+                     "duplicate image id in navigation set " + core::to_text(rec.set) + " (first on line " +
+                         core::to_text(it->second) + ")",
                      rec.image, core::StatusCode::kInvalidArgument)
           .to_status();
     out.push_back(std::move(rec));
@@ -163,9 +164,9 @@ std::string format_exterior_orientations(const std::vector<ExteriorOrientationRe
     std::vector<std::string> row{r.image};
     if (time) row.push_back(detail::format_double(r.time_s));
     w.values(r.nav, &row);
-    if (strip) row.push_back(std::to_string(r.strip));
+    if (strip) row.push_back(core::to_text(r.strip));
     if (camera) row.push_back(r.camera);
-    if (set) row.push_back(std::to_string(r.set));
+    if (set) row.push_back(core::to_text(r.set));
     rows.push_back(std::move(row));
   }
   return format_table({"iso exterior orientations, angles in " + std::string(core::to_string(unit))}, cols, rows);

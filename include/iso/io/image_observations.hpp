@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/io/table.hpp"
 
@@ -81,7 +82,7 @@ core::Result<std::vector<ImageObservationRecord>> image_observations_from_table(
     auto [it, inserted] = seen.emplace(std::make_pair(rec.image, rec.point), rec.line);
     if (!inserted)
       return t.row_error(r, "duplicate observation of point '" + rec.point + "' in image '" + rec.image +
-                                "' (first on line " + std::to_string(it->second) + ")");
+                                "' (first on line " + core::to_text(it->second) + ")");
     out.push_back(std::move(rec));
   }
   return out;

@@ -157,7 +157,7 @@ core::Result<OpkList> parse_ign_opk(std::string_view text, const std::string& so
     data_started = true;
     if (f.size() != 7 && f.size() != 8)
       return err(source, n, f.back().column, "record", "",
-                 "expected 7 or 8 fields 'ID X Y Z O P K [CAMERA]', found " + std::to_string(f.size()));
+                 "expected 7 or 8 fields 'ID X Y Z O P K [CAMERA]', found " + core::to_text(f.size()));
     static constexpr const char* kNames[6] = {"X", "Y", "Z", "O", "P", "K"};
     double v[6];
     for (std::size_t k = 0; k < 6; ++k)
@@ -197,7 +197,7 @@ core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::stri
     if (f.empty() || f[0].text[0] == '#') return {};
     if (f.size() != 4)
       return err(source, n, f.back().column, "record", "",
-                 "expected 4 fields 'point image x y', found " + std::to_string(f.size()));
+                 "expected 4 fields 'point image x y', found " + core::to_text(f.size()));
     MicmacMeasurement m;
     m.point = std::string(f[0].text);
     m.image = std::string(f[1].text);
@@ -207,7 +207,7 @@ core::Result<std::vector<MicmacMeasurement>> parse_micmac_measurements(std::stri
     auto ins = seen.emplace(std::make_pair(m.point, m.image), n);
     if (!ins.second)
       return err(source, n, f[0].column, "point", f[0].text,
-                 "measured twice in image '" + m.image + "' (first on line " + std::to_string(ins.first->second) + ")");
+                 "measured twice in image '" + m.image + "' (first on line " + core::to_text(ins.first->second) + ")");
     out.push_back(std::move(m));
     return {};
   });
@@ -233,7 +233,7 @@ core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::str
     if (f.empty() || f[0].text[0] == '#') return {};
     if (f.size() != 5)
       return err(source, n, f.back().column, "record", "",
-                 "expected 5 fields 'name code X Y Z', found " + std::to_string(f.size()));
+                 "expected 5 fields 'name code X Y Z', found " + core::to_text(f.size()));
     MicmacGroundPoint g;
     g.id = std::string(f[0].text);
     g.code = std::string(f[1].text);
@@ -244,7 +244,7 @@ core::Result<std::vector<MicmacGroundPoint>> parse_micmac_ground_points(std::str
                    "expected a finite number (m)");
     for (const auto& o : out)
       if (o.id == g.id)
-        return err(source, n, f[0].column, "name", f[0].text, "duplicate point (first on line " + std::to_string(o.line) + ")");
+        return err(source, n, f[0].column, "name", f[0].text, "duplicate point (first on line " + core::to_text(o.line) + ")");
     g.line = n;
     out.push_back(std::move(g));
     return {};
@@ -304,8 +304,8 @@ core::Result<IgnCamera> parse_ign_camera_xml(std::string_view text, const std::s
   if (auto s = number("focal", "z", &cam.focal_px); !s.ok()) return s;
   if (auto s = number("", "pixel_size", &cam.pixel_size_m); !s.ok()) return s;
   if (!(cam.focal_px > 0) || !(cam.pixel_size_m > 0) || !(cam.width_px > 0) || !(cam.height_px > 0))
-    return err(source, 0, 0, "sensor", "", "focal, pixel_size, w and h must be > 0 (focal " + std::to_string(cam.focal_px) +
-                                             " px, pixel " + std::to_string(cam.pixel_size_m) + " m)");
+    return err(source, 0, 0, "sensor", "", "focal, pixel_size, w and h must be > 0 (focal " + core::to_text(cam.focal_px) +
+                                             " px, pixel " + core::to_text(cam.pixel_size_m) + " m)");
   return cam;
 }
 
@@ -378,7 +378,7 @@ core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkL
   if (!(options.sigma_image_px > 0) || !(options.sigma_position_m.minCoeff() > 0) ||
       !(options.sigma_attitude_rad.minCoeff() > 0) || !(options.sigma_gcp_m.minCoeff() > 0))
     return core::Status::invalid_argument("to_image_block: all sigmas must be > 0 (image " +
-                                          std::to_string(options.sigma_image_px) + " px)");
+                                          core::to_text(options.sigma_image_px) + " px)");
   method::CameraIo io;
   io.id = cam.name;
   io.io[0] = cam.focal_px * s;

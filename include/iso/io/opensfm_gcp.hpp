@@ -97,7 +97,7 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
     static constexpr const char* kNames[5] = {"x", "y", "z", "pixel_x", "pixel_y"};
     if (f.size() < 6)
       return err(n, f.back().column, "image", "",
-                 "expected 6 fields 'x y z pixel_x pixel_y image', found " + std::to_string(f.size()));
+                 "expected 6 fields 'x y z pixel_x pixel_y image', found " + core::to_text(f.size()));
     double v[5];
     for (int k = 0; k < 5; ++k)
       if (!detail::number(f[static_cast<std::size_t>(k)].text, &v[k]))
@@ -124,7 +124,7 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
     if (p < 0) {
       p = static_cast<int>(out.points.size());
       OpenSfmGcpPoint g;
-      g.id = "gcp" + std::to_string(p);
+      g.id = "gcp" + core::to_text(p);
       g.x = o.x;
       g.y = o.y;
       g.z = o.z;
@@ -134,7 +134,7 @@ core::Result<OpenSfmGcpList> parse_opensfm_gcp_list(std::string_view text, const
       if (out.observations[static_cast<std::size_t>(q)].image == o.image)
         return err(n, f[5].column, "image", f[5].text,
                    "this GCP is already measured in this image on line " +
-                       std::to_string(out.observations[static_cast<std::size_t>(q)].line));
+                       core::to_text(out.observations[static_cast<std::size_t>(q)].line));
     o.point = p;
     out.points[static_cast<std::size_t>(p)].observations.push_back(static_cast<int>(out.observations.size()));
     out.observations.push_back(std::move(o));

@@ -46,6 +46,7 @@
 #include "iso/camera/sensor.hpp"
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/crs.hpp"
 #include "iso/io/camera_file.hpp"
@@ -337,7 +338,7 @@ core::Status parse_frame(const JsonReader& jr, const Json& root, std::optional<g
       std::string hemi = "north";
       if (auto s = jr.string(f, "frame", "hemisphere", &hemi); !s.ok()) return s;
       if (hemi != "north" && hemi != "south") return jr.error("frame.hemisphere", &f.at("hemisphere"), "expected north or south");
-      text = std::string("EPSG:") + (hemi == "north" ? "326" : "327") + (zone < 10 ? "0" : "") + std::to_string(zone);
+      text = std::string("EPSG:") + (hemi == "north" ? "326" : "327") + (zone < 10 ? "0" : "") + core::to_text(zone);
     } else if (type == "lv95") {
       text = "EPSG:2056";
     } else if (type == "lambert93") {
@@ -522,9 +523,9 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
       if (!ps.is_array()) return jr.error("system.boresight_per_set", &ps, "expected an array of [3] (sets 1, 2, ...)");
       for (std::size_t k = 0; k < ps.size(); ++k) {
         const Json& e = ps[k];
-        const std::string where = "system.boresight_per_set[" + std::to_string(k) + "]";
+        const std::string where = "system.boresight_per_set[" + core::to_text(k) + "]";
         if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_number() || !e[2].is_number())
-          return jr.error(where, &e, "expected an array of three numbers (navigation set " + std::to_string(k + 1) + ")");
+          return jr.error(where, &e, "expected an array of three numbers (navigation set " + core::to_text(k + 1) + ")");
         const Eigen::Vector3d d(e[0].get<double>(), e[1].get<double>(), e[2].get<double>());
         if (!d.allFinite()) return jr.error(where, &e, "not finite");
         B.system.boresight_delta_per_set.push_back(d * arad);
@@ -562,7 +563,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
   auto camera_of = [&](const std::string& id, const std::string& file, int line, int* out) -> core::Status {
     if (id.empty()) {
       if (B.cameras.size() != 1)
-        return at_line(file, line, "no camera column: the project has " + std::to_string(B.cameras.size()) +
+        return at_line(file, line, "no camera column: the project has " + core::to_text(B.cameras.size()) +
                                        " cameras, name the camera of each image");
       *out = 0;
       return {};
@@ -766,7 +767,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
     for (std::size_t p = 0; p < B.points.size(); ++p) {
       const auto& pt = B.points[p];
       if (rays[p] == 1)
-        P->notes.push_back(f + ":" + std::to_string(first_line[p]) + ": " + role_name(pt.role) + " point '" + pt.id +
+        P->notes.push_back(f + ":" + core::to_text(first_line[p]) + ": " + role_name(pt.role) + " point '" + pt.id +
                            "' is observed in only one image (one ray): it cannot be intersected and orient() excludes it");
       else if (rays[p] == 0 && pt.role != method::PointRole::kTie)
         P->notes.push_back(f + ": " + std::string(role_name(pt.role)) + " point '" + pt.id + "' is not observed in any image");
@@ -786,7 +787,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
     if (!t.ok()) return t.status();
     for (std::size_t k = 0; k < t->size(); ++k) {
       auto x = to_mapping(from, mapping, (*t)[k].position_in_n);
-      if (!x.ok()) return core::Status(x.status()).with_context(path.string() + ": sample " + std::to_string(k));
+      if (!x.ok()) return core::Status(x.status()).with_context(path.string() + ": sample " + core::to_text(k));
       (*t)[k].position_in_n = *x;
     }
     P->trajectory = std::move(*t);
@@ -825,7 +826,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
         cam.free.fill(false);
         for (std::size_t q = 0; q < list.size(); ++q) {
           const int k = list[q].is_string() ? brown_index(list[q].get<std::string>()) : -1;
-          if (k < 0) return jr.error(path + "[" + std::to_string(q) + "]", &list[q], "unknown IO parameter (valid: " + brown_names() + ")");
+          if (k < 0) return jr.error(path + "[" + core::to_text(q) + "]", &list[q], "unknown IO parameter (valid: " + brown_names() + ")");
           cam.free[static_cast<std::size_t>(k)] = true;
         }
         return {};

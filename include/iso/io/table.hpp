@@ -276,9 +276,9 @@ inline core::Result<Table> parse_table(std::string_view text, std::string source
     auto pieces = detail::split_line(lines[k].content, t.delimiter_);
     if (pieces.size() != t.header_.size())
       return fail(lines[k].number, 0, "", "",
-                  std::to_string(pieces.size()) + " fields, expected " + std::to_string(t.header_.size()) + " (" +
+                  core::to_text(pieces.size()) + " fields, expected " + core::to_text(t.header_.size()) + " (" +
                       (t.delimiter_ == Delimiter::kComma ? "comma" : "whitespace") + "-separated, as the header on line " +
-                      std::to_string(header_line) + ")");
+                      core::to_text(header_line) + ")");
     Table::Row r;
     r.line = lines[k].number;
     for (const auto& p : pieces) {

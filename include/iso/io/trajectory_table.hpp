@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/io/detail/nav_columns.hpp"
 #include "iso/io/detail/text.hpp"
@@ -134,7 +135,7 @@ core::Result<std::string> format_trajectory(const std::vector<trajectory::NavSam
         st = lie::to_rpy_ned(R.data(), &a);
         f.angles_rad = {a.roll, a.pitch, a.yaw};
       }
-      if (!st.ok()) return st.with_context("trajectory sample " + std::to_string(k));
+      if (!st.ok()) return st.with_context("trajectory sample " + core::to_text(k));
     }
     f.sigma_angles_rad = s.sigma_attitude_rad;
     f.velocity_mps = s.velocity_in_n;
@@ -145,7 +146,7 @@ core::Result<std::string> format_trajectory(const std::vector<trajectory::NavSam
     w.values(f, &row);
     for (const auto& v : row)
       if (v == "nan" || v == "inf" || v == "-inf")
-        return core::Status::invalid_argument("trajectory sample " + std::to_string(k) + ": non-finite value");
+        return core::Status::invalid_argument("trajectory sample " + core::to_text(k) + ": non-finite value");
     rows.push_back(std::move(row));
   }
   return format_table({"iso trajectory, angles in " + std::string(core::to_string(unit))}, cols, rows);

@@ -18,6 +18,7 @@
 
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/gimbal_lock.hpp"
 #include "iso/lie/so3.hpp"
 
@@ -71,7 +72,7 @@ core::Status to_opk(const T* m_from_c, Opk<T>* out, GimbalLock policy = GimbalLo
   const T* r = m_from_c;
   for (int i = 0; i < 9; ++i)
     if (!core::is_finite(r[i]))
-      return core::Status::invalid_argument("to_opk: rotation matrix element r[" + std::to_string(i) +
+      return core::Status::invalid_argument("to_opk: rotation matrix element r[" + core::to_text(i) +
                                             "] is not finite");
   const T cphi2 = r[0] * r[0] + r[1] * r[1];
   if (core::value_of(cphi2) < tol * tol) {
@@ -80,8 +81,8 @@ core::Status to_opk(const T* m_from_c, Opk<T>* out, GimbalLock policy = GimbalLo
     out->kappa = atan2(r[3], r[4]);
     if (policy == GimbalLock::kReportError)
       return core::Status::out_of_domain("to_opk: gimbal lock, phi = " +
-                                         std::to_string(core::value_of(out->phi) * 180.0 / core::kPi<double>) +
-                                         " deg (|cos phi| < " + std::to_string(tol) +
+                                         core::to_text(core::value_of(out->phi) * 180.0 / core::kPi<double>) +
+                                         " deg (|cos phi| < " + core::to_text(tol) +
                                          "): omega and kappa are not separable; returned omega = 0");
     return core::Status();
   }
@@ -89,6 +90,26 @@ core::Status to_opk(const T* m_from_c, Opk<T>* out, GimbalLock policy = GimbalLo
   out->omega = atan2(-r[5], r[8]);
   out->kappa = atan2(-r[1], r[0]);
   return core::Status();
+}
+
+/// Jacobian J = ∂(ω, φ, κ)/∂d of the angles of R_c^m exp([d]x) at d = 0: the right perturbation d
+/// (small rotation about the camera axes x, y, z; the tangent of iso's EO adjustment) mapped to
+/// omega-phi-kappa increments. From R^T dR = [d]x for R = Rx(ω) Ry(φ) Rz(κ):
+///
+///     d = E [dω dφ dκ]^T,  E = | cφ cκ   sκ  0 |     J = E^-1 = | cκ/cφ      -sκ/cφ      0 |
+///                              | -cφ sκ  cκ  0 |                | sκ          cκ         0 |
+///                              | sφ      0   1 |                | -tφ cκ      tφ sκ      1 |
+///
+/// Use: Σ_opk = J Σ_d Jᵀ (sigmas of ω, φ, κ from a tangent covariance). Domain: cos φ != 0 (the
+/// determinant of E is cos φ; at the gimbal lock the angles are not differentiable).
+template <class T>
+Mat3<T> opk_from_right_tangent_jacobian(const Opk<T>& a) {
+  using std::cos;
+  using std::sin;
+  const T cp = cos(a.phi), tp = sin(a.phi) / cp, ck = cos(a.kappa), sk = sin(a.kappa);
+  Mat3<T> J;
+  J << ck / cp, -sk / cp, T(0), sk, ck, T(0), -tp * ck, tp * sk, T(1);
+  return J;
 }
 
 }  // namespace iso::lie

@@ -21,6 +21,7 @@
 
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 
 namespace iso::lie {
@@ -33,16 +34,16 @@ struct NonDeduced {
 
 template <class T>
 core::Status check_mean_input(const T* ws, const T* weights, int n, const char* who, T* weight_sum) {
-  if (n <= 0) return core::Status::invalid_argument(std::string(who) + ": need at least one rotation, got n = " + std::to_string(n));
+  if (n <= 0) return core::Status::invalid_argument(std::string(who) + ": need at least one rotation, got n = " + core::to_text(n));
   T sum(0);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k)
       if (!core::is_finite(ws[3 * i + k]))
-        return core::Status::invalid_argument(std::string(who) + ": rotation " + std::to_string(i) + " is not finite");
+        return core::Status::invalid_argument(std::string(who) + ": rotation " + core::to_text(i) + " is not finite");
     const T wi = weights ? weights[i] : T(1);
     if (!core::is_finite(wi) || core::value_of(wi) < 0)
-      return core::Status::invalid_argument(std::string(who) + ": weight " + std::to_string(i) + " = " +
-                                            std::to_string(static_cast<double>(core::value_of(wi))) +
+      return core::Status::invalid_argument(std::string(who) + ": weight " + core::to_text(i) + " = " +
+                                            core::to_text(static_cast<double>(core::value_of(wi))) +
                                             " (must be finite and >= 0)");
     sum += wi;
   }
@@ -71,9 +72,9 @@ core::Status chordal_mean(const T* ws, const typename detail::NonDeduced<T>::typ
   const auto sv = svd.singularValues();
   if (!(sv(1) > T(100) * std::numeric_limits<T>::epsilon()))
     return core::Status::numerical_failure("chordal_mean: the weighted sum of the rotations has rank < 2 (singular values " +
-                                           std::to_string(static_cast<double>(sv(0))) + ", " +
-                                           std::to_string(static_cast<double>(sv(1))) + ", " +
-                                           std::to_string(static_cast<double>(sv(2))) + "): the mean is not unique");
+                                           core::to_text(static_cast<double>(sv(0))) + ", " +
+                                           core::to_text(static_cast<double>(sv(1))) + ", " +
+                                           core::to_text(static_cast<double>(sv(2))) + "): the mean is not unique");
   Mat3<T> D = Mat3<T>::Identity();
   if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < T(0)) D(2, 2) = T(-1);
   const Mat3<T> R = svd.matrixU() * D * svd.matrixV().transpose();
@@ -108,8 +109,8 @@ core::Status karcher_mean(const T* ws, const typename detail::NonDeduced<T>::typ
     last = static_cast<double>(sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]));
     if (last < tol) return core::Status();
   }
-  return core::Status::not_converged("karcher_mean: update still " + std::to_string(last) + " rad after " +
-                                     std::to_string(max_iter) + " iterations (tolerance " + std::to_string(tol) + ")");
+  return core::Status::not_converged("karcher_mean: update still " + core::to_text(last) + " rad after " +
+                                     core::to_text(max_iter) + " iterations (tolerance " + core::to_text(tol) + ")");
 }
 
 }  // namespace iso::lie

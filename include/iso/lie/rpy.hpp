@@ -18,6 +18,7 @@
 
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/gimbal_lock.hpp"
 #include "iso/lie/so3.hpp"
 
@@ -71,7 +72,7 @@ core::Status to_rpy_ned(const T* ned_from_body, RpyNed<T>* out, GimbalLock polic
   const T* r = ned_from_body;
   for (int i = 0; i < 9; ++i)
     if (!core::is_finite(r[i]))
-      return core::Status::invalid_argument("to_rpy_ned: rotation matrix element r[" + std::to_string(i) +
+      return core::Status::invalid_argument("to_rpy_ned: rotation matrix element r[" + core::to_text(i) +
                                             "] is not finite");
   const T cp2 = r[0] * r[0] + r[3] * r[3];
   if (core::value_of(cp2) < tol * tol) {
@@ -80,8 +81,8 @@ core::Status to_rpy_ned(const T* ned_from_body, RpyNed<T>* out, GimbalLock polic
     out->yaw = atan2(-r[1], r[4]);
     if (policy == GimbalLock::kReportError)
       return core::Status::out_of_domain("to_rpy_ned: gimbal lock, pitch = " +
-                                         std::to_string(core::value_of(out->pitch) * 180.0 / core::kPi<double>) +
-                                         " deg (|cos pitch| < " + std::to_string(tol) +
+                                         core::to_text(core::value_of(out->pitch) * 180.0 / core::kPi<double>) +
+                                         " deg (|cos pitch| < " + core::to_text(tol) +
                                          "): roll and yaw are not separable; returned roll = 0");
     return core::Status();
   }

@@ -126,8 +126,8 @@ inline core::Status attitude_sets(const ImageBlock& b, const char* who, std::vec
     if (!a.has_attitude) continue;
     ++with_attitude;
     if (a.image < 0 || a.image >= static_cast<int>(b.images.size()))
-      return core::Status::invalid_argument(std::string(who) + ": aerial observation " + std::to_string(k) +
-                                            ": image index " + std::to_string(a.image) + " out of range");
+      return core::Status::invalid_argument(std::string(who) + ": aerial observation " + core::to_text(k) +
+                                            ": image index " + core::to_text(a.image) + " out of range");
     if (!b.images[static_cast<std::size_t>(a.image)].has_eo) {
       ++without_eo;
       continue;
@@ -143,11 +143,11 @@ inline core::Status attitude_sets(const ImageBlock& b, const char* who, std::vec
   if (with_attitude == 0)
     return core::Status::invalid_argument(std::string(who) + ": no images with GNSS/IMU attitude "
                                           "(no AerialObservation with has_attitude among " +
-                                          std::to_string(b.aerial.size()) + "): nothing to compare with the camera attitude");
+                                          core::to_text(b.aerial.size()) + "): nothing to compare with the camera attitude");
   if (sets.empty())
-    return core::Status::invalid_argument(std::string(who) + ": the " + std::to_string(with_attitude) +
+    return core::Status::invalid_argument(std::string(who) + ": the " + core::to_text(with_attitude) +
                                           " images with GNSS/IMU attitude have no exterior orientation (has_eo = false)");
-  if (without_eo > 0) notes.push_back(std::to_string(without_eo) + " attitude observations skipped: their image has no EO");
+  if (without_eo > 0) notes.push_back(core::to_text(without_eo) + " attitude observations skipped: their image has no EO");
   // ascending set order
   std::vector<std::size_t> order(sets.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -196,9 +196,9 @@ core::Result<BoresightCalibration> boresight_indirect(const ImageBlock& block, c
     const std::vector<int>& idx = members[si];
     const int n = static_cast<int>(idx.size());
     if (n < options.min_images)
-      return core::Status::invalid_argument(std::string(who) + ": IMU set " + std::to_string(sets[si]) + " has " +
-                                            std::to_string(n) + " images with attitude and EO, need at least " +
-                                            std::to_string(options.min_images));
+      return core::Status::invalid_argument(std::string(who) + ": IMU set " + core::to_text(sets[si]) + " has " +
+                                            core::to_text(n) + " images with attitude and EO, need at least " +
+                                            core::to_text(options.min_images));
     BoresightEstimate e;
     e.set = sets[si];
     e.num_images = n;
@@ -220,7 +220,7 @@ core::Result<BoresightCalibration> boresight_indirect(const ImageBlock& block, c
     for (int it = 0; it < options.max_iterations; ++it) {
       double mean[3];
       if (core::Status s = lie::karcher_mean(ws.data(), weights.data(), n, mean); !s.ok())
-        return s.with_context(std::string(who) + ", IMU set " + std::to_string(e.set));
+        return s.with_context(std::string(who) + ", IMU set " + core::to_text(e.set));
       const Eigen::Vector3d prev = e.delta_rad;
       e.delta_rad = Eigen::Vector3d(mean[0], mean[1], mean[2]);
       detail::boresight_residuals(deltas, e);
@@ -258,14 +258,14 @@ core::Result<BoresightCalibration> boresight_indirect(const ImageBlock& block, c
       formal2 += w * w * v;
     }
     if (used < 1 || !(sw > 0))
-      return core::Status::numerical_failure(std::string(who) + ": IMU set " + std::to_string(e.set) + ": all images rejected");
+      return core::Status::numerical_failure(std::string(who) + ": IMU set " + core::to_text(e.set) + ": all images rejected");
     const double corr = used > 1 ? std::sqrt(static_cast<double>(used) / (used - 1)) : 1.0;
     e.sigma_rad = sw2r2.cwiseSqrt() / sw * corr;
     e.formal_sigma_rad = formal2.cwiseSqrt() / sw;
     e.c_from_b = lie::rotation_from_angle_axis<double>(e.delta_rad) * block.system.nominal_c_from_b;
     if (e.num_outliers > 0)
-      out.notes.push_back("IMU set " + std::to_string(e.set) + ": " + std::to_string(e.num_outliers) + " of " +
-                          std::to_string(n) + " images rejected as outliers");
+      out.notes.push_back("IMU set " + core::to_text(e.set) + ": " + core::to_text(e.num_outliers) + " of " +
+                          core::to_text(n) + " images rejected as outliers");
     out.sets.push_back(std::move(e));
   }
   return out;
@@ -294,7 +294,7 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
   config.free_boresight = true;
   config.shared_boresight = false;
   config.covariance = true;
-  if (sets.size() > 1) config.name += " / " + std::to_string(sets.size()) + " IMU sets, one boresight each";
+  if (sets.size() > 1) config.name += " / " + core::to_text(sets.size()) + " IMU sets, one boresight each";
   core::Result<OrientationResult> r = orient(block, config);
   if (!r.ok()) {
     core::Status st = r.status();
@@ -307,7 +307,7 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
     e.set = set;
     e.delta_rad = r->adjusted.system.boresight_delta_of(set);
     e.c_from_b = lie::rotation_from_angle_axis<double>(e.delta_rad) * r->adjusted.system.nominal_c_from_b;
-    const std::string prefix = "imu" + std::to_string(set) + "/";
+    const std::string prefix = "imu" + core::to_text(set) + "/";
     for (const auto& p : r->parameters)
       for (int k = 0; k < 3; ++k) {
         const std::string name = std::string("boresight_") + axes[k] + "_rad";

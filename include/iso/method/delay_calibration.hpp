@@ -204,14 +204,14 @@ core::Result<TrendFit> fit_residual_trend(const ImageBlock& adjusted, const std:
   }
   const int m = static_cast<int>(f.points.size());
   if (m < 4)
-    return core::Status::invalid_argument("delay method I (residual trend): " + std::to_string(m) +
+    return core::Status::invalid_argument("delay method I (residual trend): " + core::to_text(m) +
                                           " images with an adjusted EO, a GNSS position and a velocity, need at least 4 "
                                           "(unknowns: dt and a 3D offset)");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(N);
   if (!(es.eigenvalues().minCoeff() > 1e-12 * es.eigenvalues().maxCoeff()))
     return core::Status::rank_deficient("delay method I (residual trend): the velocities in the camera frame do not vary "
-                                        "(normal matrix singular, eigenvalues " + std::to_string(es.eigenvalues().minCoeff()) +
-                                        " .. " + std::to_string(es.eigenvalues().maxCoeff()) +
+                                        "(normal matrix singular, eigenvalues " + core::to_text(es.eigenvalues().minCoeff()) +
+                                        " .. " + core::to_text(es.eigenvalues().maxCoeff()) +
                                         "): dt cannot be separated from a constant offset");
   const Eigen::Matrix4d Q = N.inverse();
   const Eigen::Vector4d u = Q * n;
@@ -280,8 +280,8 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
     with_attitude += a.has_attitude ? 1 : 0;
   }
   if (which.empty())
-    return core::Status::invalid_argument(who + ": no aerial observation of IMU set " + std::to_string(options.set) +
-                                          " with a GNSS position (" + std::to_string(block.aerial.size()) + " aerial observations)");
+    return core::Status::invalid_argument(who + ": no aerial observation of IMU set " + core::to_text(options.set) +
+                                          " with a GNSS position (" + core::to_text(block.aerial.size()) + " aerial observations)");
   if (traj != nullptr && !traj->samples().empty()) {
     // the trajectory decides what is available after re-extraction
     const auto& s0 = traj->samples().front();
@@ -296,7 +296,7 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
                                           "(AerialObservation::has_velocity / NavSample::has_velocity)");
   if (need_r && (with_rate == 0 || with_attitude == 0))
     return core::Status::invalid_argument(who + " (" + observations_of(method) + "): needs images with attitude and angular rates (" +
-                                          std::to_string(with_attitude) + " with attitude, " + std::to_string(with_rate) +
+                                          core::to_text(with_attitude) + " with attitude, " + core::to_text(with_rate) +
                                           " with angular rates)");
 
   DelayCalibrationResult res;
@@ -500,8 +500,8 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
     warn("delay_not_observable", msg);
   }
   if (!res.converged) {
-    warn("not_converged", "the re-extraction loop (Fig. 7.23) stopped after " + std::to_string(res.iterations) +
-                              " passes with the last correction above " + std::to_string(options.iteration.tolerance_s) + " s");
+    warn("not_converged", "the re-extraction loop (Fig. 7.23) stopped after " + core::to_text(res.iterations) +
+                              " passes with the last correction above " + core::to_text(options.iteration.tolerance_s) + " s");
   }
   return res;
 }

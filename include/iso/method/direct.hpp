@@ -9,6 +9,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation.hpp"
@@ -41,7 +42,7 @@ core::Result<DirectResult> direct_georeferencing(const ImageBlock& input) {
   }
   int missing = 0;
   for (const auto& im : r.block.images) missing += im.has_eo ? 0 : 1;
-  if (missing > 0) r.notes.push_back(std::to_string(missing) + " images without GNSS/IMU position and attitude: no EO");
+  if (missing > 0) r.notes.push_back(core::to_text(missing) + " images without GNSS/IMU position and attitude: no EO");
   // check points seen only in images with EO
   ImageBlock with_eo = r.block;
   with_eo.measurements.clear();

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::method {
 
@@ -126,60 +127,60 @@ struct ImageBlock {
     auto bad = [](const std::string& what) { return core::Status::invalid_argument(what); };
     for (std::size_t k = 0; k < cameras.size(); ++k)
       if (!(cameras[k].io[0] > 0))
-        return bad("camera " + std::to_string(k) + " '" + cameras[k].id + "': principal distance c_mm = " +
-                   std::to_string(cameras[k].io[0]) + " must be > 0");
+        return bad("camera " + core::to_text(k) + " '" + cameras[k].id + "': principal distance c_mm = " +
+                   core::to_text(cameras[k].io[0]) + " must be > 0");
     for (std::size_t k = 0; k < cameras.size(); ++k)
       for (std::size_t j = 0; j < 8; ++j)
         if (!(cameras[k].prior_sigma[j] >= 0) || !std::isfinite(cameras[k].prior_sigma[j]) ||
             !std::isfinite(cameras[k].io[j]))
-          return bad("camera " + std::to_string(k) + " '" + cameras[k].id + "': " + CameraIo::kNames[j] +
-                     " value " + std::to_string(cameras[k].io[j]) + " / prior sigma " +
-                     std::to_string(cameras[k].prior_sigma[j]) + " must be finite, the sigma >= 0");
+          return bad("camera " + core::to_text(k) + " '" + cameras[k].id + "': " + CameraIo::kNames[j] +
+                     " value " + core::to_text(cameras[k].io[j]) + " / prior sigma " +
+                     core::to_text(cameras[k].prior_sigma[j]) + " must be finite, the sigma >= 0");
     for (std::size_t k = 0; k < images.size(); ++k) {
       const Image& im = images[k];
       if (im.camera < 0 || im.camera >= static_cast<int>(cameras.size()))
-        return bad("image " + std::to_string(k) + " '" + im.id + "': camera index " + std::to_string(im.camera) +
-                   " out of range [0, " + std::to_string(cameras.size()) + ")");
+        return bad("image " + core::to_text(k) + " '" + im.id + "': camera index " + core::to_text(im.camera) +
+                   " out of range [0, " + core::to_text(cameras.size()) + ")");
       if (!std::isfinite(im.time_s) || !im.x0_in_m.allFinite() || !im.w_m_from_c.allFinite())
-        return bad("image " + std::to_string(k) + " '" + im.id + "': non-finite time or exterior orientation");
+        return bad("image " + core::to_text(k) + " '" + im.id + "': non-finite time or exterior orientation");
     }
     for (std::size_t k = 0; k < points.size(); ++k) {
       const ObjectPoint& p = points[k];
       if (p.role != PointRole::kTie && (!p.reference_in_m.allFinite() || !(p.sigma_m.minCoeff() > 0)))
-        return bad("point " + std::to_string(k) + " '" + p.id + "': control/check point needs finite reference "
-                   "coordinates and sigmas > 0 (min sigma " + std::to_string(p.sigma_m.minCoeff()) + ")");
+        return bad("point " + core::to_text(k) + " '" + p.id + "': control/check point needs finite reference "
+                   "coordinates and sigmas > 0 (min sigma " + core::to_text(p.sigma_m.minCoeff()) + ")");
     }
     for (std::size_t k = 0; k < measurements.size(); ++k) {
       const ImageMeasurement& m = measurements[k];
       if (m.image < 0 || m.image >= static_cast<int>(images.size()) || m.point < 0 ||
           m.point >= static_cast<int>(points.size()))
-        return bad("measurement " + std::to_string(k) + ": image " + std::to_string(m.image) + " / point " +
-                   std::to_string(m.point) + " index out of range");
+        return bad("measurement " + core::to_text(k) + ": image " + core::to_text(m.image) + " / point " +
+                   core::to_text(m.point) + " index out of range");
       if (!m.xy_mm.allFinite() || !(m.sigma_mm > 0))
-        return bad("measurement " + std::to_string(k) + " (image '" + images[m.image].id + "', point '" +
-                   points[m.point].id + "'): non-finite coordinates or sigma_mm = " + std::to_string(m.sigma_mm));
+        return bad("measurement " + core::to_text(k) + " (image '" + images[m.image].id + "', point '" +
+                   points[m.point].id + "'): non-finite coordinates or sigma_mm = " + core::to_text(m.sigma_mm));
     }
     for (std::size_t k = 0; k < system.boresight_delta_per_set.size(); ++k)
       if (!system.boresight_delta_per_set[k].allFinite())
-        return bad("system.boresight_delta_per_set[" + std::to_string(k) + "] (navigation set " + std::to_string(k + 1) +
+        return bad("system.boresight_delta_per_set[" + core::to_text(k) + "] (navigation set " + core::to_text(k + 1) +
                    "): non-finite boresight delta");
     for (std::size_t k = 0; k < aerial.size(); ++k) {
       const AerialObservation& a = aerial[k];
       if (a.image < 0 || a.image >= static_cast<int>(images.size()))
-        return bad("aerial observation " + std::to_string(k) + ": image index " + std::to_string(a.image) +
+        return bad("aerial observation " + core::to_text(k) + ": image index " + core::to_text(a.image) +
                    " out of range");
       if (a.set < 0)
-        return bad("aerial observation " + std::to_string(k) + " (image '" + images[a.image].id +
-                   "'): navigation set " + std::to_string(a.set) + " must be >= 0");
+        return bad("aerial observation " + core::to_text(k) + " (image '" + images[a.image].id +
+                   "'): navigation set " + core::to_text(a.set) + " must be >= 0");
       if ((a.has_position && !(a.sigma_position_m.minCoeff() > 0)) ||
           (a.has_attitude && !(a.sigma_attitude_rad.minCoeff() > 0)) ||
           (a.has_velocity && !(a.sigma_velocity_mps.minCoeff() > 0)) ||
           (a.has_angular_rate && !(a.sigma_angular_rate_radps.minCoeff() > 0)))
-        return bad("aerial observation " + std::to_string(k) + " (image '" + images[a.image].id +
+        return bad("aerial observation " + core::to_text(k) + " (image '" + images[a.image].id +
                    "'): sigmas must be > 0");
       if (!a.position_in_m.allFinite() || !a.m_from_b.allFinite() || !a.velocity_in_m.allFinite() ||
           !a.angular_rate_in_b.allFinite())
-        return bad("aerial observation " + std::to_string(k) + " (image '" + images[a.image].id + "'): non-finite value");
+        return bad("aerial observation " + core::to_text(k) + " (image '" + images[a.image].id + "'): non-finite value");
     }
     return {};
   }

@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/observation/image_point.hpp"
@@ -35,7 +36,7 @@ template <class Lazy = void>
 core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const std::vector<int>& meas,
                                                         double min_angle_rad = 1e-3) {
   if (meas.size() < 2)
-    return core::Status::invalid_argument("forward intersection needs >= 2 rays (got " + std::to_string(meas.size()) + ")");
+    return core::Status::invalid_argument("forward intersection needs >= 2 rays (got " + core::to_text(meas.size()) + ")");
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> dirs;
@@ -58,7 +59,7 @@ core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const 
       max_angle = std::max(max_angle, std::acos(std::min(1.0, std::max(-1.0, dirs[i].dot(dirs[j])))));
   if (max_angle < min_angle_rad)
     return core::Status::rank_deficient("forward intersection: rays nearly parallel (max angle " +
-                                        std::to_string(max_angle) + " rad < " + std::to_string(min_angle_rad) + ")");
+                                        core::to_text(max_angle) + " rad < " + core::to_text(min_angle_rad) + ")");
   IntersectionResult res;
   res.max_intersection_angle_rad = max_angle;
   res.rays = static_cast<int>(meas.size());

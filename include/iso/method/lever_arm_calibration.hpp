@@ -120,8 +120,8 @@ core::Result<StaticLeverArm> lever_arm_from_pseudo_observations(const std::vecto
   const std::string who = "static lever-arm calibration (eqs 6.2.2-6.2.4)";
   const int n = static_cast<int>(obs.size());
   if (n < std::max(1, min_stations))
-    return core::Status::invalid_argument(who + ": " + std::to_string(n) + " static stations given, need at least " +
-                                          std::to_string(std::max(1, min_stations)) +
+    return core::Status::invalid_argument(who + ": " + core::to_text(n) + " static stations given, need at least " +
+                                          core::to_text(std::max(1, min_stations)) +
                                           " (each station: an adjusted camera EO and a surveyed antenna reference point)");
   auto skew = [](const Eigen::Vector3d& v) {
     Eigen::Matrix3d s;
@@ -133,13 +133,13 @@ core::Result<StaticLeverArm> lever_arm_from_pseudo_observations(const std::vecto
   int with_cov = 0;
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const auto& o = obs[i];
-    const std::string where = who + ": station " + std::to_string(i) + " '" + o.id + "'";
+    const std::string where = who + ": station " + core::to_text(i) + " '" + o.id + "'";
     if (!o.camera_in_m.allFinite() || !o.antenna_in_m.allFinite() || !o.m_from_c.allFinite() ||
         !o.covariance_camera_m2.allFinite() || !o.covariance_attitude_rad2.allFinite() || !o.covariance_antenna_m2.allFinite())
       return core::Status::invalid_argument(where + ": non-finite position, attitude or covariance");
     const double ortho = (o.m_from_c.transpose() * o.m_from_c - Eigen::Matrix3d::Identity()).norm();
     if (!(ortho < 1e-6) || !(o.m_from_c.determinant() > 0))
-      return core::Status::invalid_argument(where + ": R_c^m is not a proper rotation (|R^T R - I| = " + std::to_string(ortho) + ")");
+      return core::Status::invalid_argument(where + ": R_c^m is not a proper rotation (|R^T R - I| = " + core::to_text(ortho) + ")");
     // eqs 6.2.2-6.2.3 through the typed frames algebra
     const frames::Transform<frames::Mapping, frames::Camera> m_from_c(
         frames::Rotation<frames::Mapping, frames::Camera>(o.m_from_c), frames::Point<frames::Mapping>(o.camera_in_m));
@@ -153,8 +153,8 @@ core::Result<StaticLeverArm> lever_arm_from_pseudo_observations(const std::vecto
   StaticLeverArm r;
   r.equal_weights = with_cov == 0;
   if (with_cov != 0 && with_cov != n)
-    return core::Status::invalid_argument(who + ": covariances given for " + std::to_string(with_cov) + " of " +
-                                          std::to_string(n) + " stations (give them for all or none)");
+    return core::Status::invalid_argument(who + ": covariances given for " + core::to_text(with_cov) + " of " +
+                                          core::to_text(n) + " stations (give them for all or none)");
   Eigen::Matrix3d Wsum = Eigen::Matrix3d::Zero();
   Eigen::Vector3d wa = Eigen::Vector3d::Zero();
   std::vector<Eigen::Matrix3d> W(obs.size(), Eigen::Matrix3d::Identity());
@@ -162,9 +162,9 @@ core::Result<StaticLeverArm> lever_arm_from_pseudo_observations(const std::vecto
     if (!r.equal_weights) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C[i]);
       if (!(es.eigenvalues().minCoeff() > 1e-12 * std::max(1e-30, es.eigenvalues().maxCoeff())))
-        return core::Status::invalid_argument(who + ": station " + std::to_string(i) + " '" + obs[i].id +
+        return core::Status::invalid_argument(who + ": station " + core::to_text(i) + " '" + obs[i].id +
                                               "': propagated covariance not positive definite (smallest eigenvalue " +
-                                              std::to_string(es.eigenvalues().minCoeff()) + " m^2)");
+                                              core::to_text(es.eigenvalues().minCoeff()) + " m^2)");
       W[i] = C[i].inverse();
     }
     Wsum += W[i];
@@ -240,21 +240,21 @@ core::Result<StaticLeverArmCalibration> calibrate_lever_arm_static(const ImageBl
                                                                    OrientFn&& orient, const StaticLeverArmOptions& options = {}) {
   const std::string who = "static lever-arm calibration";
   if (static_cast<int>(stations.size()) < std::max(1, options.min_stations))
-    return core::Status::invalid_argument(who + ": too few static stations: " + std::to_string(stations.size()) +
-                                          " given, need at least " + std::to_string(std::max(1, options.min_stations)) +
+    return core::Status::invalid_argument(who + ": too few static stations: " + core::to_text(stations.size()) +
+                                          " given, need at least " + core::to_text(std::max(1, options.min_stations)) +
                                           " (StaticLeverArmOptions::min_stations; the thesis used 3, Fig. 6.5)");
   for (std::size_t k = 0; k < stations.size(); ++k) {
     const auto& s = stations[k];
     if (s.image < 0 || s.image >= static_cast<int>(block.images.size()))
-      return core::Status::invalid_argument(who + ": station " + std::to_string(k) + ": image index " +
-                                            std::to_string(s.image) + " out of range [0, " +
-                                            std::to_string(block.images.size()) + ")");
+      return core::Status::invalid_argument(who + ": station " + core::to_text(k) + ": image index " +
+                                            core::to_text(s.image) + " out of range [0, " +
+                                            core::to_text(block.images.size()) + ")");
     for (std::size_t j = 0; j < k; ++j)
       if (stations[j].image == s.image)
-        return core::Status::invalid_argument(who + ": stations " + std::to_string(j) + " and " + std::to_string(k) +
+        return core::Status::invalid_argument(who + ": stations " + core::to_text(j) + " and " + core::to_text(k) +
                                               " use the same image '" + block.images[static_cast<std::size_t>(s.image)].id + "'");
     if (!s.antenna_in_m.allFinite() || !(s.sigma_antenna_m.minCoeff() > 0))
-      return core::Status::invalid_argument(who + ": station " + std::to_string(k) + " (image '" +
+      return core::Status::invalid_argument(who + ": station " + core::to_text(k) + " (image '" +
                                             block.images[static_cast<std::size_t>(s.image)].id +
                                             "'): antenna position not finite or sigma <= 0");
   }
@@ -339,8 +339,8 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
                                                                const LeverArmInFlightOptions& options = {}) {
   const std::string who = "in-flight lever-arm (Tab. 7.6)";
   if (!(options.known_sigma_m > 0) || !(options.unknown_sigma_m > 0) || !options.known_lever_arm_m.allFinite())
-    return core::Status::invalid_argument(who + ": known_sigma_m = " + std::to_string(options.known_sigma_m) +
-                                          " and unknown_sigma_m = " + std::to_string(options.unknown_sigma_m) +
+    return core::Status::invalid_argument(who + ": known_sigma_m = " + core::to_text(options.known_sigma_m) +
+                                          " and unknown_sigma_m = " + core::to_text(options.unknown_sigma_m) +
                                           " must be > 0, the known lever-arm finite");
   if (options.base.position != ControlMode::kAbsolute && options.base.position != ControlMode::kRelative)
     return core::Status::invalid_argument(who + ": the base configuration '" + options.base.name +

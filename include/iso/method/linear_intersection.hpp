@@ -35,6 +35,7 @@
 
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 
@@ -73,19 +74,19 @@ core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& 
                                                                      double min_angle_rad = 1e-3) {
   for (int k : meas)
     if (k < 0 || k >= static_cast<int>(block.measurements.size()))
-      return core::Status::invalid_argument("linear intersection: measurement index " + std::to_string(k) +
-                                            " out of range [0, " + std::to_string(block.measurements.size()) + ")");
+      return core::Status::invalid_argument("linear intersection: measurement index " + core::to_text(k) +
+                                            " out of range [0, " + core::to_text(block.measurements.size()) + ")");
   if (meas.empty()) return core::Status::invalid_argument("linear intersection: no rays given (needs >= 2)");
   const int point = block.measurements[static_cast<std::size_t>(meas[0])].point;
   const std::string pname = "point '" + block.points[static_cast<std::size_t>(point)].id + "'";
   if (meas.size() < 2)
     return core::Status::invalid_argument("linear intersection of " + pname + ": needs >= 2 rays (got " +
-                                          std::to_string(meas.size()) + ")");
+                                          core::to_text(meas.size()) + ")");
   std::vector<Eigen::Vector3d> dirs, centres;
   for (int k : meas) {
     const ImageMeasurement& m = block.measurements[static_cast<std::size_t>(k)];
     if (m.point != point)
-      return core::Status::invalid_argument("linear intersection of " + pname + ": measurement " + std::to_string(k) +
+      return core::Status::invalid_argument("linear intersection of " + pname + ": measurement " + core::to_text(k) +
                                             " belongs to point '" + block.points[static_cast<std::size_t>(m.point)].id + "'");
     const Image& im = block.images[static_cast<std::size_t>(m.image)];
     if (!im.has_eo)
@@ -101,7 +102,7 @@ core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& 
       max_angle = std::max(max_angle, std::acos(std::min(1.0, std::max(-1.0, dirs[i].dot(dirs[j])))));
   if (max_angle < min_angle_rad)
     return core::Status::rank_deficient("linear intersection of " + pname + ": rays nearly parallel (max angle " +
-                                        std::to_string(max_angle) + " rad < " + std::to_string(min_angle_rad) + ")");
+                                        core::to_text(max_angle) + " rad < " + core::to_text(min_angle_rad) + ")");
   // Normalisation (H&Z §4.4.4): centroid and RMS distance of the projection centres.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& c : centres) mean += c;
@@ -132,7 +133,7 @@ core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& 
   res.residual_ratio = s(2) > 0 ? s(3) / s(2) : 1.0;
   if (!(res.conditioning > 1e-12))
     return core::Status::rank_deficient("linear intersection of " + pname + ": the ray system has rank < 3 (s3/s1 = " +
-                                        std::to_string(res.conditioning) + "): coincident rays");
+                                        core::to_text(res.conditioning) + "): coincident rays");
   const Eigen::Vector4d xh = svd.matrixV().col(3);
   if (!(std::abs(xh(3)) > 1e-12 * xh.head<3>().norm()))
     return core::Status::rank_deficient("linear intersection of " + pname +
@@ -153,8 +154,8 @@ template <class Lazy = void>
 core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& block, int point,
                                                                      double min_angle_rad = 1e-3) {
   if (point < 0 || point >= static_cast<int>(block.points.size()))
-    return core::Status::invalid_argument("linear intersection: point index " + std::to_string(point) +
-                                          " out of range [0, " + std::to_string(block.points.size()) + ")");
+    return core::Status::invalid_argument("linear intersection: point index " + core::to_text(point) +
+                                          " out of range [0, " + core::to_text(block.points.size()) + ")");
   std::vector<int> meas;
   for (std::size_t k = 0; k < block.measurements.size(); ++k) {
     const ImageMeasurement& m = block.measurements[k];
@@ -164,7 +165,7 @@ core::Result<LinearIntersectionResult> intersect_point_linear(const ImageBlock& 
   }
   if (meas.size() < 2)
     return core::Status::invalid_argument("linear intersection of point '" + block.points[static_cast<std::size_t>(point)].id +
-                                          "': needs >= 2 rays from images with EO (got " + std::to_string(meas.size()) + ")");
+                                          "': needs >= 2 rays from images with EO (got " + core::to_text(meas.size()) + ")");
   return intersect_point_linear(block, meas, min_angle_rad);
 }
 

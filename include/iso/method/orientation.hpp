@@ -48,6 +48,8 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
+#include "iso/lie/opk.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/intersection.hpp"
@@ -107,12 +109,12 @@ struct OrientationConfig {
   double correlation_threshold = 0.8;  ///< report |rho| >= this among the named parameters
   /// Ids of images whose EO joins the joint covariance of the named parameters (Tab. 7.7: lever-arm
   /// vs X0, Y0, Z0 of an image). Each adds `<id>/X0_m`, `<id>/Y0_m`, `<id>/Z0_m` (projection centre,
-  /// mapping frame) and `<id>/omega_rad`, `<id>/phi_rad`, `<id>/kappa_rad` to `parameters`: their
-  /// values are the components of the angle-axis w (R_c^m = exp([w]x)); their sigmas and
-  /// correlations are those of the right perturbation d, R_c^m = R(w) exp([d]x), i.e. small rotations
-  /// about the camera axes x, y, z (the tangent of the adjustment and of `EoPrecision::sigma_w_rad`;
-  /// ~ d omega, d phi, d kappa of a near-nadir image). An id not in the block is an error, and so
-  /// is a non-empty list with `covariance = false`.
+  /// mapping frame) and `<id>/omega_rad`, `<id>/phi_rad`, `<id>/kappa_rad` to `parameters`: the
+  /// omega-phi-kappa angles of R_c^m (eq 4.2.2), with sigmas and correlations propagated from the
+  /// tangent of the adjustment (the right perturbation d, R_c^m = R(w) exp([d]x)) by
+  /// J = ∂(ω, φ, κ)/∂d (`lie::opk_from_right_tangent_jacobian`), as `EoPrecision::sigma_opk_rad`.
+  /// An id not in the block is an error, and so are a non-empty list with `covariance = false` and
+  /// a named image at the gimbal lock (φ = ±90°, where ω and κ are not separable).
   std::vector<std::string> correlated_images;
   /// Scale the cofactors by the a-priori sigma0 = 1 instead of the a-posteriori one (accuracy
   /// prediction on noise-free blocks, where the a-posteriori sigma0 is ~0).
@@ -332,15 +334,33 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     for (std::size_t st = 0; st < shift.size(); ++st)
       if (in_problem(shift[st].data()))
         for (int k = 0; k < 3; ++k)
-          add("gnss_shift_strip" + std::to_string(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true);
+          add("gnss_shift_strip" + core::to_text(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true);
   for (std::size_t st = 0; st < drift.size(); ++st)
     if (in_problem(drift[st].data()))
       for (int k = 0; k < 3; ++k)
-        add("gnss_drift_strip" + std::to_string(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true);
+        add("gnss_drift_strip" + core::to_text(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true);
   const char* x0_names[3] = {"X0_m", "Y0_m", "Z0_m"};
+  auto opk_of = [](const V3& wv, lie::Opk<double>* a) {  // omega-phi-kappa of R_c^m = exp([w]x)
+    double r[9];
+    lie::so3_exp(wv.data(), r);
+    return lie::to_opk(r, a, lie::GimbalLock::kReportError, 1e-9);
+  };
+  struct OpkRows {
+    std::size_t first;  // index in res.parameters of <id>/omega_rad
+    Eigen::Matrix3d J;  // ∂(ω, φ, κ)/∂d
+  };
+  std::vector<OpkRows> opk_rows;
   for (std::size_t i : eo_named) {
     for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + x0_names[k], x0[i].data(), k, true);
+    lie::Opk<double> a{};
+    if (core::Status st = opk_of(w[i], &a); !st.ok())
+      return st.with_context("orient(" + config.name + "): correlated image '" + block.images[i].id + "'");
+    const std::size_t first = res.parameters.size();
     for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + opk[k] + "_rad", w[i].data(), k, true);
+    res.parameters[first].value = a.omega;
+    res.parameters[first + 1].value = a.phi;
+    res.parameters[first + 2].value = a.kappa;
+    opk_rows.push_back({first, lie::opk_from_right_tangent_jacobian(a)});
   }
   std::vector<const double*> blocks;
   for (std::size_t q = 0; q < where.size(); ++q)
@@ -358,14 +378,23 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   auto cov = solve::covariances(problem, blocks, mb);
   if (!cov.ok()) return cov.status();
   if (!blocks.empty()) {
-    const solve::Covariance& joint = cov->joint;
+    solve::Covariance joint = std::move(cov->joint);
     std::vector<int> qi(where.size(), -1);
     for (std::size_t q = 0; q < where.size(); ++q) {
       if (!res.parameters[q].free) continue;
       const auto b = static_cast<std::size_t>(std::find(blocks.begin(), blocks.end(), where[q].block) - blocks.begin());
       qi[q] = joint.offsets[b] + where[q].coord;
-      res.parameters[q].sigma = s0 * std::sqrt(std::max(0.0, joint.q(qi[q], qi[q])));
     }
+    // tangent d -> omega-phi-kappa rows: Q <- T Q Tᵀ, T = I but J on each named attitude (the
+    // attitude blocks are disjoint, so one block at a time composes to the whole T)
+    for (const OpkRows& o : opk_rows) {
+      const int r0 = qi[o.first];
+      if (r0 < 0) continue;
+      joint.q.middleRows(r0, 3) = (o.J * joint.q.middleRows(r0, 3)).eval();
+      joint.q.middleCols(r0, 3) = (joint.q.middleCols(r0, 3) * o.J.transpose()).eval();
+    }
+    for (std::size_t q = 0; q < where.size(); ++q)
+      if (qi[q] >= 0) res.parameters[q].sigma = s0 * std::sqrt(std::max(0.0, joint.q(qi[q], qi[q])));
     const Eigen::MatrixXd rho = joint.correlation();
     for (std::size_t a = 0; a < where.size(); ++a)
       for (std::size_t b = a + 1; b < where.size(); ++b)
@@ -378,8 +407,17 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   std::size_t q = 0;
   for (std::size_t i = 0; i < x0.size(); ++i)
     if (in_problem(x0[i].data())) {
-      res.eo_precision[i].sigma_x0_m = s0 * (*marg)[q++].diagonal().cwiseMax(0.0).cwiseSqrt();
-      res.eo_precision[i].sigma_w_rad = s0 * (*marg)[q++].diagonal().cwiseMax(0.0).cwiseSqrt();
+      EoPrecision& e = res.eo_precision[i];
+      e.sigma_x0_m = s0 * (*marg)[q++].diagonal().cwiseMax(0.0).cwiseSqrt();
+      e.covariance_w_rad2 = s0 * s0 * (*marg)[q++];
+      e.sigma_w_rad = e.covariance_w_rad2.diagonal().cwiseMax(0.0).cwiseSqrt();
+      lie::Opk<double> a{};
+      if (opk_of(w[i], &a).ok()) {
+        const Eigen::Matrix3d J = lie::opk_from_right_tangent_jacobian(a);
+        e.sigma_opk_rad = (J * e.covariance_w_rad2 * J.transpose()).diagonal().cwiseMax(0.0).cwiseSqrt();
+      } else {
+        e.sigma_opk_rad.setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
     }
   for (std::size_t p = 0; p < X.size(); ++p)
     if (in_problem(X[p].data())) res.point_precision[p].covariance_m2 = s0 * s0 * (*marg)[q++];
@@ -404,20 +442,20 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
                                                      {"snooping_critical_value", config.snooping_critical_value}};
     for (const auto& [name, v] : sigmas)
       if (!(v >= 0) || !std::isfinite(v))
-        return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + std::to_string(v) +
+        return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + core::to_text(v) +
                                               " must be finite and >= 0");
   }
   std::vector<std::size_t> eo_named;  // config.correlated_images as image indices (first occurrence)
   if (!config.correlated_images.empty() && !config.covariance)
     return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images (" +
-                                          std::to_string(config.correlated_images.size()) +
+                                          core::to_text(config.correlated_images.size()) +
                                           " images) needs config.covariance = true");
   for (const std::string& id : config.correlated_images) {
     std::size_t i = 0;
     while (i < input.images.size() && input.images[i].id != id) ++i;
     if (i == input.images.size())
       return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images: no image with id '" + id +
-                                            "' among the block's " + std::to_string(input.images.size()) + " images");
+                                            "' among the block's " + core::to_text(input.images.size()) + " images");
     if (std::find(eo_named.begin(), eo_named.end(), i) == eo_named.end()) eo_named.push_back(i);
   }
   OrientationResult res;
@@ -468,9 +506,9 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   for (std::size_t i = 0; i < ni; ++i)
     if (per_image[i] < 3 && config.use_tie_points) ++weak_images;
   if (removed_points > 0)
-    res.notes.push_back(std::to_string(removed_points) + " tie points with fewer than 2 rays excluded (§4.11.1)");
+    res.notes.push_back(core::to_text(removed_points) + " tie points with fewer than 2 rays excluded (§4.11.1)");
   if (weak_images > 0)
-    res.notes.push_back(std::to_string(weak_images) + " images with fewer than 3 points: their image observations excluded");
+    res.notes.push_back(core::to_text(weak_images) + " images with fewer than 3 points: their image observations excluded");
 
   // Datum.
   int gcp_usable = 0;
@@ -480,7 +518,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   for (const auto& a : block.aerial) abs_pos += a.has_position ? 1 : 0;
   const bool abs_control = config.position == ControlMode::kAbsolute && abs_pos >= 3;
   if (gcp_usable < 3 && !abs_control)
-    return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + std::to_string(gcp_usable) +
+    return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + core::to_text(gcp_usable) +
                                         " control points and no absolute position control; add >= 3 GCPs or "
                                         "absolute GNSS positions (datum: 3 translations, 3 rotations, scale)");
 
@@ -533,7 +571,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   std::vector<std::string> bore_prefix(bore_sets.size());
   for (std::size_t j = 0; j < bore_sets.size(); ++j) {
     bore[j] = detail::to_arr(block.system.boresight_delta_of(bore_sets[j]));
-    if (!shared_bore) bore_prefix[j] = "imu" + std::to_string(bore_sets[j]) + "/";
+    if (!shared_bore) bore_prefix[j] = "imu" + core::to_text(bore_sets[j]) + "/";
   }
   // the boresight block of navigation set s
   auto bore_of = [&](int s) -> double* {
@@ -745,8 +783,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         ++pairs;
       }
     }
-    res.notes.push_back(std::to_string(pairs) + " relative control observations (pairs within " +
-                        std::to_string(config.max_pair_separation_s) + " s of one strip)");
+    res.notes.push_back(core::to_text(pairs) + " relative control observations (pairs within " +
+                        core::to_text(config.max_pair_separation_s) + " s of one strip)");
   }
   if (config.free_lever_arm && config.lever_arm_prior_sigma_m > 0) {
     observation::EuclideanPrior<3> pr;
@@ -832,8 +870,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       r.cycle = rj.cycle;
       res.rejected.push_back(std::move(r));
     }
-    res.notes.push_back("data snooping: " + std::to_string(res.rejected.size()) + " observations rejected (|w| > " +
-                        std::to_string(config.snooping_critical_value) + "), " + std::to_string(sn->cycles) + " cycles");
+    res.notes.push_back("data snooping: " + core::to_text(res.rejected.size()) + " observations rejected (|w| > " +
+                        core::to_text(config.snooping_critical_value) + "), " + core::to_text(sn->cycles) + " cycles");
   } else {
     res.summary = solve::solve(problem, backend);
   }

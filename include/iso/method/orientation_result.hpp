@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/solve/options.hpp"
 
@@ -37,7 +38,7 @@ inline std::string to_string(const CheckPointStats& s) {
     std::snprintf(buf, sizeof buf, "%.0f/%.0f/%.0f", 1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z());
     return std::string(buf);
   };
-  return "n=" + std::to_string(s.count) + " mean X/Y/Z " + mm(s.mean_m) + " mm, RMS " + mm(s.rms_m) + " mm, max " +
+  return "n=" + core::to_text(s.count) + " mean X/Y/Z " + mm(s.mean_m) + " mm, RMS " + mm(s.rms_m) + " mm, max " +
          mm(s.max_abs_m) + " mm";
 }
 
@@ -121,8 +122,9 @@ struct ObservationGroup {
 /// With several navigation sets (redundant IMUs, not `shared_boresight`) the boresight names are
 /// prefixed by `imu<set>/` (e.g. `imu1/boresight_kappa_rad`; a lone set 0 keeps the plain names).
 /// The EO of `OrientationConfig::correlated_images` adds `<image id>/X0_m`, `/Y0_m`, `/Z0_m`,
-/// `/omega_rad`, `/phi_rad`, `/kappa_rad` (attitude: value = angle-axis component of R_c^m, sigma =
-/// of the right perturbation about the camera axes, as `EoPrecision::sigma_w_rad`).
+/// `/omega_rad`, `/phi_rad`, `/kappa_rad`: the omega-phi-kappa angles of R_c^m (eq 4.2.2), whose
+/// sigmas and correlations are propagated from the tangent covariance through
+/// `lie::opk_from_right_tangent_jacobian` (as `EoPrecision::sigma_opk_rad`).
 struct ParameterEstimate {
   std::string name;
   double value = 0.0;
@@ -147,10 +149,16 @@ struct RejectedObservation {
   int cycle = 0;      ///< adjustment cycle (1-based)
 };
 
-/// A-posteriori standard deviations of the adjusted EO of one image.
+/// A-posteriori precision of the adjusted EO of one image (zero when the EO was not estimated).
+/// The adjustment's attitude tangent is the right perturbation d, R_c^m = R(w) exp([d]x): small
+/// rotations about the camera axes x, y, z.
 struct EoPrecision {
-  Eigen::Vector3d sigma_x0_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sigma_w_rad = Eigen::Vector3d::Zero();  ///< of the angle-axis (right perturbation, in c)
+  Eigen::Vector3d sigma_x0_m = Eigen::Vector3d::Zero();   ///< projection centre, mapping frame
+  Eigen::Vector3d sigma_w_rad = Eigen::Vector3d::Zero();  ///< of d (about the camera axes)
+  Eigen::Matrix3d covariance_w_rad2 = Eigen::Matrix3d::Zero();  ///< of d (full 3x3, rad^2)
+  /// Of the omega, phi, kappa angles of R_c^m (eq 4.2.2): sqrt diag(J Σ_d Jᵀ) with
+  /// J = lie::opk_from_right_tangent_jacobian; NaN at the gimbal lock (|cos φ| < 1e-9).
+  Eigen::Vector3d sigma_opk_rad = Eigen::Vector3d::Zero();
 };
 
 /// A-posteriori covariance of an adjusted object point (mapping frame, m^2); zero when not estimated.

@@ -78,6 +78,7 @@
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/scalar_traits.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/detail/target_dlt.hpp"
 #include "iso/method/orientation_result.hpp"
@@ -210,7 +211,7 @@ core::Result<TargetViews> group_target_views(const std::vector<TargetObservation
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const TargetObservation& o = obs[i];
     if (!o.x_in_target.allFinite() || !o.uv_px.allFinite())
-      return core::Status::invalid_argument("target calibration: observation " + std::to_string(i) + " (image '" +
+      return core::Status::invalid_argument("target calibration: observation " + core::to_text(i) + " (image '" +
                                             o.image + "', point '" + o.point + "') has a non-finite coordinate");
     auto it = index.find(o.image);
     if (it == index.end()) {
@@ -220,7 +221,7 @@ core::Result<TargetViews> group_target_views(const std::vector<TargetObservation
     }
     if (!seen.emplace(std::make_pair(it->second, o.point), static_cast<int>(i)).second)
       return core::Status::invalid_argument("target calibration: point '" + o.point + "' observed twice in image '" +
-                                            o.image + "' (observation " + std::to_string(i) + ")");
+                                            o.image + "' (observation " + core::to_text(i) + ")");
     v.obs[static_cast<std::size_t>(it->second)].push_back(static_cast<int>(i));
   }
   return v;
@@ -272,8 +273,8 @@ core::Result<std::array<double, 4>> zhang_intrinsics(const std::vector<Eigen::Ma
   const int nu = static_cast<int>(cols.size());
   const int m = 2 * static_cast<int>(hs.size());
   if (m < nu - 1)
-    return core::Status::invalid_argument("Zhang initialisation: " + std::to_string(hs.size()) + " views give " +
-                                          std::to_string(m) + " equations for " + std::to_string(nu - 1) +
+    return core::Status::invalid_argument("Zhang initialisation: " + core::to_text(hs.size()) + " views give " +
+                                          core::to_text(m) + " equations for " + core::to_text(nu - 1) +
                                           " intrinsics");
   Eigen::MatrixXd a(m, nu);
   for (std::size_t k = 0; k < hs.size(); ++k) {
@@ -304,13 +305,13 @@ core::Result<std::array<double, 4>> zhang_intrinsics(const std::vector<Eigen::Ma
     for (double& e : bb) e = -e;
   if (!(bb[0] > 0) || !(bb[1] > 0))
     return core::Status::numerical_failure("Zhang initialisation: B = K^-T K^-1 is not positive definite (b11 " +
-                                           std::to_string(bb[0]) + ", b22 " + std::to_string(bb[1]) +
+                                           core::to_text(bb[0]) + ", b22 " + core::to_text(bb[1]) +
                                            "); views parallel to the target plane or too noisy");
   const double cx = -bb[2] / bb[0], cy = -bb[3] / bb[1];
   const double mu = bb[4] - bb[2] * bb[2] / bb[0] - bb[3] * bb[3] / bb[1];
   if (!(mu > 0))
     return core::Status::numerical_failure("Zhang initialisation: B = K^-T K^-1 is not positive definite (lambda " +
-                                           std::to_string(mu) + "); views parallel to the target plane or too noisy");
+                                           core::to_text(mu) + "); views parallel to the target plane or too noisy");
   return std::array<double, 4>{std::sqrt(mu / bb[0]), std::sqrt(mu / bb[1]), cx, cy};
 }
 
@@ -325,7 +326,7 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
     // to the perspective image with the current K (x = (u - cx)/fx ... scaled by tan(r)/r).
     if (o.fisheye_init_passes < 1)
       return core::Status::invalid_argument("target calibration: fisheye_init_passes " +
-                                            std::to_string(o.fisheye_init_passes) + " must be >= 1");
+                                            core::to_text(o.fisheye_init_passes) + " must be >= 1");
     PlanarCalibrationOptions p = o;
     p.lens = TargetLensModel::kOpenCv;
     auto init = initialise_planar_calibration<Lazy>(obs, p);
@@ -353,7 +354,7 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
   const detail::TargetViews& tv = *grouped;
   const int nv = static_cast<int>(tv.images.size());
   if (o.fix_aspect_ratio && !(o.aspect_ratio > 0))
-    return core::Status::invalid_argument("target calibration: aspect_ratio " + std::to_string(o.aspect_ratio) +
+    return core::Status::invalid_argument("target calibration: aspect_ratio " + core::to_text(o.aspect_ratio) +
                                           " must be > 0");
 
   std::vector<Eigen::Vector3d> all;
@@ -364,14 +365,14 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
   detail::principal_axes(all, centroid, s, axes);
   if (!(s(1) > o.collinearity_tolerance * s(0)))
     return core::Status::invalid_argument("target calibration: the target points are collinear (singular values " +
-                                          std::to_string(s(0)) + ", " + std::to_string(s(1)) + ")");
+                                          core::to_text(s(0)) + ", " + core::to_text(s(1)) + ")");
   PlanarInitialisation init;
   init.planar_target = s(2) <= o.planarity_tolerance * s(0);
   const bool pp_known = o.fix_principal_point && o.initial_intrinsics.has_value();
   const int min_views = init.planar_target && !pp_known && !o.initial_intrinsics ? 3 : 1;
   if (nv < min_views)
     return core::Status::invalid_argument(
-        "target calibration: " + std::to_string(nv) + " view(s), at least " + std::to_string(min_views) +
+        "target calibration: " + core::to_text(nv) + " view(s), at least " + core::to_text(min_views) +
         " needed (Zhang: 2 equations per view for fx fy cx cy and scale; fix the principal point or give "
         "initial_intrinsics for fewer)");
   const int min_points = init.planar_target ? 4 : 6;
@@ -386,8 +387,8 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
     const std::string& name = tv.images[static_cast<std::size_t>(j)];
     if (static_cast<int>(idx.size()) < min_points)
       return core::Status::invalid_argument("target calibration: image '" + name + "' has " +
-                                            std::to_string(idx.size()) + " points, at least " +
-                                            std::to_string(min_points) + " needed for the " +
+                                            core::to_text(idx.size()) + " points, at least " +
+                                            core::to_text(min_points) + " needed for the " +
                                             (init.planar_target ? "homography" : "3D DLT"));
     std::vector<Eigen::Vector3d> xt;
     std::vector<Eigen::Vector2d> uv;
@@ -400,8 +401,8 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
     detail::principal_axes(xt, cj, sj, aj);
     if (!(sj(1) > o.collinearity_tolerance * sj(0)))
       return core::Status::invalid_argument("target calibration: the points of image '" + name +
-                                            "' are collinear (singular values " + std::to_string(sj(0)) + ", " +
-                                            std::to_string(sj(1)) + ")");
+                                            "' are collinear (singular values " + core::to_text(sj(0)) + ", " +
+                                            core::to_text(sj(1)) + ")");
     if (init.planar_target) {
       std::vector<Eigen::Vector2d> xp;
       for (const auto& x : xt) xp.push_back((plane_from_target * (x - centroid)).head<2>());
@@ -431,17 +432,17 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
   }
   if (init.planar_target && !(max_depth_variation > o.min_depth_variation))
     return core::Status::rank_deficient(
-        "target calibration: all " + std::to_string(nv) + " views are (nearly) parallel to the target plane: largest "
-        "relative depth variation across a view " + std::to_string(max_depth_variation) + " <= " +
-        std::to_string(o.min_depth_variation) + "; the focal length is not separable from the distance, tilt the target");
+        "target calibration: all " + core::to_text(nv) + " views are (nearly) parallel to the target plane: largest "
+        "relative depth variation across a view " + core::to_text(max_depth_variation) + " <= " +
+        core::to_text(o.min_depth_variation) + "; the focal length is not separable from the distance, tilt the target");
 
   // Intrinsics.
   Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
   if (o.initial_intrinsics) {
     const auto& g = *o.initial_intrinsics;
     if (!(g[0] > 0) || !(g[1] > 0) || !std::isfinite(g[2]) || !std::isfinite(g[3]))
-      return core::Status::invalid_argument("target calibration: initial_intrinsics fx " + std::to_string(g[0]) +
-                                            ", fy " + std::to_string(g[1]) + " must be > 0 and cx, cy finite");
+      return core::Status::invalid_argument("target calibration: initial_intrinsics fx " + core::to_text(g[0]) +
+                                            ", fy " + core::to_text(g[1]) + " must be > 0 and cx, cy finite");
     k(0, 0) = g[0];
     k(1, 1) = g[1];
     k(0, 2) = g[2];
@@ -505,7 +506,7 @@ core::Result<PlanarInitialisation> initialise_planar_calibration(const std::vect
       const double det = q.leftCols<3>().determinant();
       if (!(det > 0))
         return core::Status::numerical_failure("target calibration: image '" + v.image + "': mirrored projection (det " +
-                                               std::to_string(det) + ")");
+                                               core::to_text(det) + ")");
       const double sc = std::cbrt(det);
       r = detail::nearest_rotation(q.leftCols<3>() / sc);
       t = q.col(3) / sc;
@@ -616,8 +617,8 @@ core::Result<PlanarCalibration> calibrate_planar(const std::vector<TargetObserva
   out.rms_px = std::sqrt(sum / out.num_points);
   out.redundancy = 2 * out.num_points - out.summary.num_parameters;
   if (out.redundancy <= 0)
-    return core::Status::rank_deficient("target calibration: " + std::to_string(2 * out.num_points) +
-                                        " observations for " + std::to_string(out.summary.num_parameters) +
+    return core::Status::rank_deficient("target calibration: " + core::to_text(2 * out.num_points) +
+                                        " observations for " + core::to_text(out.summary.num_parameters) +
                                         " unknowns, no redundancy");
   out.sigma0 = std::sqrt(sum / (o.sigma_px * o.sigma_px) / out.redundancy);
 

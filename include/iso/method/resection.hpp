@@ -38,6 +38,7 @@
 
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/detail/nearest_rotation.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -83,15 +84,15 @@ struct ResectionObs {
 template <class Lazy = void>
 core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, const ResectionOptions& opt = {}) {
   if (image < 0 || image >= static_cast<int>(block.images.size()))
-    return core::Status::invalid_argument("resection: image index " + std::to_string(image) + " out of range [0, " +
-                                          std::to_string(block.images.size()) + ")");
+    return core::Status::invalid_argument("resection: image index " + core::to_text(image) + " out of range [0, " +
+                                          core::to_text(block.images.size()) + ")");
   const Image& im = block.images[static_cast<std::size_t>(image)];
   const std::string where = "resection of image '" + im.id + "'";
   if (im.camera < 0 || im.camera >= static_cast<int>(block.cameras.size()))
-    return core::Status::invalid_argument(where + ": camera index " + std::to_string(im.camera) + " out of range");
+    return core::Status::invalid_argument(where + ": camera index " + core::to_text(im.camera) + " out of range");
   const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
   const double c = cam.io[0];
-  if (!(c > 0)) return core::Status::invalid_argument(where + ": principal distance c_mm = " + std::to_string(c) + " must be > 0");
+  if (!(c > 0)) return core::Status::invalid_argument(where + ": principal distance c_mm = " + core::to_text(c) + " must be > 0");
 
   std::vector<detail::ResectionObs> obs;
   for (const ImageMeasurement& m : block.measurements) {
@@ -113,7 +114,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
   }
   const int n = static_cast<int>(obs.size());
   if (n < 4)
-    return core::Status::invalid_argument(where + ": " + std::to_string(n) +
+    return core::Status::invalid_argument(where + ": " + core::to_text(n) +
                                           " known object points measured (control or estimated), needs >= 4");
 
   // Geometry of the object points: PCA.
@@ -127,20 +128,20 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
   const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.0);
   const double spread1 = std::sqrt(ev(2)), spread2 = std::sqrt(ev(1)), spread3 = std::sqrt(ev(0));
   if (!(spread1 > 0) || !(spread2 > opt.collinearity_threshold * spread1))
-    return core::Status::rank_deficient(where + ": the " + std::to_string(n) +
+    return core::Status::rank_deficient(where + ": the " + core::to_text(n) +
                                         " known points are (nearly) collinear (spread ratio " +
-                                        std::to_string(spread1 > 0 ? spread2 / spread1 : 0.0) + " < " +
-                                        std::to_string(opt.collinearity_threshold) + "): the pose is undetermined");
+                                        core::to_text(spread1 > 0 ? spread2 / spread1 : 0.0) + " < " +
+                                        core::to_text(opt.collinearity_threshold) + "): the pose is undetermined");
   const double planarity = spread3 / std::sqrt(0.5 * (ev(1) + ev(2)));
   bool use_dlt = opt.start == ResectionStart::kDlt;
   if (opt.start == ResectionStart::kAuto) use_dlt = n >= 6 && planarity > opt.planarity_threshold;
   if (use_dlt && n < 6)
     return core::Status::invalid_argument(where + ": the 11-parameter DLT start needs >= 6 points (got " +
-                                          std::to_string(n) + ")");
+                                          core::to_text(n) + ")");
   if (use_dlt && planarity <= opt.planarity_threshold)
-    return core::Status::rank_deficient(where + ": degenerate DLT start: the " + std::to_string(n) +
+    return core::Status::rank_deficient(where + ": degenerate DLT start: the " + core::to_text(n) +
                                         " points are (nearly) coplanar (out-of-plane / in-plane spread " +
-                                        std::to_string(planarity) + " <= " + std::to_string(opt.planarity_threshold) +
+                                        core::to_text(planarity) + " <= " + core::to_text(opt.planarity_threshold) +
                                         "); use the planar start");
   const double scale = std::sqrt(ev.sum());  // RMS distance from the centroid
 
@@ -163,7 +164,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
     if (!(s(10) > 1e-10 * s(0)))
-      return core::Status::rank_deficient(where + ": degenerate DLT start (s11/s1 = " + std::to_string(s(10) / s(0)) +
+      return core::Status::rank_deficient(where + ": degenerate DLT start (s11/s1 = " + core::to_text(s(10) / s(0)) +
                                           "): critical point configuration");
     const Eigen::VectorXd p = svd.matrixV().col(11);
     Eigen::Matrix<double, 3, 4> P;
@@ -193,7 +194,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
     if (!(s(7) > 1e-10 * s(0)))
-      return core::Status::rank_deficient(where + ": degenerate planar start (s8/s1 = " + std::to_string(s(7) / s(0)) + ")");
+      return core::Status::rank_deficient(where + ": degenerate planar start (s8/s1 = " + core::to_text(s(7) / s(0)) + ")");
     const Eigen::VectorXd h = svd.matrixV().col(8);
     Eigen::Matrix3d H;
     for (int r = 0; r < 3; ++r)
@@ -268,7 +269,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     Eigen::LDLT<Mat6> ldlt(N);
     if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-14 * ldlt.vectorD().maxCoeff()))
       return core::Status::rank_deficient(where + ": singular normal matrix in Gauss-Newton (iteration " +
-                                          std::to_string(it + 1) + ")");
+                                          core::to_text(it + 1) + ")");
     Vec6 dx = -ldlt.solve(g);
     const double cost0 = cost;
     // step halving if the cost increases (or a point falls behind the camera)
@@ -295,12 +296,12 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     if (!linearise(res.x0_in_m, res.w_m_from_c, true, &bad))
       return core::Status::out_of_domain(where + ": point '" + bad + "' fell behind the camera");
     if (!converged && res.iterations == opt.max_iterations)
-      return core::Status::not_converged(where + ": Gauss-Newton did not converge in " + std::to_string(opt.max_iterations) +
-                                         " iterations (last step |dX0| = " + std::to_string(dx.head<3>().norm()) +
-                                         " m, |dw| = " + std::to_string(dx.tail<3>().norm()) + " rad)");
+      return core::Status::not_converged(where + ": Gauss-Newton did not converge in " + core::to_text(opt.max_iterations) +
+                                         " iterations (last step |dX0| = " + core::to_text(dx.head<3>().norm()) +
+                                         " m, |dw| = " + core::to_text(dx.tail<3>().norm()) + " rad)");
   }
   if (!converged)
-    return core::Status::not_converged(where + ": Gauss-Newton did not converge in " + std::to_string(opt.max_iterations) +
+    return core::Status::not_converged(where + ": Gauss-Newton did not converge in " + core::to_text(opt.max_iterations) +
                                        " iterations");
   res.sigma0 = res.redundancy > 0 ? std::sqrt(cost / res.redundancy) : 0.0;
   res.rms_mm = std::sqrt(ss_mm / (2.0 * n));

@@ -129,7 +129,7 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
     rmax = std::max(rmax, d.norm());
   }
   if (rv.empty())
-    return core::Status::invalid_argument("self-calibration: camera " + std::to_string(cam) +
+    return core::Status::invalid_argument("self-calibration: camera " + core::to_text(cam) +
                                           " has no image residuals in the adjustment");
   const double n = static_cast<double>(rv.size());
   s.rms_x_mm = std::sqrt(sx / n);
@@ -173,13 +173,13 @@ template <class Orient>
 core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& block, OrientationConfig config,
                                                             const SelfCalibrationOptions& o, Orient&& orient) {
   if (o.camera < 0 || o.camera >= static_cast<int>(block.cameras.size()))
-    return core::Status::invalid_argument("self-calibration: camera index " + std::to_string(o.camera) +
-                                          " outside [0, " + std::to_string(block.cameras.size()) + ")");
+    return core::Status::invalid_argument("self-calibration: camera index " + core::to_text(o.camera) +
+                                          " outside [0, " + core::to_text(block.cameras.size()) + ")");
   auto check = [](const std::vector<int>& g, const char* what) -> core::Status {
     for (int i : g)
       if (i < 0 || i >= 8)
         return core::Status::invalid_argument(std::string("self-calibration: ") + what + " index " +
-                                              std::to_string(i) + " outside [0, 8) (c x0 y0 K1 K2 K3 P1 P2)");
+                                              core::to_text(i) + " outside [0, 8) (c x0 y0 K1 K2 K3 P1 P2)");
     return {};
   };
   if (auto s = check(o.base, "base"); !s.ok()) return s;

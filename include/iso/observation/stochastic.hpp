@@ -7,6 +7,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::observation {
 
@@ -34,11 +35,11 @@ struct GyroRelativeModel {
 inline core::Result<std::array<double, 3>> relative_attitude_sigma(const GyroRelativeModel& m, double dt_s) {
   if (!(m.angle_random_walk_rad_per_sqrt_s >= 0) || !(m.residual_drift_rad_per_s >= 0) || !(m.kappa_factor > 0))
     return core::Status::invalid_argument("relative attitude model: parameters must be >= 0 (ARW " +
-                                          std::to_string(m.angle_random_walk_rad_per_sqrt_s) + ", drift " +
-                                          std::to_string(m.residual_drift_rad_per_s) + ")");
+                                          core::to_text(m.angle_random_walk_rad_per_sqrt_s) + ", drift " +
+                                          core::to_text(m.residual_drift_rad_per_s) + ")");
   if (!(dt_s > 0) || dt_s > m.max_separation_s)
-    return core::Status::out_of_domain("relative attitude time separation " + std::to_string(dt_s) +
-                                       " s outside (0, " + std::to_string(m.max_separation_s) + "] s (eq 4.9.2)");
+    return core::Status::out_of_domain("relative attitude time separation " + core::to_text(dt_s) +
+                                       " s outside (0, " + core::to_text(m.max_separation_s) + "] s (eq 4.9.2)");
   const double rw = m.angle_random_walk_rad_per_sqrt_s * std::sqrt(dt_s);
   const double b = m.residual_drift_rad_per_s * dt_s;
   const double bk = b * m.kappa_factor;

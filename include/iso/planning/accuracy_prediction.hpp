@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation.hpp"
@@ -78,8 +79,8 @@ inline core::Status set_control_layout(method::ImageBlock& block, const std::vec
                                        const Eigen::Vector3d& sigma_m, double max_distance_m) {
   if (wanted_xy.empty()) return core::Status::invalid_argument("control layout: no GCP position given");
   if (!sigma_m.allFinite() || !(sigma_m.minCoeff() > 0))
-    return core::Status::invalid_argument("control layout: GCP sigmas (" + std::to_string(sigma_m.x()) + ", " +
-                                          std::to_string(sigma_m.y()) + ", " + std::to_string(sigma_m.z()) +
+    return core::Status::invalid_argument("control layout: GCP sigmas (" + core::to_text(sigma_m.x()) + ", " +
+                                          core::to_text(sigma_m.y()) + ", " + core::to_text(sigma_m.z()) +
                                           ") m must be finite and > 0");
   std::vector<int> rays(block.points.size(), 0);
   for (const auto& m : block.measurements)
@@ -95,12 +96,12 @@ inline core::Status set_control_layout(method::ImageBlock& block, const std::vec
     }
     if (best < 0 || !(best_d <= max_distance_m))
       return core::Status::out_of_domain(
-          "control layout: GCP " + std::to_string(k) + " wanted at (" + std::to_string(wanted_xy[k].x()) + ", " +
-          std::to_string(wanted_xy[k].y()) + ") m: nearest point measured in >= 2 images is " +
-          (best < 0 ? std::string("none") : std::to_string(best_d) + " m away") + " (limit " +
-          std::to_string(max_distance_m) + " m)");
+          "control layout: GCP " + core::to_text(k) + " wanted at (" + core::to_text(wanted_xy[k].x()) + ", " +
+          core::to_text(wanted_xy[k].y()) + ") m: nearest point measured in >= 2 images is " +
+          (best < 0 ? std::string("none") : core::to_text(best_d) + " m away") + " (limit " +
+          core::to_text(max_distance_m) + " m)");
     if (std::find(chosen.begin(), chosen.end(), best) != chosen.end())
-      return core::Status::invalid_argument("control layout: GCPs " + std::to_string(k) + " and an earlier one choose the same point '" +
+      return core::Status::invalid_argument("control layout: GCPs " + core::to_text(k) + " and an earlier one choose the same point '" +
                                             block.points[static_cast<std::size_t>(best)].id + "'");
     chosen.push_back(best);
   }
@@ -174,7 +175,7 @@ struct AccuracyPrediction {
 
 /// Bins per-point sigmas on a grid of `cell_m` covering the points (see PrecisionMap).
 inline core::Result<PrecisionMap> precision_map(const std::vector<PointPrediction>& points, double cell_m) {
-  if (!(cell_m > 0)) return core::Status::invalid_argument("precision map: cell size " + std::to_string(cell_m) + " m must be > 0");
+  if (!(cell_m > 0)) return core::Status::invalid_argument("precision map: cell size " + core::to_text(cell_m) + " m must be > 0");
   if (points.empty()) return core::Status::invalid_argument("precision map: no points");
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const auto& p : points) {
@@ -186,8 +187,8 @@ inline core::Result<PrecisionMap> precision_map(const std::vector<PointPredictio
   m.cols = static_cast<int>(std::floor((x1 - x0) / cell_m)) + 1;
   m.rows = static_cast<int>(std::floor((y1 - y0) / cell_m)) + 1;
   if (static_cast<double>(m.cols) * m.rows > 1e7)
-    return core::Status::invalid_argument("precision map: " + std::to_string(m.cols) + " x " + std::to_string(m.rows) +
-                                          " cells (cell " + std::to_string(cell_m) + " m is too small, limit 1e7 cells)");
+    return core::Status::invalid_argument("precision map: " + core::to_text(m.cols) + " x " + core::to_text(m.rows) +
+                                          " cells (cell " + core::to_text(cell_m) + " m is too small, limit 1e7 cells)");
   const std::size_t n = static_cast<std::size_t>(m.cols) * static_cast<std::size_t>(m.rows);
   std::vector<Eigen::Vector3d> sum2(n, Eigen::Vector3d::Zero());
   m.count.assign(n, 0);
@@ -225,9 +226,9 @@ core::Result<AccuracyPrediction> predict_accuracy(const method::ImageBlock& nois
   const double s0 = r->sigma0;
   if (!std::isfinite(s0))
     return core::Status::numerical_failure("accuracy prediction (" + config.name + "): a-posteriori sigma0 = " +
-                                           std::to_string(s0) + " is not finite");
+                                           core::to_text(s0) + " is not finite");
   if (s0 > 1e-3)
-    return core::Status::invalid_argument("accuracy prediction (" + config.name + "): sigma0 = " + std::to_string(s0) +
+    return core::Status::invalid_argument("accuracy prediction (" + config.name + "): sigma0 = " + core::to_text(s0) +
                                           " (expected ~0): the block is not noise free (use noise_free_block)");
   AccuracyPrediction out;
   out.method = config.name;
@@ -279,7 +280,7 @@ struct MonteCarloAccuracy {
 template <class OrientFn>
 core::Result<MonteCarloAccuracy> monte_carlo_accuracy(const method::ImageBlock& noise_free, method::OrientationConfig config,
                                                       OrientFn&& orient_fn, int runs, unsigned seed = 1) {
-  if (runs < 2) return core::Status::invalid_argument("Monte Carlo: runs = " + std::to_string(runs) + " (need >= 2)");
+  if (runs < 2) return core::Status::invalid_argument("Monte Carlo: runs = " + core::to_text(runs) + " (need >= 2)");
   config.covariance = false;
   config.redundancy_numbers = false;
   config.data_snooping = false;
@@ -289,7 +290,7 @@ core::Result<MonteCarloAccuracy> monte_carlo_accuracy(const method::ImageBlock& 
   std::vector<int> hits(np, 0);
   for (int k = 0; k < runs; ++k) {
     core::Result<method::OrientationResult> r = orient_fn(noisy_block(noise_free, rng), config);
-    if (!r.ok()) return r.status().with_context("Monte Carlo run " + std::to_string(k));
+    if (!r.ok()) return r.status().with_context("Monte Carlo run " + core::to_text(k));
     for (std::size_t p = 0; p < np; ++p) {
       if (noise_free.points[p].role != method::PointRole::kTie || !r->adjusted.points[p].has_estimate) continue;
       const Eigen::Vector3d d = r->adjusted.points[p].x_in_m - noise_free.points[p].x_in_m;

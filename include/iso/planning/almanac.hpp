@@ -166,7 +166,7 @@ inline core::Result<Almanac> parse_yuma(std::string_view text, const std::string
     const char* name = detail::yuma_field_name(static_cast<YumaField>(f));
     if (seen[f] != 0)
       return detail::parse_error(source, ln, name, value,
-                                 "given twice in one record (first on line " + std::to_string(seen[f]) +
+                                 "given twice in one record (first on line " + core::to_text(seen[f]) +
                                      "; records are separated by '*' header lines)");
     double v = 0;
     if (!detail::parse_double(value, v) || !std::isfinite(v))

@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/local_cartesian.hpp"
 #include "iso/planning/detail/format.hpp"
@@ -68,7 +69,7 @@ inline core::Result<Mission> plan_orbits(const geodesy::LocalCartesian& frame, c
     const double z_aim = o.object_base.z() + o.object_height * (k + 0.5) / levels;
     const double z_cam = z_aim + o.distance * std::sin(o.depression);
     if (z_cam - o.object_base.z() > pf.max_height)
-      return core::Status::out_of_domain("orbit level " + std::to_string(k) + " at " + num(z_cam - o.object_base.z()) +
+      return core::Status::out_of_domain("orbit level " + core::to_text(k) + " at " + num(z_cam - o.object_base.z()) +
                                          " m above ground exceeds the platform's maximum " + num(pf.max_height) + " m");
     FlightParameters fp;
     fp.height = o.distance, fp.gsd = cam.pixel_size * o.distance / cam.principal_distance;

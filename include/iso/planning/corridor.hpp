@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/local_cartesian.hpp"
 #include "iso/planning/detail/format.hpp"
@@ -42,7 +43,7 @@ inline core::Result<int> corridor_strips(const FlightParameters& fp, double widt
   const int n = width <= fp.footprint.across ? 1
                                              : static_cast<int>(std::ceil((width - fp.footprint.across) / fp.line_spacing - 1e-9)) + 1;
   if (n > 3)
-    return core::Status::out_of_domain("corridor width " + num(width) + " m needs " + std::to_string(n) +
+    return core::Status::out_of_domain("corridor width " + num(width) + " m needs " + core::to_text(n) +
                                        " strips at line spacing " + num(fp.line_spacing) + " m and footprint " +
                                        num(fp.footprint.across) + " m (at most 3: plan a block)");
   return n;
@@ -75,13 +76,13 @@ inline core::Result<Mission> plan_corridor(const geodesy::LocalCartesian& frame,
   if (core::Status s = cam.check(); !s.ok()) return s;
   if (core::Status s = pf.check(); !s.ok()) return s;
   if (centreline.size() < 2)
-    return core::Status::invalid_argument("corridor centreline has " + std::to_string(centreline.size()) +
+    return core::Status::invalid_argument("corridor centreline has " + core::to_text(centreline.size()) +
                                           " points (need >= 2)");
   for (std::size_t i = 0; i < centreline.size(); ++i) {
-    if (!centreline[i].allFinite()) return core::Status::invalid_argument("corridor centreline: point " + std::to_string(i) + " is not finite");
+    if (!centreline[i].allFinite()) return core::Status::invalid_argument("corridor centreline: point " + core::to_text(i) + " is not finite");
     if (i > 0 && (centreline[i] - centreline[i - 1]).norm() == 0)
-      return core::Status::invalid_argument("corridor centreline: points " + std::to_string(i - 1) + " and " +
-                                            std::to_string(i) + " coincide");
+      return core::Status::invalid_argument("corridor centreline: points " + core::to_text(i - 1) + " and " +
+                                            core::to_text(i) + " coincide");
   }
   int strips = opt.strips;
   if (strips == 0) {
@@ -90,7 +91,7 @@ inline core::Result<Mission> plan_corridor(const geodesy::LocalCartesian& frame,
     strips = *n;
   }
   if (strips < 1 || strips > 3)
-    return core::Status::invalid_argument("corridor strips = " + std::to_string(strips) + " (must be 1, 2 or 3)");
+    return core::Status::invalid_argument("corridor strips = " + core::to_text(strips) + " (must be 1, 2 or 3)");
   if (core::Status s = check_trigger_interval(cam, fp.base / pf.speed); !s.ok()) return s;
   if (fp.height < pf.min_height || fp.height > pf.max_height)
     return core::Status::out_of_domain("corridor height " + num(fp.height) + " m outside the platform's limits [" +

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/geodesy/geodetic.hpp"
 #include "iso/geodesy/local_cartesian.hpp"
@@ -80,7 +81,7 @@ inline core::Result<std::string> waypoints_csv(const Mission& m) {
   std::string out = "index,kind,line,x_m,y_m,z_m,lat_deg,lon_deg,h_m\n";
   for (std::size_t i = 0; i < m.waypoints.size(); ++i) {
     const auto& w = m.waypoints[i];
-    out += std::to_string(i) + "," + detail::kind_name(w.kind) + "," + std::to_string(w.line) + "," +
+    out += core::to_text(i) + "," + detail::kind_name(w.kind) + "," + core::to_text(w.line) + "," +
            detail::fixed(w.position.x(), 3) + "," + detail::fixed(w.position.y(), 3) + "," + detail::fixed(w.position.z(), 3) +
            "," + detail::ll((*g)[i].lat_deg) + "," + detail::ll((*g)[i].lon_deg) + "," + detail::fixed((*g)[i].h, 3) + "\n";
   }
@@ -98,7 +99,7 @@ inline core::Result<std::string> exposures_csv(const Mission& m) {
   for (std::size_t i = 0; i < m.exposures.size(); ++i) {
     const auto& e = m.exposures[i];
     const Eigen::Vector3d a = detail::opk_deg(e.mapping_from_camera);
-    out += std::to_string(i) + "," + std::to_string(e.line) + "," + detail::fixed(e.position.x(), 3) + "," +
+    out += core::to_text(i) + "," + core::to_text(e.line) + "," + detail::fixed(e.position.x(), 3) + "," +
            detail::fixed(e.position.y(), 3) + "," + detail::fixed(e.position.z(), 3) + "," + detail::ll((*g)[i].lat_deg) + "," +
            detail::ll((*g)[i].lon_deg) + "," + detail::fixed((*g)[i].h, 3) + "," + detail::fixed(a.x(), 6) + "," +
            detail::fixed(a.y(), 6) + "," + detail::fixed(a.z(), 6) + "\n";
@@ -163,8 +164,8 @@ inline core::Result<std::string> mission_geojson(const Mission& m, const GeoJson
     for (std::size_t i = 0; i < m.lines.size(); ++i) {
       auto g = to_llh(*m.frame, {m.lines[i].start, m.lines[i].end});
       if (!g.ok()) return g.status();
-      f.push_back(R"({"type":"Feature","properties":{"name":"line","line":)" + std::to_string(i) + R"(,"level":)" +
-                  std::to_string(m.lines[i].level) + R"(,"heading_deg":)" + fixed(core::rad_to_deg(m.lines[i].heading), 3) +
+      f.push_back(R"({"type":"Feature","properties":{"name":"line","line":)" + core::to_text(i) + R"(,"level":)" +
+                  core::to_text(m.lines[i].level) + R"(,"heading_deg":)" + fixed(core::rad_to_deg(m.lines[i].heading), 3) +
                   R"(},"geometry":{"type":"LineString","coordinates":[)" + lonlat((*g)[0]) + "," + lonlat((*g)[1]) + "]}}");
     }
   if (o.exposures || o.footprints)
@@ -173,15 +174,15 @@ inline core::Result<std::string> mission_geojson(const Mission& m, const GeoJson
       if (o.exposures) {
         auto g = to_llh(*m.frame, {e.position});
         if (!g.ok()) return g.status();
-        f.push_back(R"({"type":"Feature","properties":{"name":"exposure","index":)" + std::to_string(i) + R"(,"line":)" +
-                    std::to_string(e.line) + R"(},"geometry":{"type":"Point","coordinates":)" + lonlat((*g)[0]) + "}}");
+        f.push_back(R"({"type":"Feature","properties":{"name":"exposure","index":)" + core::to_text(i) + R"(,"line":)" +
+                    core::to_text(e.line) + R"(},"geometry":{"type":"Point","coordinates":)" + lonlat((*g)[0]) + "}}");
       }
       if (o.footprints) {
         const auto corners = footprint_corners(e, m.camera, o.footprint_ground_z);
         if (corners.empty()) continue;
         auto g = to_llh(*m.frame, corners);
         if (!g.ok()) return g.status();
-        f.push_back(R"({"type":"Feature","properties":{"name":"footprint","index":)" + std::to_string(i) +
+        f.push_back(R"({"type":"Feature","properties":{"name":"footprint","index":)" + core::to_text(i) +
                     R"(},"geometry":{"type":"Polygon","coordinates":)" + ring(*g) + "}}");
       }
     }
@@ -203,7 +204,7 @@ inline core::Result<std::string> quality_map_geojson(const QualityMap& q, const 
       auto g = to_llh(frame, {{x0, y0, 0}, {x0 + q.dx, y0, 0}, {x0 + q.dx, y0 + q.dy, 0}, {x0, y0 + q.dy, 0}});
       if (!g.ok()) return g.status();
       auto val = [](double v) { return std::isfinite(v) ? num(v) : std::string("null"); };
-      out += std::string(first ? "\n" : ",\n") + R"({"type":"Feature","properties":{"count":)" + std::to_string(q.count[k]) +
+      out += std::string(first ? "\n" : ",\n") + R"({"type":"Feature","properties":{"count":)" + core::to_text(q.count[k]) +
              R"(,"gsd_best_m":)" + val(q.gsd_best[k]) + R"(,"gsd_mean_m":)" + val(q.gsd_mean[k]) +
              R"(},"geometry":{"type":"Polygon","coordinates":)" + ring(*g) + "}}";
       first = false;
@@ -266,7 +267,7 @@ inline core::Result<std::string> qgc_plan(const Mission& m) {
     double p5 = 0, p6 = 0, p7 = 0;
     if (t.has_position) p5 = t.position.lat_deg, p6 = t.position.lon_deg, p7 = t.position.h - home_h;
     s += std::string(i ? "," : "") + "\n      {\"type\": \"SimpleItem\", \"autoContinue\": true, \"command\": " +
-         std::to_string(t.command) + ", \"doJumpId\": " + std::to_string(i + 1) + ", \"frame\": " + std::to_string(t.frame) +
+         core::to_text(t.command) + ", \"doJumpId\": " + core::to_text(i + 1) + ", \"frame\": " + core::to_text(t.frame) +
          ", \"params\": [" + jnum(t.p[0]) + ", " + jnum(t.p[1]) + ", " + jnum(t.p[2]) + ", " + jnum(t.p[3]) + ", " +
          (t.has_position ? ll(p5) : "0") + ", " + (t.has_position ? ll(p6) : "0") + ", " + (t.has_position ? fixed(p7, 3) : "0") + "]";
     if (t.has_position) s += ", \"Altitude\": " + fixed(p7, 3) + ", \"AltitudeMode\": 1, \"AMSLAltAboveTerrain\": null";
@@ -291,7 +292,7 @@ inline core::Result<std::string> qgc_wpl(const Mission& m) {
        fixed(home.h, 6) + "\t1\n";
   for (std::size_t i = 0; i < items->size(); ++i) {
     const MavItem& t = (*items)[i];
-    s += std::to_string(i + 1) + "\t0\t" + std::to_string(t.frame) + "\t" + std::to_string(t.command) + "\t" + f(t.p[0]) + "\t" +
+    s += core::to_text(i + 1) + "\t0\t" + core::to_text(t.frame) + "\t" + core::to_text(t.command) + "\t" + f(t.p[0]) + "\t" +
          f(t.p[1]) + "\t" + f(t.p[2]) + "\t" + f(t.p[3]) + "\t" + (t.has_position ? ll(t.position.lat_deg) : "0.000000000") +
          "\t" + (t.has_position ? ll(t.position.lon_deg) : "0.000000000") + "\t" +
          (t.has_position ? fixed(t.position.h - home_h, 6) : "0.000000") + "\t1\n";

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/geodesy/crs.hpp"
@@ -49,23 +50,23 @@ class Polygon {
     if (v.size() >= 2 && (v.front() - v.back()).norm() == 0) v.pop_back();
     if (v.empty()) return core::Status::invalid_argument("area polygon is empty (need >= 3 vertices)");
     if (v.size() < 3)
-      return core::Status::invalid_argument("area polygon has " + std::to_string(v.size()) + " vertices (need >= 3)");
+      return core::Status::invalid_argument("area polygon has " + core::to_text(v.size()) + " vertices (need >= 3)");
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (!v[i].allFinite()) return core::Status::invalid_argument("area polygon: vertex " + std::to_string(i) + " is not finite");
+      if (!v[i].allFinite()) return core::Status::invalid_argument("area polygon: vertex " + core::to_text(i) + " is not finite");
     const std::size_t n = v.size();
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
         if (adjacent) {
           if ((v[i] - v[(i + 1) % n]).norm() == 0)
-            return core::Status::invalid_argument("area polygon: vertices " + std::to_string(i) + " and " +
-                                                  std::to_string((i + 1) % n) + " coincide");
+            return core::Status::invalid_argument("area polygon: vertices " + core::to_text(i) + " and " +
+                                                  core::to_text((i + 1) % n) + " coincide");
           continue;
         }
         if (detail::segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n]))
-          return core::Status::invalid_argument("area polygon is self-intersecting: edge " + std::to_string(i) + "-" +
-                                                std::to_string((i + 1) % n) + " crosses edge " + std::to_string(j) + "-" +
-                                                std::to_string((j + 1) % n));
+          return core::Status::invalid_argument("area polygon is self-intersecting: edge " + core::to_text(i) + "-" +
+                                                core::to_text((i + 1) % n) + " crosses edge " + core::to_text(j) + "-" +
+                                                core::to_text((j + 1) % n));
       }
     const double a = detail::signed_area(v);
     if (!(std::abs(a) > 0)) return core::Status::invalid_argument("area polygon has zero area");
@@ -130,7 +131,7 @@ inline core::Result<frames::ElevationGrid> resample_dem(const frames::ElevationG
   const int cols = static_cast<int>(std::ceil((x1 - x0) / spacing)) + 1;
   const int rows = static_cast<int>(std::ceil((y1 - y0) / spacing)) + 1;
   if (static_cast<double>(cols) * rows > 4e7)
-    return core::Status::invalid_argument("resample_dem: " + std::to_string(cols) + " x " + std::to_string(rows) +
+    return core::Status::invalid_argument("resample_dem: " + core::to_text(cols) + " x " + core::to_text(rows) +
                                           " nodes (limit 4e7): choose a larger spacing");
   std::vector<double> h(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows),
                         std::numeric_limits<double>::quiet_NaN());
@@ -241,7 +242,7 @@ inline core::Result<Mission> plan_block(const geodesy::LocalCartesian& frame, co
   if (core::Status s = pf.check(); !s.ok()) return s;
   if (!std::isfinite(opt.heading)) return core::Status::invalid_argument("heading is not finite");
   if (!(opt.overshoot >= 0)) return core::Status::invalid_argument("overshoot = " + num(opt.overshoot) + " m (must be >= 0)");
-  if (opt.cross_strips < 0) return core::Status::invalid_argument("cross strips = " + std::to_string(opt.cross_strips) + " (must be >= 0)");
+  if (opt.cross_strips < 0) return core::Status::invalid_argument("cross strips = " + core::to_text(opt.cross_strips) + " (must be >= 0)");
   if (!(opt.second_level >= 0 && opt.second_level < 1))
     return core::Status::invalid_argument("second level fraction = " + num(opt.second_level) + " (must be in [0, 1))");
   if (opt.reference == HeightReference::kTerrainFollowing && dem == nullptr)
@@ -265,12 +266,12 @@ inline core::Result<Mission> plan_block(const geodesy::LocalCartesian& frame, co
       return {};
     };
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (core::Status s = probe(v[i], "AOI vertex " + std::to_string(i)); !s.ok()) return s;
+      if (core::Status s = probe(v[i], "AOI vertex " + core::to_text(i)); !s.ok()) return s;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const Eigen::Vector2d a = v[i], b = v[(i + 1) % v.size()];
       const int k = std::max(1, static_cast<int>(std::ceil((b - a).norm() / std::abs(dem->dx()))));
       for (int j = 1; j < k; ++j)
-        if (core::Status s = probe(a + (b - a) * (double(j) / k), "AOI edge " + std::to_string(i)); !s.ok()) return s;
+        if (core::Status s = probe(a + (b - a) * (double(j) / k), "AOI edge " + core::to_text(i)); !s.ok()) return s;
     }
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (const auto& p : v) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
@@ -295,7 +296,7 @@ inline core::Result<Mission> plan_block(const geodesy::LocalCartesian& frame, co
       const double h = params.height * (k == 0 ? 1 - opt.second_level : 1 + opt.second_level);
       auto p = top_down(cam, pf, h, spacing_for_overlap(footprint(cam, h).across, params.side_overlap),
                         spacing_for_overlap(footprint(cam, h).along, params.forward_overlap));
-      if (!p.ok()) return core::Status(p.status()).with_context("flight level " + std::to_string(k));
+      if (!p.ok()) return core::Status(p.status()).with_context("flight level " + core::to_text(k));
       levels.emplace_back(*p, k == 1 && opt.second_level_perpendicular ? opt.heading + core::kPi<double> / 2 : opt.heading);
     }
   } else {
@@ -374,7 +375,7 @@ inline core::Result<Mission> plan_block(const geodesy::LocalCartesian& frame, co
       shots.emplace_back(s.x(), s.y(), *g + l.height);
       const double z = *g + l.height;
       if (l.height < pf.min_height || l.height > pf.max_height)
-        return core::Status::out_of_domain("flight level " + std::to_string(l.level) + " height " + num(l.height) +
+        return core::Status::out_of_domain("flight level " + core::to_text(l.level) + " height " + num(l.height) +
                                            " m outside the platform's limits");
       m.exposures.push_back({Eigen::Vector3d(s.x(), s.y(), z), detail::nadir_attitude(l.u, cam.mount), id});
     }

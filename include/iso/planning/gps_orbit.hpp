@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/planning/almanac.hpp"
 #include "iso/planning/rinex_nav.hpp"
@@ -56,8 +57,8 @@ struct OrbitState {
 /// converging (e outside [0, 1) cannot reach here: the readers check it).
 inline core::Result<OrbitState> kepler_position(const KeplerElements& k, double t_k) {
   if (!(k.sqrt_a > 0) || !(k.e >= 0 && k.e < 1) || !std::isfinite(t_k))
-    return core::Status::out_of_domain("orbit: sqrt_a = " + std::to_string(k.sqrt_a) + " (> 0), e = " +
-                                       std::to_string(k.e) + " (in [0, 1)), t_k = " + std::to_string(t_k) + " s");
+    return core::Status::out_of_domain("orbit: sqrt_a = " + core::to_text(k.sqrt_a) + " (> 0), e = " +
+                                       core::to_text(k.e) + " (in [0, 1)), t_k = " + core::to_text(t_k) + " s");
   const double a = k.sqrt_a * k.sqrt_a;
   const double n = std::sqrt(kGpsMu / (a * a * a)) + k.delta_n;
   const double m = k.m0 + n * t_k;
@@ -72,8 +73,8 @@ inline core::Result<OrbitState> kepler_position(const KeplerElements& k, double 
     }
   }
   if (!converged)
-    return core::Status::not_converged("orbit: Kepler's equation did not converge (M = " + std::to_string(m) +
-                                       " rad, e = " + std::to_string(k.e) + ")");
+    return core::Status::not_converged("orbit: Kepler's equation did not converge (M = " + core::to_text(m) +
+                                       " rad, e = " + core::to_text(k.e) + ")");
   const double nu = std::atan2(std::sqrt(1 - k.e * k.e) * std::sin(e_anom), std::cos(e_anom) - k.e);
   const double phi = nu + k.omega;
   const double s2 = std::sin(2 * phi), c2 = std::cos(2 * phi);
@@ -112,8 +113,8 @@ inline core::Result<Eigen::Vector3d> ecef_from_ephemeris(const GpsEphemeris& eph
                                                           double max_age_s = 14400.0) {
   const double tk = t - eph.toe;
   if (!(std::abs(tk) <= max_age_s))
-    return core::Status::out_of_domain("ephemeris of G" + std::to_string(eph.prn) + ": t - toe = " + std::to_string(tk) +
-                                       " s beyond the allowed +-" + std::to_string(max_age_s) + " s");
+    return core::Status::out_of_domain("ephemeris of G" + core::to_text(eph.prn) + ": t - toe = " + core::to_text(tk) +
+                                       " s beyond the allowed +-" + core::to_text(max_age_s) + " s");
   auto s = kepler_position(kepler_elements(eph), tk);
   if (!s.ok()) return s.status();
   return s->x_in_ecef;

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/planning/visibility.hpp"
 
@@ -50,7 +51,7 @@ inline core::Result<LineOfSight> line_of_sight(const frames::ElevationGrid& dem,
                                                const LineOfSightOptions& opt = {}) {
   if (path.empty()) return core::Status::invalid_argument("line of sight: empty path");
   if (!(opt.sample_spacing_m > 0))
-    return core::Status::invalid_argument("line of sight: sample spacing " + std::to_string(opt.sample_spacing_m) +
+    return core::Status::invalid_argument("line of sight: sample spacing " + core::to_text(opt.sample_spacing_m) +
                                           " m must be > 0");
   auto h = dem.height_at(operator_xy.x(), operator_xy.y());
   if (!h.ok()) return h.status().with_context("line of sight: operator position");

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/geodesy/local_cartesian.hpp"
 #include "iso/planning/detail/format.hpp"
 #include "iso/planning/photo_geometry.hpp"
@@ -95,7 +96,7 @@ inline core::Result<std::vector<Mission>> split_by_endurance(const Mission& m) {
                            m.waypoints.begin() + static_cast<std::ptrdiff_t>(j));
     if (trial.flight_time() > limit) {
       if (cur.waypoints.empty())
-        return core::Status::out_of_domain("line " + std::to_string(line) + " alone needs " + num(trial.flight_time()) +
+        return core::Status::out_of_domain("line " + core::to_text(line) + " alone needs " + num(trial.flight_time()) +
                                            " s with its transits, more than the platform's endurance " + num(limit) + " s");
       out.push_back(cur);
       cur = empty_like();

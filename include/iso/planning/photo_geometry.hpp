@@ -10,6 +10,7 @@
 
 #include "iso/camera/sensor.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
 #include "iso/planning/detail/format.hpp"
 
@@ -65,8 +66,8 @@ struct FrameCamera {
     if (!std::isfinite(pixel_size) || !(pixel_size > 0))
       return core::Status::invalid_argument("camera: pixel size = " + num(pixel_size) + " m (must be > 0)");
     if (width_px <= 0 || height_px <= 0)
-      return core::Status::invalid_argument("camera: image size " + std::to_string(width_px) + " x " +
-                                            std::to_string(height_px) + " px (must be > 0)");
+      return core::Status::invalid_argument("camera: image size " + core::to_text(width_px) + " x " +
+                                            core::to_text(height_px) + " px (must be > 0)");
     if (!std::isfinite(min_trigger_interval) || min_trigger_interval < 0)
       return core::Status::invalid_argument("camera: minimum trigger interval = " + num(min_trigger_interval) +
                                             " s (must be >= 0)");

@@ -25,6 +25,7 @@
 #include <Eigen/Geometry>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/frames/frame.hpp"
 #include "iso/frames/transform.hpp"
@@ -107,7 +108,7 @@ inline core::Result<QualityMap> quality_map(const frames::ElevationGrid& dem, co
     for (std::size_t i = 0; i < aoi->vertices().size(); ++i) {
       const auto& v = aoi->vertices()[i];
       if (!dem.contains(v.x(), v.y()))
-        return core::Status::out_of_domain("the DEM does not cover the area: AOI vertex " + std::to_string(i) + " at (" +
+        return core::Status::out_of_domain("the DEM does not cover the area: AOI vertex " + core::to_text(i) + " at (" +
                                            num(v.x()) + ", " + num(v.y()) + ") m is outside the DEM [" + num(dem.x_min()) +
                                            ", " + num(dem.x_max()) + "] x [" + num(dem.y_min()) + ", " + num(dem.y_max()) + "] m");
     }

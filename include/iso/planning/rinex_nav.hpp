@@ -133,7 +133,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
       if (sys != 'G') {  // skip the record of another system
         for (int k = 0; k < n_orbit; ++k)
           if (!lines.next(&line))
-            return core::Status::parse_error(source + ":" + std::to_string(rec_line) + ": truncated navigation record");
+            return core::Status::parse_error(source + ":" + core::to_text(rec_line) + ": truncated navigation record");
         continue;
       }
       if (!detail::parse_int(detail::columns(line, 1, 2), eph.prn))
@@ -158,7 +158,7 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
       clock_col = 22;
     }
     if (eph.prn < 1 || eph.prn > 63)
-      return detail::parse_error(source, rec_line, "PRN", std::to_string(eph.prn), "GPS PRN must be in [1, 63]");
+      return detail::parse_error(source, rec_line, "PRN", core::to_text(eph.prn), "GPS PRN must be in [1, 63]");
     if (mo < 1 || mo > 12 || d < 1 || d > 31 || h < 0 || h > 23 || mi < 0 || mi > 59 || !(sec >= 0 && sec < 61))
       return detail::parse_error(source, rec_line, "epoch (Toc)", detail::columns(line, 0, clock_col), "date/time out of range");
     eph.toc = core::GpsSeconds{detail::gps_seconds_from_calendar(y, mo, d, h, mi, sec)};
@@ -170,8 +170,8 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
     }
     for (int l = 0; l < 7; ++l) {
       if (!lines.next(&line))
-        return core::Status::parse_error(source + ":" + std::to_string(rec_line) + ": truncated navigation record (" +
-                                         std::to_string(l) + " of 7 broadcast orbit lines)");
+        return core::Status::parse_error(source + ":" + core::to_text(rec_line) + ": truncated navigation record (" +
+                                         core::to_text(l) + " of 7 broadcast orbit lines)");
       for (int k = 0; k < 4; ++k) {
         const int idx = 3 + 4 * l + k;
         const std::string_view fld = detail::columns(line, off + 19 * static_cast<std::size_t>(k), 19);
@@ -190,13 +190,13 @@ inline core::Result<GpsNavigation> parse_rinex_nav(std::string_view text, const 
     eph.sv_accuracy_m = v[23], eph.health = v[24], eph.tgd_s = v[25], eph.iodc = v[26];
     eph.transmission_time_sow = v[27], eph.fit_interval_h = v[28];
     if (!(eph.e >= 0 && eph.e < 1))
-      return detail::parse_error(source, rec_line + 2, "e", std::to_string(eph.e), "eccentricity must be in [0, 1)");
+      return detail::parse_error(source, rec_line + 2, "e", core::to_text(eph.e), "eccentricity must be in [0, 1)");
     if (!(eph.sqrt_a > 0))
-      return detail::parse_error(source, rec_line + 2, "sqrt_a", std::to_string(eph.sqrt_a), "must be > 0");
+      return detail::parse_error(source, rec_line + 2, "sqrt_a", core::to_text(eph.sqrt_a), "must be > 0");
     if (!(eph.week >= 0 && eph.week == std::floor(eph.week)))
-      return detail::parse_error(source, rec_line + 5, "week", std::to_string(eph.week), "must be a non-negative integer");
+      return detail::parse_error(source, rec_line + 5, "week", core::to_text(eph.week), "must be a non-negative integer");
     if (!(eph.toe_sow >= 0 && eph.toe_sow < core::kSecondsPerWeek))
-      return detail::parse_error(source, rec_line + 3, "toe", std::to_string(eph.toe_sow), "must be in [0, 604800) s");
+      return detail::parse_error(source, rec_line + 3, "toe", core::to_text(eph.toe_sow), "must be in [0, 604800) s");
     eph.toe = core::GpsSeconds{eph.week * core::kSecondsPerWeek + eph.toe_sow};
     nav.ephemerides.push_back(eph);
   }

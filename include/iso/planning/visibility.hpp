@@ -31,6 +31,7 @@
 #include <Eigen/LU>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/core/time.hpp"
 #include "iso/core/units.hpp"
 #include "iso/frames/elevation_grid.hpp"
@@ -80,7 +81,7 @@ struct Dop {
 /// geometry (e.g. all satellites in one plane).
 inline core::Result<Dop> dop(const std::vector<AzEl>& sats) {
   if (sats.size() < 4)
-    return core::Status::rank_deficient("DOP: " + std::to_string(sats.size()) + " satellites (need >= 4)");
+    return core::Status::rank_deficient("DOP: " + core::to_text(sats.size()) + " satellites (need >= 4)");
   Eigen::Matrix4d n = Eigen::Matrix4d::Zero();
   for (const auto& s : sats) {
     const Eigen::Vector4d g(-s.unit_in_enu.x(), -s.unit_in_enu.y(), -s.unit_in_enu.z(), 1.0);
@@ -88,7 +89,7 @@ inline core::Result<Dop> dop(const std::vector<AzEl>& sats) {
   }
   Eigen::FullPivLU<Eigen::Matrix4d> lu(n);
   if (lu.rank() < 4 || lu.rcond() < 1e-12)
-    return core::Status::rank_deficient("DOP: singular satellite geometry (" + std::to_string(sats.size()) + " satellites)");
+    return core::Status::rank_deficient("DOP: singular satellite geometry (" + core::to_text(sats.size()) + " satellites)");
   const Eigen::Matrix4d q = lu.inverse();
   Dop d;
   d.num_satellites = static_cast<int>(sats.size());
@@ -113,7 +114,7 @@ inline core::Result<std::vector<SatellitePosition>> almanac_positions(const Alma
   for (const auto& a : alm.satellites) {
     if (a.health != 0) continue;
     auto x = ecef_from_almanac(a, resolve_gps_week(a.week, t), t);
-    if (!x.ok()) return x.status().with_context("almanac PRN " + std::to_string(a.prn));
+    if (!x.ok()) return x.status().with_context("almanac PRN " + core::to_text(a.prn));
     out.push_back({a.prn, *x});
   }
   return out;
@@ -200,7 +201,7 @@ inline core::Result<std::vector<SatelliteView>> satellite_views(const std::vecto
       x = Eigen::Vector3d(std::cos(th) * x.x() + std::sin(th) * x.y(), -std::sin(th) * x.x() + std::cos(th) * x.y(), x.z());
     }
     auto a = azel(rx, x);
-    if (!a.ok()) return a.status().with_context("PRN " + std::to_string(sp.prn));
+    if (!a.ok()) return a.status().with_context("PRN " + core::to_text(sp.prn));
     SatelliteView v;
     v.prn = sp.prn;
     v.azel = *a;
@@ -272,7 +273,7 @@ core::Result<MissionVisibility> mission_visibility(PositionsAt&& positions_at, c
     core::Result<std::vector<SatellitePosition>> sats = positions_at(t);
     if (!sats.ok()) return sats.status();
     auto ev = epoch_visibility(*sats, t, path[k].position, opt);
-    if (!ev.ok()) return ev.status().with_context("trajectory sample " + std::to_string(k));
+    if (!ev.ok()) return ev.status().with_context("trajectory sample " + core::to_text(k));
     if (ev->num_visible < mv.min_visible) mv.min_visible = ev->num_visible, mv.worst_sample = static_cast<int>(k);
     mv.max_pdop = std::max(mv.max_pdop, ev->has_dop ? ev->dop.pdop : inf);
     mv.max_gdop = std::max(mv.max_gdop, ev->has_dop ? ev->dop.gdop : inf);
@@ -289,8 +290,8 @@ core::Result<std::vector<EpochVisibility>> visibility_window(PositionsAt&& posit
                                                              const geodesy::Geodetic<double>& rx,
                                                              const VisibilityOptions& opt = {}) {
   if (!(step_s > 0) || !(t0.s <= t1.s))
-    return core::Status::invalid_argument("visibility window: step " + std::to_string(step_s) +
-                                          " s must be > 0 and t0 <= t1 (span " + std::to_string(t1 - t0) + " s)");
+    return core::Status::invalid_argument("visibility window: step " + core::to_text(step_s) +
+                                          " s must be > 0 and t0 <= t1 (span " + core::to_text(t1 - t0) + " s)");
   std::vector<EpochVisibility> out;
   const int n = static_cast<int>(std::floor((t1 - t0) / step_s + 1e-9)) + 1;
   for (int k = 0; k < n; ++k) {
@@ -313,8 +314,8 @@ core::Result<MissionVisibility> best_start_time(PositionsAt&& positions_at, core
                                                 const VisibilityOptions& opt = {},
                                                 std::vector<MissionVisibility>* all = nullptr) {
   if (!(step_s > 0) || !(t0.s <= t1.s))
-    return core::Status::invalid_argument("best start time: step " + std::to_string(step_s) +
-                                          " s must be > 0 and t0 <= t1 (span " + std::to_string(t1 - t0) + " s)");
+    return core::Status::invalid_argument("best start time: step " + core::to_text(step_s) +
+                                          " s must be > 0 and t0 <= t1 (span " + core::to_text(t1 - t0) + " s)");
   const int n = static_cast<int>(std::floor((t1 - t0) / step_s + 1e-9)) + 1;
   MissionVisibility best;
   bool have = false;

@@ -30,6 +30,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation_result.hpp"
 #include "iso/report/detail/format.hpp"
@@ -49,7 +50,7 @@ struct ErrorEllipsoid {
 template <class Lazy = void>
 core::Result<ErrorEllipsoid> error_ellipsoid(const Eigen::Matrix3d& covariance_m2, double scale = 1.0) {
   if (!(scale > 0) || !std::isfinite(scale))
-    return core::Status::out_of_domain("error_ellipsoid: scale " + std::to_string(scale) + " must be finite and > 0");
+    return core::Status::out_of_domain("error_ellipsoid: scale " + core::to_text(scale) + " must be finite and > 0");
   if (!covariance_m2.allFinite()) return core::Status::out_of_domain("error_ellipsoid: non-finite covariance");
   const double amax = covariance_m2.cwiseAbs().maxCoeff();
   if ((covariance_m2 - covariance_m2.transpose()).cwiseAbs().maxCoeff() > 1e-9 * amax)
@@ -136,9 +137,9 @@ std::array<int, 3> strip_colour(int strip) {
 template <class Lazy = void>
 core::Result<std::string> ply_export(const method::OrientationResult& r, const PlyOptions& o = {}) {
   if (o.subdivisions < 0 || o.subdivisions > 3)
-    return core::Status::out_of_domain("ply_export: subdivisions " + std::to_string(o.subdivisions) + " not in 0..3");
+    return core::Status::out_of_domain("ply_export: subdivisions " + core::to_text(o.subdivisions) + " not in 0..3");
   if (!(o.ellipsoid_scale > 0) || !std::isfinite(o.ellipsoid_scale))
-    return core::Status::out_of_domain("ply_export: ellipsoid_scale " + std::to_string(o.ellipsoid_scale) + " must be > 0");
+    return core::Status::out_of_domain("ply_export: ellipsoid_scale " + core::to_text(o.ellipsoid_scale) + " must be > 0");
   const auto& b = r.adjusted;
   std::vector<detail::PlyVertex> verts;
   std::vector<std::pair<Eigen::Vector3d, ErrorEllipsoid>> ellipsoids;  // centre, ellipsoid (mesh mode)
@@ -203,13 +204,13 @@ core::Result<std::string> ply_export(const method::OrientationResult& r, const P
   out += mesh ? ", error ellipsoid meshes" : ", error ellipsoid semi-axes as vertex properties";
   out += detail::fmt(" (scale %g, 1 sigma)\n", o.ellipsoid_scale);
   out += detail::fmt("comment %zu cameras/points, %zu ellipsoid vertices\n", base_count, verts.size() - base_count);
-  out += "element vertex " + std::to_string(verts.size()) + "\n";
+  out += "element vertex " + core::to_text(verts.size()) + "\n";
   out += "property double x\nproperty double y\nproperty double z\n";
   out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (!mesh)
     for (int a = 1; a <= 3; ++a)
-      for (char c : {'x', 'y', 'z'}) out += "property float a" + std::to_string(a) + c + "\n";
-  if (mesh) out += "element face " + std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\n";
+      for (char c : {'x', 'y', 'z'}) out += "property float a" + core::to_text(a) + c + "\n";
+  if (mesh) out += "element face " + core::to_text(faces.size()) + "\nproperty list uchar int vertex_indices\n";
   out += "end_header\n";
   for (const auto& v : verts) {
     out += detail::fmt("%.6f %.6f %.6f %d %d %d", v.x.x(), v.x.y(), v.x.z(), v.rgb[0], v.rgb[1], v.rgb[2]);

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation_result.hpp"
 #include "iso/report/detail/format.hpp"
@@ -93,18 +94,18 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
                                                      const ImageResidualPlotOptions& o = {}) {
   const auto& b = r.adjusted;
   if (o.image >= static_cast<int>(b.images.size()))
-    return core::Status::invalid_argument("image_residual_plot: image index " + std::to_string(o.image) +
-                                          " out of range [0, " + std::to_string(b.images.size()) + ")");
+    return core::Status::invalid_argument("image_residual_plot: image index " + core::to_text(o.image) +
+                                          " out of range [0, " + core::to_text(b.images.size()) + ")");
   int camera = o.camera;
   if (o.image >= 0) camera = b.images[static_cast<std::size_t>(o.image)].camera;
   if (camera < 0 || camera >= static_cast<int>(b.cameras.size()))
-    return core::Status::invalid_argument("image_residual_plot: camera index " + std::to_string(camera) +
-                                          " out of range [0, " + std::to_string(b.cameras.size()) + ")");
+    return core::Status::invalid_argument("image_residual_plot: camera index " + core::to_text(camera) +
+                                          " out of range [0, " + core::to_text(b.cameras.size()) + ")");
   const auto res = placed_image_residuals(r, o.image, camera);
   if (res.empty())
     return core::Status::invalid_argument("image_residual_plot: no finite image residuals for " +
                                           (o.image >= 0 ? "image '" + b.images[static_cast<std::size_t>(o.image)].id + "'"
-                                                        : "camera " + std::to_string(camera)));
+                                                        : "camera " + core::to_text(camera)));
   const auto& cam = b.cameras[static_cast<std::size_t>(camera)];
   PlotFrame f = detail::inset_frame(o.plot);
   if (cam.width_mm > 0 && cam.height_mm > 0) {
@@ -131,7 +132,7 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
 
   SvgDocument doc(o.plot.width_px, o.plot.height_px);
   const std::string what = o.image >= 0 ? "image " + b.images[static_cast<std::size_t>(o.image)].id
-                                        : "all images of camera " + (cam.id.empty() ? std::to_string(camera) : cam.id);
+                                        : "all images of camera " + (cam.id.empty() ? core::to_text(camera) : cam.id);
   draw_axes(doc, f, "x [mm]", "y [mm]",
             o.plot.title.empty()
                 ? detail::fmt("Image residuals, %s (n = %zu, RMS %.2f µm)", what.c_str(), res.size(), 1e3 * rms_len)
@@ -163,8 +164,8 @@ template <class Lazy = void>
 core::Result<std::string> radial_residual_plot(const method::OrientationResult& r,
                                                       const RadialPlotOptions& o = {}) {
   if (o.camera >= static_cast<int>(r.adjusted.cameras.size()))
-    return core::Status::invalid_argument("radial_residual_plot: camera index " + std::to_string(o.camera) +
-                                          " out of range [0, " + std::to_string(r.adjusted.cameras.size()) + ")");
+    return core::Status::invalid_argument("radial_residual_plot: camera index " + core::to_text(o.camera) +
+                                          " out of range [0, " + core::to_text(r.adjusted.cameras.size()) + ")");
   const auto res = placed_image_residuals(r, -1, o.camera);
   if (res.empty()) return core::Status::invalid_argument("radial_residual_plot: no finite image residuals");
   double rmax = 0, vmax = 0;

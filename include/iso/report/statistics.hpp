@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation_result.hpp"
 
@@ -167,8 +168,8 @@ struct LinearFit {
 template <class Lazy = void>
 core::Result<LinearFit> fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size())
-    return core::Status::invalid_argument("fit_line: " + std::to_string(x.size()) + " x values but " +
-                                          std::to_string(y.size()) + " y values");
+    return core::Status::invalid_argument("fit_line: " + core::to_text(x.size()) + " x values but " +
+                                          core::to_text(y.size()) + " y values");
   double sx = 0, sy = 0;
   int n = 0;
   for (std::size_t k = 0; k < x.size(); ++k)
@@ -177,7 +178,7 @@ core::Result<LinearFit> fit_line(const std::vector<double>& x, const std::vector
       sy += y[k];
       ++n;
     }
-  if (n < 2) return core::Status::invalid_argument("fit_line: " + std::to_string(n) + " finite pairs, need >= 2");
+  if (n < 2) return core::Status::invalid_argument("fit_line: " + core::to_text(n) + " finite pairs, need >= 2");
   const double mx = sx / n, my = sy / n;
   double sxx = 0, sxy = 0;
   for (std::size_t k = 0; k < x.size(); ++k)

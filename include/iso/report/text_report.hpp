@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/method/orientation_result.hpp"
 #include "iso/report/detail/format.hpp"
@@ -146,7 +147,7 @@ std::string text_report(const method::OrientationResult& r, const TextReportOpti
     for (const auto& g : r.groups) {
       std::string comps;
       for (Eigen::Index c = 0; c < g.rms.size(); ++c) comps += (c > 0 ? " / " : "") + fmt("%.4g", g.rms[c]);
-      t.rows.push_back({method::to_string(g.type), std::to_string(g.count), comps, method::unit_of(g.type),
+      t.rows.push_back({method::to_string(g.type), core::to_text(g.count), comps, method::unit_of(g.type),
                         fmt("%.3f", g.rms_normalised), fmt("%.1f", g.redundancy_sum)});
     }
     w.table(t);
@@ -223,8 +224,8 @@ std::string text_report(const method::OrientationResult& r, const TextReportOpti
     int listed = 0;
     for (const auto& x : r.rejected) {
       if (listed++ >= o.max_rejections) break;
-      t.rows.push_back({std::to_string(x.cycle), method::to_string(x.type), std::to_string(x.index),
-                        x.image.empty() ? "-" : x.image, x.point.empty() ? "-" : x.point, std::to_string(x.component),
+      t.rows.push_back({core::to_text(x.cycle), method::to_string(x.type), core::to_text(x.index),
+                        x.image.empty() ? "-" : x.image, x.point.empty() ? "-" : x.point, core::to_text(x.component),
                         fmt("%.2f", x.w)});
     }
     w.table(t);

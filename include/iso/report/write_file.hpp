@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::report {
 
@@ -26,7 +27,7 @@ inline core::Status write_file(const std::string& path, std::string_view content
   const bool close_failed = std::fclose(f) != 0;
   if (written != content.size())
     return core::Status::io_error("cannot write '" + path + "': " + std::strerror(write_errno) + " (" +
-                                  std::to_string(written) + " of " + std::to_string(content.size()) + " bytes)");
+                                  core::to_text(written) + " of " + core::to_text(content.size()) + " bytes)");
   if (close_failed) {
     const int e = errno;
     return core::Status::io_error("cannot close '" + path + "': " + std::strerror(e));

@@ -36,6 +36,7 @@
 #include "iso/camera/collinearity_brown.hpp"
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/image_block.hpp"
@@ -204,21 +205,21 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       !(o.tie_measurement_rate > 0 && o.tie_measurement_rate <= 1))
     return core::Status::invalid_argument("scenario '" + o.name + "': heights, sizes, speed and spacing must be > 0, "
                                           "overlaps in (0, 1), tie_measurement_rate in (0, 1] (is " +
-                                          std::to_string(o.tie_measurement_rate) + ")");
+                                          core::to_text(o.tie_measurement_rate) + ")");
   if (!(o.navigation_rate_hz >= 0) || !std::isfinite(o.navigation_rate_hz) || !(o.navigation_margin_s >= 0) ||
       !(o.navigation_margin_s <= 25.0) || !(o.navigation_correlation_s > 0))
     return core::Status::invalid_argument("scenario '" + o.name + "': navigation_rate_hz = " +
-                                          std::to_string(o.navigation_rate_hz) + " must be >= 0 and navigation_margin_s = " +
-                                          std::to_string(o.navigation_margin_s) + " in [0, 25] s (strips are 60 s apart), navigation_correlation_s > 0");
+                                          core::to_text(o.navigation_rate_hz) + " must be >= 0 and navigation_margin_s = " +
+                                          core::to_text(o.navigation_margin_s) + " in [0, 25] s (strips are 60 s apart), navigation_correlation_s > 0");
   if (o.speed_variation_mps >= o.speed_mps)
     return core::Status::invalid_argument("scenario '" + o.name + "': speed variation " +
-                                          std::to_string(o.speed_variation_mps) + " m/s >= speed");
+                                          core::to_text(o.speed_variation_mps) + " m/s >= speed");
   for (std::size_t k = 0; k < o.gnss_bias_segments.size(); ++k) {
     const auto& seg = o.gnss_bias_segments[k];
     if (!(seg.t_end_s > seg.t_begin_s) || !seg.bias_m.allFinite())
-      return core::Status::invalid_argument("scenario '" + o.name + "': GNSS bias segment " + std::to_string(k) +
+      return core::Status::invalid_argument("scenario '" + o.name + "': GNSS bias segment " + core::to_text(k) +
                                             " needs t_end_s > t_begin_s and a finite bias (t " +
-                                            std::to_string(seg.t_begin_s) + " .. " + std::to_string(seg.t_end_s) + " s)");
+                                            core::to_text(seg.t_begin_s) + " .. " + core::to_text(seg.t_end_s) + " s)");
   }
   double grid_h0 = 0.0;  // Terrain::kGrid: grid height at the local origin
   if (o.terrain == Terrain::kGrid) {
@@ -229,7 +230,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
                              : core::Result<double>(core::Status::invalid_argument("not finite"));
     if (!h0.ok())
       return core::Status::out_of_domain("scenario '" + o.name + "': terrain grid origin (E, N) = (" +
-                                         std::to_string(e0.x()) + ", " + std::to_string(e0.y()) +
+                                         core::to_text(e0.x()) + ", " + core::to_text(e0.y()) +
                                          ") m under the block centre: " + h0.status().message());
     grid_h0 = *h0;
   }
@@ -325,7 +326,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       Eigen::Matrix3d m_from_b;
       pose_at(s, tau, x0, m_from_b);
       method::Image im;
-      im.id = "img" + std::to_string(sim.truth.images.size());
+      im.id = "img" + core::to_text(sim.truth.images.size());
       im.camera = 0;
       im.strip = s.id;
       const double t_exp = t_start + tau;
@@ -425,16 +426,16 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     method::ObjectPoint p;
     p.role = role;
     const char* prefix = role == method::PointRole::kTie ? "t" : role == method::PointRole::kControl ? "gcp" : "chp";
-    p.id = prefix + std::to_string(sim.truth.points.size());
+    p.id = prefix + core::to_text(sim.truth.points.size());
     auto z = detail::terrain_height(o, grid_h0, x, y);
     if (!z.ok() || !(*z < lowest_flight)) {
       if (terrain_error.ok()) {
         const Eigen::Vector2d e0 = terrain_grid_origin(o);
         terrain_error = core::Status::out_of_domain(
             "scenario '" + o.name + "': " + (role == method::PointRole::kTie ? "tie" : role == method::PointRole::kControl ? "control" : "check") +
-            " point " + p.id + " at local (" + std::to_string(x) + ", " + std::to_string(y) + ") m" +
-            (o.terrain == Terrain::kGrid ? " = grid (" + std::to_string(e0.x() + x) + ", " + std::to_string(e0.y() + y) + ")" : std::string()) +
-            ": " + (z.ok() ? "terrain " + std::to_string(*z) + " m reaches the flight height " + std::to_string(lowest_flight) + " m"
+            " point " + p.id + " at local (" + core::to_text(x) + ", " + core::to_text(y) + ") m" +
+            (o.terrain == Terrain::kGrid ? " = grid (" + core::to_text(e0.x() + x) + ", " + core::to_text(e0.y() + y) + ")" : std::string()) +
+            ": " + (z.ok() ? "terrain " + core::to_text(*z) + " m reaches the flight height " + core::to_text(lowest_flight) + " m"
                            : z.status().message() + "; the block footprint must lie inside the grid (move the grid origin or shrink the area)"));
       }
       return;

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve/covariance.hpp"
 #include "iso/solve/manifold.hpp"
 #include "iso/solve/options.hpp"
@@ -103,12 +104,12 @@ core::Result<SnoopingResult> data_snooping(Problem& problem, const Backend& back
     out.last_summary = solve(problem, backend);
     if (!out.last_summary.usable()) {
       core::Status s = out.last_summary.status;
-      return s.with_context("data_snooping cycle " + std::to_string(cycle));
+      return s.with_context("data_snooping cycle " + core::to_text(cycle));
     }
     auto stats = statistics(problem, options.statistics);
     if (!stats.ok()) {
       core::Status s = stats.status();
-      return s.with_context("data_snooping cycle " + std::to_string(cycle));
+      return s.with_context("data_snooping cycle " + core::to_text(cycle));
     }
     out.statistics = std::move(*stats);
     out.cycles = cycle;
@@ -169,7 +170,7 @@ core::Result<SnoopingResult> data_snooping(Problem& problem, const Backend& back
     }
     for (const auto& c : cand) {
       if (static_cast<int>(out.rejected.size()) >= options.max_rejections)
-        return core::Status::not_converged("data_snooping: more than " + std::to_string(options.max_rejections) +
+        return core::Status::not_converged("data_snooping: more than " + core::to_text(options.max_rejections) +
                                            " rejections; the stochastic model or the data are inconsistent");
       problem.set_residual_active(c.residual, false).ignore();
       out.rejected.push_back(c);

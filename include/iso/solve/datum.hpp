@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::solve {
 
@@ -59,7 +60,7 @@ core::Result<Eigen::MatrixXd> similarity_null_space(const std::vector<Eigen::Vec
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
     if (!points_m[static_cast<std::size_t>(i)].allFinite())
-      return core::Status::invalid_argument("datum null space: point " + std::to_string(i) + " is not finite");
+      return core::Status::invalid_argument("datum null space: point " + core::to_text(i) + " is not finite");
     c += points_m[static_cast<std::size_t>(i)];
   }
   c /= n;
@@ -97,22 +98,22 @@ core::Result<Eigen::MatrixXd> s_transform(const Eigen::MatrixXd& Q, const Eigen:
                                           const Eigen::VectorXd& datum_weights) {
   const Eigen::Index n = Q.rows();
   if (Q.cols() != n || G.rows() != n || datum_weights.size() != n)
-    return core::Status::invalid_argument("s_transform: Q is " + std::to_string(Q.rows()) + " x " +
-                                          std::to_string(Q.cols()) + ", G has " + std::to_string(G.rows()) +
-                                          " rows, " + std::to_string(datum_weights.size()) +
+    return core::Status::invalid_argument("s_transform: Q is " + core::to_text(Q.rows()) + " x " +
+                                          core::to_text(Q.cols()) + ", G has " + core::to_text(G.rows()) +
+                                          " rows, " + core::to_text(datum_weights.size()) +
                                           " datum weights (all must be the number of parameters)");
   if (!Q.allFinite() || !G.allFinite()) return core::Status::invalid_argument("s_transform: Q or G is not finite");
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(datum_weights[i] >= 0) || !std::isfinite(datum_weights[i]))
-      return core::Status::invalid_argument("s_transform: datum weight " + std::to_string(i) + " = " +
-                                            std::to_string(datum_weights[i]) + " (must be finite and >= 0)");
+      return core::Status::invalid_argument("s_transform: datum weight " + core::to_text(i) + " = " +
+                                            core::to_text(datum_weights[i]) + " (must be finite and >= 0)");
   const Eigen::MatrixXd GtE = G.transpose() * datum_weights.asDiagonal();
   const Eigen::MatrixXd M = GtE * G;
   Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
   const double mmax = M.diagonal().cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-10 * mmax))
     return core::Status::rank_deficient("s_transform: the datum points do not define the datum (G^T E G of the " +
-                                        std::to_string(G.cols()) +
+                                        core::to_text(G.cols()) +
                                         " datum parameters is singular: too few datum points, or all on a line)");
   const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(n, n) - G * ldlt.solve(GtE);
   Eigen::MatrixXd QE = S * Q * S.transpose();
@@ -139,19 +140,19 @@ core::Result<SimilarityTransform> fit_to_datum(const std::vector<Eigen::Vector3d
                                                const std::vector<bool>& is_datum = {}) {
   const std::size_t n = points_m.size();
   if (reference_m.size() != n || (!is_datum.empty() && is_datum.size() != n))
-    return core::Status::invalid_argument("fit_to_datum: " + std::to_string(n) + " points, " +
-                                          std::to_string(reference_m.size()) + " reference points, " +
-                                          std::to_string(is_datum.size()) + " datum flags");
+    return core::Status::invalid_argument("fit_to_datum: " + core::to_text(n) + " points, " +
+                                          core::to_text(reference_m.size()) + " reference points, " +
+                                          core::to_text(is_datum.size()) + " datum flags");
   Eigen::Vector3d cx = Eigen::Vector3d::Zero(), cr = Eigen::Vector3d::Zero();
   int m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!points_m[i].allFinite() || !reference_m[i].allFinite())
-      return core::Status::invalid_argument("fit_to_datum: point " + std::to_string(i) + " is not finite");
+      return core::Status::invalid_argument("fit_to_datum: point " + core::to_text(i) + " is not finite");
     if (!is_datum.empty() && !is_datum[i]) continue;
     cx += points_m[i], cr += reference_m[i], ++m;
   }
   if (m == 0 || (defect.rotation && m < 3))
-    return core::Status::rank_deficient("fit_to_datum: " + std::to_string(m) + " datum points (need " +
+    return core::Status::rank_deficient("fit_to_datum: " + core::to_text(m) + " datum points (need " +
                                         (defect.rotation ? "3 not on a line" : "1") + ")");
   cx /= m, cr /= m;
   SimilarityTransform T;

@@ -20,6 +20,7 @@
 
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve/loss.hpp"
 #include "iso/solve/manifold.hpp"
 #include "iso/solve/observation.hpp"
@@ -99,11 +100,11 @@ class Problem {
     if (data == nullptr) return core::Status::invalid_argument("Problem::add_parameter_block: null data pointer");
     if (info.size <= 0 || info.tangent_size <= 0 || info.tangent_size > info.size)
       return core::Status::invalid_argument("Problem::add_parameter_block: invalid sizes " +
-                                            std::to_string(info.size) + "/" + std::to_string(info.tangent_size));
+                                            core::to_text(info.size) + "/" + core::to_text(info.tangent_size));
     auto it = index_.find(data);
     if (it != index_.end()) {
       if (blocks_[static_cast<std::size_t>(it->second)].info != info)
-        return core::Status::invalid_argument("Problem::add_parameter_block: block #" + std::to_string(it->second) +
+        return core::Status::invalid_argument("Problem::add_parameter_block: block #" + core::to_text(it->second) +
                                               " re-added with a different size or manifold (" +
                                               std::string(core::to_string(info.kind)) + ")");
       return {};
@@ -138,9 +139,9 @@ class Problem {
     auto& b = blocks_[static_cast<std::size_t>(id)];
     for (int i : fixed_tangent_indices)
       if (i < 0 || i >= b.info.tangent_size)
-        return core::Status::invalid_argument("Problem::set_fixed_subset: index " + std::to_string(i) +
-                                              " outside [0, " + std::to_string(b.info.tangent_size) +
-                                              ") of block #" + std::to_string(id));
+        return core::Status::invalid_argument("Problem::set_fixed_subset: index " + core::to_text(i) +
+                                              " outside [0, " + core::to_text(b.info.tangent_size) +
+                                              ") of block #" + core::to_text(id));
     std::sort(fixed_tangent_indices.begin(), fixed_tangent_indices.end());
     fixed_tangent_indices.erase(std::unique(fixed_tangent_indices.begin(), fixed_tangent_indices.end()),
                                 fixed_tangent_indices.end());
@@ -171,13 +172,13 @@ class Problem {
       if (!s.ok()) {
         block_ids_.resize(static_cast<std::size_t>(first));
         return s.with_context("add_residual_block (" + std::string(typeid(O).name()) + ", block " +
-                              std::to_string(k) + ")");
+                              core::to_text(k) + ")");
       }
       block_ids_.push_back(block_id(ptrs[k]));
     }
     if (loss.kind != LossKind::kNone && !(loss.scale > 0.0)) {
       block_ids_.resize(static_cast<std::size_t>(first));
-      return core::Status::invalid_argument("add_residual_block: loss scale " + std::to_string(loss.scale) +
+      return core::Status::invalid_argument("add_residual_block: loss scale " + core::to_text(loss.scale) +
                                             " must be > 0");
     }
     auto it = group_of_type_.find(typeid(O).name());
@@ -209,7 +210,7 @@ class Problem {
   /// Exclude (false) or re-include a residual block (data snooping rejects this way).
   core::Status set_residual_active(ResidualId id, bool active) {
     if (id < 0 || id >= num_residual_blocks())
-      return core::Status::invalid_argument("Problem::set_residual_active: no residual block " + std::to_string(id));
+      return core::Status::invalid_argument("Problem::set_residual_active: no residual block " + core::to_text(id));
     residuals_[static_cast<std::size_t>(id)].active = active;
     return {};
   }
@@ -245,7 +246,7 @@ class Problem {
  private:
   core::Status unknown(const double* data, const char* where) const {
     return core::Status::not_found(std::string("Problem::") + where + ": unknown parameter block at " +
-                                   std::to_string(reinterpret_cast<std::uintptr_t>(data)));
+                                   core::to_text(reinterpret_cast<std::uintptr_t>(data)));
   }
 
   std::vector<ParameterBlock> blocks_;

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve/observation.hpp"
 
 namespace iso::solve {
@@ -34,8 +35,8 @@ class Whitened {
   static core::Result<Whitened> from_sigmas(O obs, const Vector& sigmas) {
     for (int i = 0; i < kNumResiduals; ++i)
       if (!(sigmas[i] > 0.0) || !std::isfinite(sigmas[i]))
-        return core::Status::invalid_argument("Whitened: sigma[" + std::to_string(i) + "] = " +
-                                              std::to_string(sigmas[i]) + " must be finite and > 0");
+        return core::Status::invalid_argument("Whitened: sigma[" + core::to_text(i) + "] = " +
+                                              core::to_text(sigmas[i]) + " must be finite and > 0");
     Matrix W = Matrix::Zero();
     for (int i = 0; i < kNumResiduals; ++i) W(i, i) = 1.0 / sigmas[i];
     return Whitened(std::move(obs), W, true);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/trajectory/trajectory.hpp"
 
 namespace iso::trajectory {
@@ -43,23 +44,23 @@ core::Result<DelayIterationResult> iterate_delay(const Trajectory& trajectory, c
     auto states = trajectory.at_events(t_mark, r.delay_s);
     if (!states.ok()) {
       auto st = states.status();
-      st.with_context("delay iteration pass " + std::to_string(it) + " (dt = " + std::to_string(r.delay_s) + " s)");
+      st.with_context("delay iteration pass " + core::to_text(it) + " (dt = " + core::to_text(r.delay_s) + " s)");
       return st;
     }
     core::Result<double> corr = estimate_correction(*states, r.delay_s);
     if (!corr.ok()) {
       auto st = corr.status();
-      st.with_context("delay iteration pass " + std::to_string(it));
+      st.with_context("delay iteration pass " + core::to_text(it));
       return st;
     }
     if (!std::isfinite(*corr))
-      return core::Status::numerical_failure("delay iteration pass " + std::to_string(it) + ": correction is not finite");
+      return core::Status::numerical_failure("delay iteration pass " + core::to_text(it) + ": correction is not finite");
     r.delay_s += *corr;
     r.iterations = it;
     r.delay_history_s.push_back(r.delay_s);
     if (std::abs(r.delay_s) > options.max_abs_delay_s)
-      return core::Status::numerical_failure("delay iteration diverged: |dt| = " + std::to_string(std::abs(r.delay_s)) +
-                                             " s > " + std::to_string(options.max_abs_delay_s) + " s");
+      return core::Status::numerical_failure("delay iteration diverged: |dt| = " + core::to_text(std::abs(r.delay_s)) +
+                                             " s > " + core::to_text(options.max_abs_delay_s) + " s");
     if (std::abs(*corr) < options.tolerance_s) {
       r.converged = true;
       break;

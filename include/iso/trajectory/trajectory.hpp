@@ -26,6 +26,7 @@
 #include <Eigen/LU>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/trajectory/nav_sample.hpp"
 
@@ -39,14 +40,14 @@ class Trajectory {
   static core::Result<Trajectory> create(std::vector<NavSample> samples) {
     if (samples.size() < 2)
       return core::Status::invalid_argument("a trajectory needs at least 2 samples (got " +
-                                            std::to_string(samples.size()) + ")");
+                                            core::to_text(samples.size()) + ")");
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const NavSample& s = samples[i];
-      const std::string where = "trajectory sample " + std::to_string(i) + " (t = " + std::to_string(s.time_s) + " s)";
+      const std::string where = "trajectory sample " + core::to_text(i) + " (t = " + core::to_text(s.time_s) + " s)";
       if (!std::isfinite(s.time_s)) return core::Status::invalid_argument(where + ": time is not finite");
       if (i > 0 && !(s.time_s > samples[i - 1].time_s))
         return core::Status::invalid_argument(where + ": time not strictly increasing (previous " +
-                                              std::to_string(samples[i - 1].time_s) + " s)");
+                                              core::to_text(samples[i - 1].time_s) + " s)");
       if (!s.position_in_n.allFinite()) return core::Status::invalid_argument(where + ": position is not finite");
       if (s.has_velocity && !s.velocity_in_n.allFinite())
         return core::Status::invalid_argument(where + ": velocity is not finite");
@@ -56,7 +57,7 @@ class Trajectory {
         const double ortho = (s.n_from_b.transpose() * s.n_from_b - Eigen::Matrix3d::Identity()).norm();
         if (!s.n_from_b.allFinite() || !(ortho < 1e-6) || !(s.n_from_b.determinant() > 0))
           return core::Status::invalid_argument(where + ": attitude is not a proper rotation (|R^T R - I| = " +
-                                                std::to_string(ortho) + ")");
+                                                core::to_text(ortho) + ")");
       }
       for (const auto* sig : {&s.sigma_position_m, &s.sigma_velocity_mps, &s.sigma_attitude_rad,
                               &s.sigma_angular_rate_radps})
@@ -64,7 +65,7 @@ class Trajectory {
           const double v = (*sig)[k];
           if (!std::isnan(v) && !(std::isfinite(v) && v > 0))
             return core::Status::invalid_argument(where + ": sigma must be > 0 or absent (value " +
-                                                  std::to_string(v) + ")");
+                                                  core::to_text(v) + ")");
         }
     }
     Trajectory t;
@@ -80,8 +81,8 @@ class Trajectory {
   /// out_of_domain naming t and the covered interval (no extrapolation).
   core::Result<NavSample> at(double t) const {
     if (!std::isfinite(t) || t < start_time() || t > end_time())
-      return core::Status::out_of_domain("time " + std::to_string(t) + " s outside the trajectory [" +
-                                         std::to_string(start_time()) + ", " + std::to_string(end_time()) + "] s");
+      return core::Status::out_of_domain("time " + core::to_text(t) + " s outside the trajectory [" +
+                                         core::to_text(start_time()) + ", " + core::to_text(end_time()) + "] s");
     auto it = std::upper_bound(samples_.begin(), samples_.end(), t,
                                [](double v, const NavSample& s) { return v < s.time_s; });
     std::size_t i1 = static_cast<std::size_t>(it - samples_.begin());
@@ -99,7 +100,7 @@ class Trajectory {
       auto s = at(t_mark[k] + delay_s);
       if (!s.ok()) {
         auto st = s.status();
-        st.with_context("camera event " + std::to_string(k));
+        st.with_context("camera event " + core::to_text(k));
         return st;
       }
       out.push_back(std::move(*s));

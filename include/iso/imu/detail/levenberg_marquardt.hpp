@@ -12,6 +12,7 @@
 #include <string>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 
 namespace iso::imu::detail {
 
@@ -62,8 +63,8 @@ core::Result<LmResult> levenberg_marquardt(const LmFunctor& f, Eigen::VectorXd p
     return core::Status::numerical_failure(what + ": residuals not finite at the initial parameters");
   const int n = static_cast<int>(r.size()), u = static_cast<int>(p.size());
   if (n <= u)
-    return core::Status::rank_deficient(what + ": " + std::to_string(n) + " residuals for " + std::to_string(u) +
-                                        " parameters (need more than " + std::to_string(u) + ")");
+    return core::Status::rank_deficient(what + ": " + core::to_text(n) + " residuals for " + core::to_text(u) +
+                                        " parameters (need more than " + core::to_text(u) + ")");
   LmResult out;
   out.num_residuals = n;
   double cost = 0.5 * r.squaredNorm();

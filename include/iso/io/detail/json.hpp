@@ -16,6 +16,7 @@
 
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/io/detail/text.hpp"
 
 namespace iso::io::detail {
@@ -130,7 +131,7 @@ struct JsonReaderT {
     const Json& v = j.at(key);
     if (!v.is_number_integer()) return error(p, &v, std::string("expected an integer, got ") + type_name(v));
     const auto x = v.get<long long>();
-    if (x < lo || x > hi) return error(p, &v, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (x < lo || x > hi) return error(p, &v, "must be in [" + core::to_text(lo) + ", " + core::to_text(hi) + "]");
     *out = static_cast<int>(x);
     return {};
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/method/detail/nearest_rotation.hpp"
 
 namespace iso::method::detail {
@@ -39,7 +40,7 @@ core::Result<Eigen::Matrix3d> homography_dlt(const std::vector<Eigen::Vector2d>&
                                              const std::vector<Eigen::Vector2d>& image) {
   const int n = static_cast<int>(plane.size());
   if (n < 4 || image.size() != plane.size())
-    return core::Status::invalid_argument("homography: " + std::to_string(n) + " point pairs, at least 4 needed");
+    return core::Status::invalid_argument("homography: " + core::to_text(n) + " point pairs, at least 4 needed");
   const Eigen::Matrix3d ts = normalising_similarity<2>(plane), td = normalising_similarity<2>(image);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 9);
   for (int i = 0; i < n; ++i) {
@@ -68,7 +69,7 @@ core::Result<Eigen::Matrix<double, 3, 4>> projection_dlt(const std::vector<Eigen
                                                          const std::vector<Eigen::Vector2d>& image) {
   const int n = static_cast<int>(object.size());
   if (n < 6 || image.size() != object.size())
-    return core::Status::invalid_argument("projection DLT: " + std::to_string(n) + " points, at least 6 needed");
+    return core::Status::invalid_argument("projection DLT: " + core::to_text(n) + " points, at least 6 needed");
   const Eigen::Matrix4d ts = normalising_similarity<3>(object);
   const Eigen::Matrix3d td = normalising_similarity<2>(image);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 12);
@@ -100,7 +101,7 @@ template <class Lazy = void>
 core::Result<Eigen::Matrix3d> intrinsics_from_projection(const Eigen::Matrix<double, 3, 4>& p) {
   const Eigen::Matrix3d m = p.leftCols<3>();
   if (!(m.determinant() > 0))
-    return core::Status::numerical_failure("projection DLT: det(M) = " + std::to_string(m.determinant()) +
+    return core::Status::numerical_failure("projection DLT: det(M) = " + core::to_text(m.determinant()) +
                                            " <= 0 (mirrored or degenerate configuration)");
   Eigen::LLT<Eigen::Matrix3d> llt((m * m.transpose()).inverse());
   if (llt.info() != Eigen::Success) return core::Status::numerical_failure("projection DLT: M Mᵀ not positive definite");
