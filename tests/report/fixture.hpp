@@ -116,7 +116,10 @@ inline method::OrientationResult hand_result() {
   for (auto& e : r.eo_precision) {
     e.sigma_x0_m = Eigen::Vector3d(0.01, 0.01, 0.02);
     e.sigma_w_rad = Eigen::Vector3d::Constant(1e-4);
+    e.covariance_w_rad2 = Eigen::Matrix3d::Identity() * 1e-8;
+    e.sigma_opk_rad = Eigen::Vector3d(1e-4, 2e-4, 3e-4);
   }
+  r.eo_precision[2].sigma_opk_rad.x() = std::numeric_limits<double>::quiet_NaN();  // gimbal lock: left out
   r.notes = {"2 tie points with fewer than 2 rays excluded (§4.11.1)"};
   return r;
 }

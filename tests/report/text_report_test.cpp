@@ -47,6 +47,9 @@ TEST_CASE("text report: Markdown tables carry the closed-form numbers of the han
   CHECK(has(md, "| 1     | image_point |     5 |  img1 |    t7 |         1 | 4.20 |"));
   CHECK(has(md, "| RMS of aerial position residuals (n=3) | 0.138 | 0.016 | 0.000 |"));
   CHECK(has(md, "| Mean precision on object points (n=2)  | 0.020 | 0.015 | 0.020 |"));
+  // 2 of 3 images (the third has no omega-phi-kappa): 1e-4 / 2e-4 / 3e-4 rad in degrees
+  CHECK(has(md, "Mean EO precision over 2 images: X0 / Y0 / Z0 0.010 / 0.010 / 0.020 m, omega / phi / kappa "
+                "0.0057 / 0.0115 / 0.0172 deg"));
   CHECK(has(md, "| Poorest precision on object points     | 0.030 | 0.020 | 0.030 |"));
   CHECK(has(md, "| Poorest precision on control points    | 0.001 | 0.002 | 0.004 |"));
   CHECK(has(md, "- 2 tie points with fewer than 2 rays excluded"));

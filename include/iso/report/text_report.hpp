@@ -262,17 +262,18 @@ std::string text_report(const method::OrientationResult& r, const TextReportOpti
     if (!r.eo_precision.empty()) {
       Eigen::Vector3d sx = Eigen::Vector3d::Zero(), sw = Eigen::Vector3d::Zero();
       int n = 0;
-      for (const auto& e : r.eo_precision) {
-        if (!e.sigma_x0_m.allFinite() || !e.sigma_w_rad.allFinite()) continue;
+      for (const auto& e : r.eo_precision) {  // images with estimated EO and omega-phi-kappa defined
+        if (!e.sigma_x0_m.allFinite() || !e.sigma_opk_rad.allFinite() || !(e.sigma_x0_m.maxCoeff() > 0)) continue;
         sx += e.sigma_x0_m;
-        sw += e.sigma_w_rad;
+        sw += e.sigma_opk_rad;
         ++n;
       }
       if (n > 0) {
         sx /= n;
         sw /= n;
-        w.para(fmt("Mean EO precision over %d images: X0 %.3f / %.3f / %.3f m, attitude %.4f / %.4f / %.4f deg", n,
-                   sx.x(), sx.y(), sx.z(), kRadToDeg * sw.x(), kRadToDeg * sw.y(), kRadToDeg * sw.z()));
+        w.para(fmt("Mean EO precision over %d images: X0 / Y0 / Z0 %.3f / %.3f / %.3f m, omega / phi / kappa "
+                   "%.4f / %.4f / %.4f deg", n, sx.x(), sx.y(), sx.z(), kRadToDeg * sw.x(), kRadToDeg * sw.y(),
+                   kRadToDeg * sw.z()));
       }
     }
   }
