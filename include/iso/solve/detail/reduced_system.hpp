@@ -11,12 +11,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "iso/core/status.hpp"
 #include "iso/solve/detail/buffer.hpp"
+#include "iso/solve/detail/dense_factor.hpp"
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/linear.hpp"
@@ -47,13 +47,14 @@ class ReducedSystemT {
     vinv_.assign(static_cast<std::size_t>(o), 0.0);
     ge_.assign(static_cast<std::size_t>(st.n_dim - st.nf_dim), 0.0);
   }
-  ReducedSystemT(const ReducedSystemT&) = delete;  // llt_ refers to l_
+  ReducedSystemT(const ReducedSystemT&) = delete;
   ReducedSystemT& operator=(const ReducedSystemT&) = delete;
 
   /// Build S and the reduced gradient for N + diag(D) from the linearisation.
   void build(const Linearization& lin, const Vec& D, int threads) {
     const int ne = st_.num_vars - st_.num_f;
     const int nt = std::max(1, threads);
+    threads_ = nt;  // the dense factorisation, solves and selected inversion use as many
     bufs_.resize(static_cast<std::size_t>(nt - 1));
     for (auto& b : bufs_) b.assign(s_.size(), 0.0);
     std::fill(s_.begin(), s_.end(), 0.0);
@@ -80,6 +81,11 @@ class ReducedSystemT {
         eliminate<2, 3, 6>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
       else if (fixed233)
         eliminate<2, 3, 3>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (st_.uniform_e == 3 && st_.uniform_f == 3)  // aerial blocks with 3-row control-point residuals
+        eliminate<Eigen::Dynamic, 3, 3>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)], gred[static_cast<std::size_t>(t)]);
+      else if (st_.uniform_e == 3)  // points, mixed kept blocks
+        eliminate<Eigen::Dynamic, 3, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
+                                                     gred[static_cast<std::size_t>(t)]);
       else
         eliminate<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(lin, D, b, e, buf(t), gf[static_cast<std::size_t>(t)],
                                                                   gred[static_cast<std::size_t>(t)]);
@@ -134,10 +140,8 @@ class ReducedSystemT {
       const std::size_t nn = static_cast<std::size_t>(st_.nf_dim) * static_cast<std::size_t>(st_.nf_dim);
       if (l_.size() != nn) l_.resize(nn);
       std::copy(s_.begin(), s_.begin() + static_cast<std::ptrdiff_t>(nn), l_.begin());
-      Eigen::Map<Eigen::MatrixXd> lm(l_.data(), st_.nf_dim, st_.nf_dim);
-      llt_.reset();
-      llt_.emplace(lm);
-      if (llt_->info() != Eigen::Success) return core::Status::rank_deficient("reduced normal equations are not positive definite");
+      dense_ok_ = dense_cholesky(l_.data(), st_.nf_dim, threads_);  // blocked, parallel (dense_factor.hpp)
+      if (!dense_ok_) return core::Status::rank_deficient("reduced normal equations are not positive definite");
       return {};
     }
     if (!sparse_ready_) {
@@ -181,7 +185,11 @@ class ReducedSystemT {
   Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& B, int* iterations = nullptr, int max_it = 500,
                                 double tol = 1e-9) const {
     if (st_.nf_dim == 0) return Eigen::MatrixXd(0, B.cols());
-    if (solver_ == linear::ReducedSolver::kDense) return llt_->solve(B);
+    if (solver_ == linear::ReducedSolver::kDense) {
+      Eigen::MatrixXd X = B;
+      dense_cholesky_solve_in_place(l_.data(), st_.nf_dim, X, threads_);
+      return X;
+    }
     if (solver_ == linear::ReducedSolver::kSparse) return ldlt_.solve(B);
     Eigen::MatrixXd X(B.rows(), B.cols());
     int it_total = 0;
@@ -208,7 +216,7 @@ class ReducedSystemT {
       if (solver_ == linear::ReducedSolver::kDense) {
         auto head = dx.head(st_.nf_dim);
         head = -rhs_;
-        llt_->solveInPlace(head);
+        dense_cholesky_solve_in_place(l_.data(), st_.nf_dim, head, threads_);
       } else {
         Eigen::MatrixXd b = -rhs_;
         dx.head(st_.nf_dim) = solve_reduced(b, &linear_iterations, max_it, tol).col(0);
@@ -266,22 +274,14 @@ class ReducedSystemT {
     const Idx n = st_.nf_dim;
     if (n == 0) return out;
     if (solver_ == linear::ReducedSolver::kDense) {
-      // the same recurrence on the dense factor S = L Lᵀ, by column blocks of kB from the last:
-      // U = L_RJ L_JJ⁻¹, Z_RJ = -Z_RR U, Z_JJ = L_JJ⁻ᵀ L_JJ⁻¹ - Uᵀ Z_RJ (GEMM; a third of the
-      // flops of solving S X = I)
-      constexpr Idx kB = 128;
-      const auto& L = llt_->matrixLLT();  // the factor, in place in l_
-      Eigen::MatrixXd X(n, n), Wi, U;
-      for (Idx j0 = ((n - 1) / kB) * kB; j0 >= 0; j0 -= kB) {
-        const Idx nc = std::min(kB, n - j0), r0 = j0 + nc, nr = n - r0;
-        Wi = L.block(j0, j0, nc, nc).template triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(nc, nc));
-        X.block(j0, j0, nc, nc).noalias() = Wi.transpose() * Wi;
-        if (nr == 0) continue;
-        U.noalias() = L.block(r0, j0, nr, nc) * Wi;
-        X.block(r0, j0, nr, nc).noalias() = -(X.block(r0, r0, nr, nr) * U);
-        X.block(j0, r0, nc, nr) = X.block(r0, j0, nr, nc).transpose();
-        X.block(j0, j0, nc, nc).noalias() -= U.transpose() * X.block(r0, j0, nr, nc);
+      // the same recurrence on the dense factor S = L Lᵀ, by column blocks (dense_factor.hpp; the
+      // full inverse), straight into `out` when S is stored dense
+      if (st_.dense) {
+        dense_inverse_from_cholesky(l_.data(), n, out.data(), threads_);
+        return out;
       }
+      Eigen::MatrixXd X(n, n);
+      dense_inverse_from_cholesky(l_.data(), n, X.data(), threads_);
       scatter_on_pattern(X, out);
       return out;
     }
@@ -404,6 +404,9 @@ class ReducedSystemT {
   }
   /// W block (f var a at nb position p of e block j): ta x te, row-major (a copy: when every
   /// residual of an e block has one f block, W = Fᵀ E is recomputed from the Jacobians, not stored).
+  /// The stored W block of neighbour entry p (row-major tsize(a) x te), or nullptr when W is not
+  /// stored (single-slot structure: use w_block).
+  const double* w_data(int p) const { return single_slot_ ? nullptr : w_.data() + st_.w_offset[static_cast<std::size_t>(p)]; }
   RowMat w_block(int p) const {
     const int a = st_.e_nb[static_cast<std::size_t>(p)];
     int j = static_cast<int>(std::upper_bound(st_.e_nb_begin.begin(), st_.e_nb_begin.end(), p) - st_.e_nb_begin.begin()) - 1;
@@ -877,7 +880,9 @@ class ReducedSystemT {
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
   BigVector<double> l_;  // dense: the Cholesky factor (in place of a copy of S)
-  std::optional<Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower>> llt_;
+  bool dense_ok_ = false;  // dense: l_ holds the factor of the last factorize()
+  int threads_ = 1;        // of the last build
+
   Eigen::SparseMatrix<double> sp_;
   std::vector<Idx> sp_map_;
 #ifdef ISO_HAVE_CHOLMOD

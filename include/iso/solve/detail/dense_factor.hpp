@@ -1,0 +1,90 @@
+#pragma once
+// Dense Cholesky factorisation S = L Lᵀ and the inverse S⁻¹ from L, blocked, with the level-3 work
+// (triangular panel solves, trailing updates, products with the inverse) split over threads in
+// fixed tiles: every tile is one product of fixed shape, so the result is the same for every thread
+// count. Private to module solve (the dense reduced camera system).
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+
+#include "iso/solve/detail/parallel.hpp"
+
+namespace iso::solve::detail {
+
+inline constexpr Eigen::Index kDensePanel = 128;  // columns per panel of the factorisation / inverse
+inline constexpr Eigen::Index kDenseTile = 128;   // rows or columns per parallel tile
+
+/// Right-looking blocked Cholesky in place on the lower triangle of the column-major n x n matrix at
+/// `a` (the strict upper triangle is neither read nor kept meaningful): per panel of kDensePanel
+/// columns, the diagonal block L11 (Eigen's LLT), the panel below L21 = A21 L11⁻ᵀ (row tiles) and
+/// the trailing update A22 -= L21 L21ᵀ (lower part, column tiles, widest first). False on a
+/// non-positive pivot (the matrix is not positive definite).
+template <class Scalar>
+bool dense_cholesky(Scalar* a, Eigen::Index n, int threads) {
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  Eigen::Map<Mat> A(a, n, n);
+  for (Eigen::Index k0 = 0; k0 < n; k0 += kDensePanel) {
+    const Eigen::Index kb = std::min(kDensePanel, n - k0), r0 = k0 + kb, nr = n - r0;
+    Eigen::Ref<Mat> A11 = A.block(k0, k0, kb, kb);
+    Eigen::LLT<Eigen::Ref<Mat>, Eigen::Lower> llt(A11);
+    if (llt.info() != Eigen::Success) return false;
+    if (nr == 0) break;
+    const auto L11 = A.block(k0, k0, kb, kb);
+    parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
+      L11.transpose().template triangularView<Eigen::Upper>().template solveInPlace<Eigen::OnTheRight>(
+          A.block(r0 + b, k0, e - b, kb));
+    });
+    // tile [b, e): columns r0 + b .. r0 + e of the trailing matrix, rows from r0 + b down (the
+    // upper part of the diagonal square is updated too, never read)
+    parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
+      const Eigen::Index c0 = r0 + b, w = e - b, h = n - c0;
+      A.block(c0, c0, h, w).noalias() -= A.block(c0, k0, h, kb) * A.block(c0, k0, w, kb).transpose();
+    });
+  }
+  return true;
+}
+
+/// X = S⁻¹ (full symmetric, column-major n x n at `x`) from the factor of dense_cholesky (lower
+/// triangle at `l`), by panels J of kDensePanel columns from the last, with R the rows below J:
+///   U = L_RJ L_JJ⁻¹,  X_RJ = -X_RR U,  X_JJ = L_JJ⁻ᵀ L_JJ⁻¹ - Uᵀ X_RJ
+/// (the Takahashi recurrence in blocks; about 2/3 n³ flops). X_RJ and U in row tiles, the update of
+/// X_JJ in column tiles.
+template <class Scalar>
+void dense_inverse_from_cholesky(const Scalar* l, Eigen::Index n, Scalar* x, int threads) {
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  Eigen::Map<const Mat> L(l, n, n);
+  Eigen::Map<Mat> X(x, n, n);
+  Mat Wi, U;
+  if (n == 0) return;
+  for (Eigen::Index j0 = ((n - 1) / kDensePanel) * kDensePanel; j0 >= 0; j0 -= kDensePanel) {
+    const Eigen::Index nc = std::min(kDensePanel, n - j0), r0 = j0 + nc, nr = n - r0;
+    Wi = L.block(j0, j0, nc, nc).template triangularView<Eigen::Lower>().solve(Mat::Identity(nc, nc));
+    X.block(j0, j0, nc, nc).noalias() = Wi.transpose() * Wi;
+    if (nr == 0) continue;
+    U.resize(nr, nc);
+    parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
+      U.middleRows(b, e - b).noalias() = L.block(r0 + b, j0, e - b, nc) * Wi;
+    });
+    parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
+      X.block(r0 + b, j0, e - b, nc).noalias() = -(X.block(r0 + b, r0, e - b, nr) * U);
+    });
+    X.block(j0, r0, nc, nr) = X.block(r0, j0, nr, nc).transpose();
+    parallel_chunks(threads, static_cast<int>(nc), 32, [&](int, int b, int e) {
+      X.block(j0, j0 + b, nc, e - b).noalias() -= U.transpose() * X.block(r0, j0 + b, nr, e - b);
+    });
+  }
+}
+
+/// B := S⁻¹ B with the factor of dense_cholesky (two triangular solves; column tiles of 32).
+template <class Scalar, class Derived>
+void dense_cholesky_solve_in_place(const Scalar* l, Eigen::Index n, Eigen::MatrixBase<Derived>& B, int threads) {
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  Eigen::Map<const Mat> L(l, n, n);
+  parallel_chunks(threads, static_cast<int>(B.cols()), 32, [&](int, int b, int e) {
+    auto Bc = B.middleCols(b, e - b);
+    L.template triangularView<Eigen::Lower>().solveInPlace(Bc);
+    L.transpose().template triangularView<Eigen::Upper>().solveInPlace(Bc);
+  });
+}
+
+}  // namespace iso::solve::detail
