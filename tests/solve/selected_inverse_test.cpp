@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <tuple>
@@ -52,12 +53,16 @@ struct Block {
   Problem p;
 };
 
-// 3 strips x 8 stations at 100 m, points on the ground seen by the stations within 70 m.
-void build(Block& b) {
-  for (int s = 0; s < 3; ++s)
+// `strips` strips x 8 stations at 100 m, points on the ground seen by the stations within 70 m.
+void build(Block& b, int strips = 3) {
+  for (int s = 0; s < strips; ++s)
     for (int i = 0; i < 8; ++i) b.stations.push_back({20.0 * i, 40.0 * s, 100.0 + 0.5 * i});
-  for (int y = -1; y < 10; ++y)
-    for (int x = -1; x < 18; ++x) b.points.push_back({9.0 * x + 0.3 * (y % 3), 9.0 * y, 0.7 * std::sin(0.3 * x)});
+  // 3 strips: points also just outside the stations; more strips: inside only (the outer points
+  // of a long block are seen by few, nearly collinear stations: near-singular point blocks)
+  const int y0 = strips == 3 ? -1 : 0, y1 = strips == 3 ? 10 : (40 * (strips - 1)) / 9 + 1;
+  const int x0 = strips == 3 ? -1 : 0, x1 = strips == 3 ? 18 : 16;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) b.points.push_back({9.0 * x + 0.3 * (y % 3), 9.0 * y, 0.7 * std::sin(0.3 * x)});
   const std::array<double, 3> g_true{0.12, -0.18, 0.04};
   for (std::size_t s = 0; s < b.stations.size(); ++s)
     for (std::size_t i = 0; i < b.points.size(); ++i) {
@@ -130,5 +135,51 @@ TEST_CASE("selected inversion of the reduced system gives the marginal covarianc
   auto mc = marginal_covariances(b.p, req, sparse);
   REQUIRE(mc.ok());
   CHECK(((*mc)[0] - cs->marginal[0]).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("dense selected inversion over several panels and threads gives the marginals of the joint covariance") {
+  // 12 strips x 8 stations + g = 291 kept unknowns: three panels of the blocked dense factor and
+  // inverse (dense_factor.hpp), with 1 and 2 threads
+  Block b;
+  build(b, 12);
+  SolverOptions so;
+  so.num_threads = 2;
+  REQUIRE(solve(b.p, LevenbergMarquardt<linear::SchurDense>{so}).usable());
+  std::vector<const double*> req;
+  for (const auto& s : b.stations) req.push_back(s.data());
+  req.push_back(b.g.data());
+  for (std::size_t i = 0; i < b.points.size(); i += 7) req.push_back(b.points[i].data());
+  CovarianceOptions sparse;
+  sparse.dense_limit = 0;
+  auto joint = covariance(b.p, req, sparse);  // column solves of the sparse factor: independent of the dense code
+  REQUIRE(joint.ok());
+  CovarianceOptions dense1, dense2;
+  dense1.dense_limit = dense2.dense_limit = 1000000;
+  dense2.num_threads = 2;
+  const std::vector<const double*> named = {b.g.data(), b.stations[30].data()};
+  auto c1 = covariances(b.p, named, req, dense1);
+  auto c2 = covariances(b.p, named, req, dense2);
+  auto c2_again = covariances(b.p, named, req, dense2);
+  REQUIRE(c1.ok());
+  REQUIRE(c2.ok());
+  REQUIRE(c2_again.ok());
+  REQUIRE(c1->marginal.size() == req.size());
+  double worst = 0, worst2 = 0;
+  for (std::size_t i = 0; i < req.size(); ++i) {
+    const Eigen::MatrixXd ref = joint->block(static_cast<int>(i), static_cast<int>(i));
+    REQUIRE(ref.cwiseAbs().maxCoeff() > 0);
+    worst = std::max(worst, (c1->marginal[i] - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
+    worst2 = std::max(worst2, (c2->marginal[i] - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
+    CHECK(c2_again->marginal[i] == c2->marginal[i]);  // a fixed thread count: the same bits
+  }
+  // 2 threads sum S in another order (per-thread buffers): the same to rounding, not the same bits
+  INFO("max relative difference to the sparse column solves: 1 thread ", worst, ", 2 threads ", worst2);
+  CHECK(worst < 1e-9);
+  CHECK(worst2 < 1e-9);
+  CHECK(c2_again->joint.q == c2->joint.q);
+  CHECK((c2->joint.q - c1->joint.q).cwiseAbs().maxCoeff() < 1e-9 * c1->joint.q.cwiseAbs().maxCoeff());
+  auto jn = covariance(b.p, named, sparse);
+  REQUIRE(jn.ok());
+  CHECK((c1->joint.q - jn->q).cwiseAbs().maxCoeff() < 1e-9 * jn->q.cwiseAbs().maxCoeff());
 }
 }  // namespace iso_tests_solve_selected_inverse_test

@@ -64,6 +64,8 @@ namespace detail {
 /// Undamped normal equations at the current values, Schur-reduced and factorised.
 template <class Lazy = void>
 struct NormalSystemT {
+  using M3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  using M3Buffer = std::vector<M3, Eigen::aligned_allocator<M3>>;  // W blocks of one point (marginal3)
   Structure st;
   std::unique_ptr<LinearizationT<Lazy>> lin;
   std::unique_ptr<ReducedSystemT<Lazy>> rs;
@@ -97,19 +99,30 @@ struct NormalSystemT {
     return {};
   }
 
-  /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize).
-  Eigen::MatrixXd inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off) const {
+  /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize): solved for, or
+  /// copied from `zs` = S⁻¹ when that is the full inverse (dense S, inverse_on_pattern).
+  Eigen::MatrixXd inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off,
+                                  const std::vector<double>* zs = nullptr) const {
     int n = 0;
     col_off.assign(static_cast<std::size_t>(st.num_f), -1);
     for (int a : cols) {
       col_off[static_cast<std::size_t>(a)] = n;
       n += st.tsize[static_cast<std::size_t>(a)];
     }
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(st.nf_dim, n);
-    for (int a : cols)
-      for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
-        B(st.offset[static_cast<std::size_t>(a)] + i, col_off[static_cast<std::size_t>(a)] + i) = 1.0;
-    Eigen::MatrixXd X = rs->solve_reduced(B);
+    Eigen::MatrixXd X;
+    if (zs != nullptr && st.dense) {
+      const Eigen::Map<const Eigen::MatrixXd> Z(zs->data(), st.nf_dim, st.nf_dim);
+      X.resize(st.nf_dim, n);
+      for (int a : cols)
+        X.middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) =
+            Z.middleCols(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]);
+    } else {
+      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(st.nf_dim, n);
+      for (int a : cols)
+        for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
+          B(st.offset[static_cast<std::size_t>(a)] + i, col_off[static_cast<std::size_t>(a)] + i) = 1.0;
+      X = rs->solve_reduced(B);
+    }
     // fixed coordinates: zero
     for (Eigen::Index i = 0; i < st.nf_dim; ++i)
       if (st.fixed[static_cast<std::size_t>(i)]) X.row(i).setZero();
@@ -123,7 +136,7 @@ struct NormalSystemT {
   /// Marginal Q of var v (f or e) from S⁻¹ on the pattern of S (`zs`, ReducedSystem::inverse_on_pattern):
   /// Q_aa = (S⁻¹)_aa for a kept block; for an eliminated block j with neighbours p, q and
   /// W_p = N_{f_p e_j}: Q_jj = V_j⁻¹ + V_j⁻¹ (Σ_pq W_pᵀ (S⁻¹)_pq W_q) V_j⁻¹. Fixed coordinates: zero.
-  Eigen::MatrixXd marginal(int v, const std::vector<double>& zs, std::vector<Eigen::MatrixXd>& wbuf) const {
+  Eigen::MatrixXd marginal(int v, const std::vector<double>& zs, std::vector<Eigen::MatrixXd>& wbuf, M3Buffer& w3) const {
     using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     using Blk = Eigen::Map<const RowMat, 0, Eigen::OuterStride<>>;
     const int tv = st.tsize[static_cast<std::size_t>(v)];
@@ -134,7 +147,7 @@ struct NormalSystemT {
       const int j = v - st.num_f;
       const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], n = st.e_nb_begin[static_cast<std::size_t>(j) + 1] - p0;
       if (st.uniform_e == 3 && st.uniform_f == 3) {
-        Q = marginal3(j, zs);
+        Q = marginal3(j, zs, w3);
       } else {
         wbuf.resize(static_cast<std::size_t>(n));
         for (int p = 0; p < n; ++p) wbuf[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);  // once per neighbour
@@ -169,12 +182,15 @@ struct NormalSystemT {
 
   /// `marginal` of eliminated block j when every block has 3 coordinates (points; X0 and w of an
   /// aerial block): fixed-size products, no allocation per pair.
-  Eigen::MatrixXd marginal3(int j, const std::vector<double>& zs) const {
-    using M3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  Eigen::MatrixXd marginal3(int j, const std::vector<double>& zs, M3Buffer& w3) const {
     using Blk = Eigen::Map<const M3, 0, Eigen::OuterStride<>>;
     const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], n = st.e_nb_begin[static_cast<std::size_t>(j) + 1] - p0;
-    std::vector<M3, Eigen::aligned_allocator<M3>> W(static_cast<std::size_t>(n));
-    for (int p = 0; p < n; ++p) W[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);
+    auto& W = w3;  // the caller's (per thread), reused across points
+    W.resize(static_cast<std::size_t>(n));
+    for (int p = 0; p < n; ++p) {
+      if (const double* wd = rs->w_data(p0 + p)) W[static_cast<std::size_t>(p)] = Eigen::Map<const M3>(wd);
+      else W[static_cast<std::size_t>(p)] = rs->w_block(p0 + p);
+    }
     const Idx pp0 = st.e_pair_begin[static_cast<std::size_t>(j)];
     M3 inner = M3::Zero();
     for (int q = 0; q < n; ++q) {
@@ -220,7 +236,9 @@ struct CovarianceColumnsT {
   Eigen::MatrixXd X;
   std::vector<Eigen::MatrixXd> qe;
 
-  core::Status compute(const Problem& problem, const NormalSystemT<Lazy>& ns, const std::vector<const double*>& blocks) {
+  // zs: S⁻¹ on the pattern of S when already computed (used when it is the full inverse)
+  core::Status compute(const Problem& problem, const NormalSystemT<Lazy>& ns, const std::vector<const double*>& blocks,
+                       const std::vector<double>* zs = nullptr) {
     const auto& st = ns.st;
     for (const double* b : blocks) {
       const int id = problem.block_id(b);
@@ -242,7 +260,7 @@ struct CovarianceColumnsT {
     std::vector<int> cols;
     for (int a = 0; a < st.num_f; ++a)
       if (need[static_cast<std::size_t>(a)]) cols.push_back(a);
-    X = ns.inverse_columns(cols, col_off);
+    X = ns.inverse_columns(cols, col_off, zs);
     qe.resize(vars.size());
     for (std::size_t i = 0; i < vars.size(); ++i)
       if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X);
@@ -324,17 +342,28 @@ struct Covariances {
 /// ReducedSystem::inverse_on_pattern; the full inverse only for a dense system): Q_aa for a kept
 /// block, V_j⁻¹ + V_j⁻¹ (Σ_pq W_pᵀ (S⁻¹)_pq W_q) V_j⁻¹ for an eliminated one (Schur path, per point).
 /// The joint part solves S for the columns of its kept blocks (and of the kept blocks observing its
-/// eliminated ones), as `covariance`.
+/// eliminated ones), as `covariance`; with a dense S and marginals requested it copies them from
+/// the full inverse instead (no second set of solves).
 template <class Lazy = void>
 core::Result<Covariances> covariances(const Problem& problem, const std::vector<const double*>& joint,
                                       const std::vector<const double*>& marginal, const CovarianceOptions& options = {}) {
   detail::NormalSystemT<Lazy> ns;
   core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit, options.dense_fill);
   if (!s.ok()) return s.with_context("covariances");
+  std::vector<int> vars;
+  vars.reserve(marginal.size());
+  for (const double* b : marginal) {
+    const int id = problem.block_id(b);
+    if (id < 0) return core::Status::not_found("covariances: unknown parameter block");
+    vars.push_back(ns.st.var_of_block[static_cast<std::size_t>(id)]);
+  }
+  // S⁻¹ on the pattern of S; for a dense S the full inverse, which also gives the joint columns
+  std::vector<double> zs;
+  if (!marginal.empty()) zs = ns.rs->inverse_on_pattern();
   Covariances out;
   if (!joint.empty()) {
     detail::CovarianceColumnsT<Lazy> cc;
-    if (s = cc.compute(problem, ns, joint); !s.ok()) return s;
+    if (s = cc.compute(problem, ns, joint, marginal.empty() ? nullptr : &zs); !s.ok()) return s;
     int n = 0;
     for (std::size_t i = 0; i < joint.size(); ++i) {
       out.joint.blocks.push_back(problem.block_id(joint[i]));
@@ -351,25 +380,18 @@ core::Result<Covariances> covariances(const Problem& problem, const std::vector<
       }
   }
   if (marginal.empty()) return out;
-  std::vector<int> vars;
-  vars.reserve(marginal.size());
-  for (const double* b : marginal) {
-    const int id = problem.block_id(b);
-    if (id < 0) return core::Status::not_found("covariances: unknown parameter block");
-    vars.push_back(ns.st.var_of_block[static_cast<std::size_t>(id)]);
-  }
-  const std::vector<double> zs = ns.rs->inverse_on_pattern();
   out.marginal.resize(marginal.size());
   const int nt = std::max(1, options.num_threads);
   detail::parallel_for(nt, static_cast<int>(marginal.size()), [&](int, int b, int e) {
     std::vector<Eigen::MatrixXd> wbuf;
+    typename detail::NormalSystemT<Lazy>::M3Buffer w3;
     for (int i = b; i < e; ++i) {
       const int v = vars[static_cast<std::size_t>(i)];
       if (v < 0) {
         const int t = problem.parameter_block(problem.block_id(marginal[static_cast<std::size_t>(i)])).info.tangent_size;
         out.marginal[static_cast<std::size_t>(i)] = Eigen::MatrixXd::Zero(t, t);
       } else {
-        out.marginal[static_cast<std::size_t>(i)] = ns.marginal(v, zs, wbuf);
+        out.marginal[static_cast<std::size_t>(i)] = ns.marginal(v, zs, wbuf, w3);
       }
     }
   });
