@@ -11,6 +11,8 @@
 //   Fw1CeresWhole: the same orient() call through the Ceres backend; its sigmas are computed by
 //     iso's covariance code (ceres::Covariance is not used: see the note there), so compare
 //     Fw1IsoWhole with Fw1Ceres (Ceres' solve alone) for the speed-up of the whole adjustment.
+// Every case runs with 1 and 2 threads (/threads:N: the solver's num_threads, for iso also its
+// covariances; for Ceres its solver, the sigmas of Fw1CeresWhole then iso's on as many threads).
 // Counters: images, tie points, image observations, aerial observations, iterations, final cost.
 #include <benchmark/benchmark.h>
 
@@ -48,11 +50,16 @@ iso::method::OrientationConfig config(bool sigmas) {
   return c;
 }
 
-iso::solve::SolverOptions options() {
+iso::solve::SolverOptions options(int threads) {
   iso::solve::SolverOptions o;
   o.max_iterations = 20;
-  o.num_threads = 1;
+  o.num_threads = threads;
   return o;
+}
+
+int threads(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
+void fw1_args(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 
 void block_counters(benchmark::State& state, const iso::method::ImageBlock& block) {
@@ -107,39 +114,40 @@ void run(benchmark::State& state, bool whole, Orient&& orient) {
 
 #ifdef ISO_BENCH_HAVE_EXAMPLE_ORIENT
 void BM_Fw1Iso(benchmark::State& state, const char* backend) {
-  run(state, false, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(false), options()); });
+  run(state, false, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(false), options(threads(state))); });
 }
-BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_dense, "lm-schur-dense")->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_sparse, "lm-schur-sparse")->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_dense, "lm-schur-dense")->Apply(fw1_args);
+BENCHMARK_CAPTURE(BM_Fw1Iso, lm_schur_sparse, "lm-schur-sparse")->Apply(fw1_args);
 
 void BM_Fw1IsoWhole(benchmark::State& state, const char* backend) {
-  run(state, true, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(true), options()); });
+  run(state, true, [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(true), options(threads(state))); });
 }
-BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_dense, "lm-schur-dense")->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_sparse, "lm-schur-sparse")->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_dense, "lm-schur-dense")->Apply(fw1_args);
+BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_sparse, "lm-schur-sparse")->Apply(fw1_args);
 #endif
 
 #ifdef ISO_BENCH_HAVE_CERES
-iso::ceres::Options ceres_options(::ceres::LinearSolverType linear) {
+iso::ceres::Options ceres_options(::ceres::LinearSolverType linear, int threads) {
   iso::ceres::Options co;
-  co.solver = options();
+  co.solver = options(threads);
   co.linear_solver = linear;
   return co;
 }
 void BM_Fw1Ceres(benchmark::State& state, ::ceres::LinearSolverType linear) {
-  const auto co = ceres_options(linear);
+  const auto co = ceres_options(linear, threads(state));
   run(state, false, [&](const iso::method::ImageBlock& b) { return iso::method::orient(b, config(false), iso::ceres::Backend<>{co}); });
 }
-BENCHMARK_CAPTURE(BM_Fw1Ceres, dense_schur, ::ceres::DENSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fw1Ceres, sparse_schur, ::ceres::SPARSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fw1Ceres, dense_schur, ::ceres::DENSE_SCHUR)->Apply(fw1_args);
+BENCHMARK_CAPTURE(BM_Fw1Ceres, sparse_schur, ::ceres::SPARSE_SCHUR)->Apply(fw1_args);
 
 // Ceres' solve, then iso's covariances (ceres::Covariance on this block, 38k parameters with every
 // point block requested, is a sparse QR of the 390k x 38k Jacobian per call: not timed here).
 void BM_Fw1CeresWhole(benchmark::State& state, ::ceres::LinearSolverType linear) {
-  const auto co = ceres_options(linear);
+  const auto co = ceres_options(linear, threads(state));
   run(state, true, [&](const iso::method::ImageBlock& b) { return iso::method::orient(b, config(true), iso::ceres::Backend<>{co}); });
 }
-BENCHMARK_CAPTURE(BM_Fw1CeresWhole, sparse_schur, ::ceres::SPARSE_SCHUR)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fw1CeresWhole, dense_schur, ::ceres::DENSE_SCHUR)->Apply(fw1_args);
+BENCHMARK_CAPTURE(BM_Fw1CeresWhole, sparse_schur, ::ceres::SPARSE_SCHUR)->Apply(fw1_args);
 #endif
 
 }  // namespace

@@ -43,6 +43,7 @@
 #include <limits>
 #include <string>
 #include <utility>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -102,7 +103,7 @@ struct OrientationConfig {
   observation::GyroRelativeModel gyro{};  ///< eq 4.9.2; zero ARW and drift: RSS of absolute sigmas
 
   // Stochastic output (§4.10).
-  bool covariance = true;            ///< sigmas of parameters, EO and points (cofactors via Schur)
+  bool covariance = true;            ///< sigmas of parameters, EO and points (cofactors via Schur; on the backend's solver threads)
   bool redundancy_numbers = true;    ///< r_i per observation (needed by data snooping)
   double correlation_threshold = 0.8;  ///< report |rho| >= this among the named parameters
   /// Ids of images whose EO joins the joint covariance of the named parameters (Tab. 7.7: lever-arm
@@ -291,6 +292,23 @@ void residual_groups(const solve::Problem& problem, const std::vector<ResidualTa
   }
 }
 
+/// The solver threads of a backend: `options.num_threads` (iso's GaussNewton / LevenbergMarquardt),
+/// `options().solver.num_threads` (the Ceres backend), else 1. The covariances use as many.
+template <class B, class = void>
+struct HasOptionsField : std::false_type {};
+template <class B>
+struct HasOptionsField<B, std::void_t<decltype(std::declval<const B&>().options.num_threads)>> : std::true_type {};
+template <class B, class = void>
+struct HasSolverOptions : std::false_type {};
+template <class B>
+struct HasSolverOptions<B, std::void_t<decltype(std::declval<const B&>().options().solver.num_threads)>> : std::true_type {};
+template <class B>
+int backend_threads(const B& backend) {
+  if constexpr (HasOptionsField<B>::value) return std::max(1, backend.options.num_threads);
+  else if constexpr (HasSolverOptions<B>::value) return std::max(1, backend.options().solver.num_threads);
+  else return 1;
+}
+
 /// Named parameters with a-posteriori sigmas and significant correlations (joint covariance of the
 /// small calibration blocks), and EO / object-point precision (marginal covariances).
 template <class Lazy = void>
@@ -300,7 +318,7 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
                               const std::vector<std::string>& bore_prefix, const std::array<double, 1>& dt,
                               const std::vector<V3>& shift, bool use_shift, const std::vector<V3>& drift,
                               const std::vector<std::size_t>& eo_named, const OrientationConfig& config,
-                              OrientationResult& res) {
+                              OrientationResult& res, int threads = 1) {
   const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
   struct Named {
     const double* block;
@@ -355,7 +373,9 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     }
   for (const auto& p : X)
     if (in_problem(p.data())) mb.push_back(p.data());
-  auto cov = solve::covariances(problem, blocks, mb);
+  solve::CovarianceOptions co;
+  co.num_threads = std::max(1, threads);
+  auto cov = solve::covariances(problem, blocks, mb, co);
   if (!cov.ok()) return cov.status();
   if (!blocks.empty()) {
     const solve::Covariance& joint = cov->joint;
@@ -858,7 +878,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   if (config.covariance) {
     const auto t_cov = std::chrono::steady_clock::now();
     core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
-                                       eo_named, config, res);
+                                       eo_named, config, res, detail::backend_threads(backend));
     if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
     res.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
   }
