@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "examples/solve/bal_problem.hpp"
@@ -136,6 +137,43 @@ TEST_CASE("parallel_for_weighted splits into contiguous ranges of about equal co
     CHECK(b == e);
   });
   CHECK(calls == 1);
+}
+
+TEST_CASE("parallel loops share the worker pool: loops from several user threads and nested loops all complete") {
+  // one loop holds the pool at a time; concurrent and nested loops use their own threads (no
+  // deadlock, every item once, the same sums as serial)
+  const int n = 5000, grain = 97;
+  long long expect = 0;
+  for (int i = 0; i < n; ++i) expect += static_cast<long long>(i) * i;
+  std::vector<long long> got(4 * 25, -1);
+  std::vector<std::thread> users;
+  for (int u = 0; u < 4; ++u)
+    users.emplace_back([&, u] {
+      for (int rep = 0; rep < 25; ++rep) {
+        const int threads = 2 + (u + rep) % 3;
+        std::vector<long long> part(static_cast<std::size_t>(detail::num_chunks(n, grain)), 0);
+        detail::parallel_chunks(threads, n, grain, [&](int c, int b, int e) {
+          long long s = 0;
+          for (int i = b; i < e; ++i) s += static_cast<long long>(i) * i;
+          part[static_cast<std::size_t>(c)] = s;
+        });
+        std::vector<long long> per(static_cast<std::size_t>(threads), 0);
+        detail::parallel_for(threads, n, [&](int t, int b, int e) {
+          // nested: a loop inside a loop body
+          std::vector<long long> inner(2, 0);
+          detail::parallel_for(2, e - b, [&](int ti, int ib, int ie) {
+            for (int i = b + ib; i < b + ie; ++i) inner[static_cast<std::size_t>(ti)] += static_cast<long long>(i) * i;
+          });
+          per[static_cast<std::size_t>(t)] = inner[0] + inner[1];
+        });
+        long long a = 0, c = 0;
+        for (long long x : part) a += x;
+        for (long long x : per) c += x;
+        got[static_cast<std::size_t>(u * 25 + rep)] = a == c ? a : -2;
+      }
+    });
+  for (auto& th : users) th.join();
+  for (long long g : got) CHECK(g == expect);
 }
 
 TEST_CASE("huge-page buffers hold their values and large ones are 2 MiB aligned") {

@@ -223,7 +223,7 @@ class ReducedSystemT {
     if (single_slot_) {
       const bool fixed239 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 9;
       const bool fixed236 = st_.uniform_rows == 2 && st_.uniform_e == 3 && st_.uniform_f == 6;
-      parallel_for(threads, ne, [&](int, int b, int e) {
+      parallel_chunks(threads, ne, kPointGrain, [&](int, int b, int e) {
         if (fixed239) back_substitute_single<2, 3, 9>(dx, b, e);
         else if (fixed236) back_substitute_single<2, 3, 6>(dx, b, e);
         else back_substitute_single<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(dx, b, e);
@@ -231,7 +231,7 @@ class ReducedSystemT {
       return;
     }
     const bool fixed33 = st_.uniform_e == 3 && st_.uniform_f == 3;
-    parallel_for(threads, ne, [&](int, int b, int e) {
+    parallel_chunks(threads, ne, kPointGrain, [&](int, int b, int e) {
       if (fixed33) back_substitute_general<3, 3>(dx, b, e);
       else back_substitute_general<Eigen::Dynamic, Eigen::Dynamic>(dx, b, e);
     });
@@ -868,6 +868,7 @@ class ReducedSystemT {
   bool single_slot_ = false;
   std::vector<int> f_slot_, nb_res_;  // single-slot: the f slot of each residual; residual of each nb entry
   std::vector<long long> e_cost_;     // single-slot: prefix sums of the Schur work per e block
+  static constexpr int kPointGrain = 512;  // e blocks per back-substitution chunk (dynamic balance)
   linear::ReducedSolver solver_;
   BigVector<double> s_;
   std::vector<double> w_;
