@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "iso/core/status.hpp"
@@ -47,7 +48,7 @@ class StateT {
     }
   }
   /// From the saved values: x = saved ⊞ dx.
-  void plus_from_saved(const Vec& dx) {
+  void plus_from_saved(const Eigen::Ref<const Vec>& dx) {
     for (int v = 0; v < st_.num_vars; ++v) {
       const auto& pb = p_.parameter_block(st_.block_of_var[static_cast<std::size_t>(v)]);
       manifold_plus(pb.info, saved_.data() + off_[static_cast<std::size_t>(v)], dx.data() + st_.offset[static_cast<std::size_t>(v)], pb.data);
@@ -69,7 +70,7 @@ class StateT {
   const Structure& st_;
   std::vector<int> off_;
   std::size_t n_ = 0;
-  std::vector<double> saved_;
+  BigVector<double> saved_;
 };
 
 /// Rank analysis of the normal equations at the current linearisation (undamped). ok when regular.
@@ -171,7 +172,11 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     if (o.iteration_callback) o.iteration_callback(sum.log.back());
   };
   record(IterationLog{}, Clock::now(), cost, true);  // iteration 0: the initial values
-  const Vec dfix = fixed_diagonal<Lazy>(st);
+  // n-vectors on huge-page memory (BigVec): fixed-coordinate diagonal, damping, scaled step
+  BigVec dfix_buf(st.n_dim, 0.0);
+  for (Idx i = 0; i < st.n_dim; ++i)
+    if (st.fixed[static_cast<std::size_t>(i)]) dfix_buf[i] = 1.0;
+  const Eigen::Map<const Vec> dfix = std::as_const(dfix_buf).map();
   if (st.n_dim == 0) {
     sum.termination = Termination::kConvergence;
     sum.message = "no variable parameters";
@@ -193,13 +198,16 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   double radius = o.initial_trust_region_radius, decrease = 2.0;
   bool relinearized = true;
   // per-iteration vectors, allocated once (a fresh n-vector per iteration costs page faults)
-  Vec D = dfix, dx, step(st.n_dim);
+  BigVec d_buf(st.n_dim, 0.0), step_buf(st.n_dim, 0.0);
+  Eigen::Map<Vec> D = d_buf.map(), step = step_buf.map();
+  D = dfix;
+  Vec dx;
   double gmax = 0.0;
   for (int it = 1; it <= o.max_iterations; ++it) {
     const auto ti = Clock::now();
     IterationLog lg;
     lg.iteration = it;
-    const Vec& sc = lin.scale();
+    const auto sc = lin.scale();
     if (relinearized) {
       if (o.jacobi_scaling && kind == Kind::kLevenbergMarquardt) lin.apply_jacobi_scaling(threads);
       gmax = (lin.gradient().array() / sc.array()).abs().maxCoeff();  // unscaled max |Jᵀ r|
@@ -212,7 +220,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       break;
     }
     if (kind == Kind::kLevenbergMarquardt) {
-      const Vec& cn = lin.column_norms2();
+      const auto cn = lin.column_norms2();
       for (Idx i = 0; i < st.n_dim; ++i)
         if (!st.fixed[static_cast<std::size_t>(i)])
           D[i] = std::clamp(cn[i], o.min_lm_diagonal, o.max_lm_diagonal) / radius;

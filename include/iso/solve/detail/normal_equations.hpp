@@ -28,6 +28,26 @@ namespace iso::solve::detail {
 using Vec = Eigen::VectorXd;
 using Idx = std::ptrdiff_t;
 
+/// An n-vector on huge-page memory (BigVector), used through Eigen maps: the n-vectors of a large
+/// problem (gradient, column norms, scaling, per-thread partials, damping, step) then cost a few
+/// 2 MiB page faults at set-up instead of one 4 KiB fault per page each.
+class BigVec {
+ public:
+  BigVec() = default;
+  explicit BigVec(Idx n, double value = 0.0) : buf_(static_cast<std::size_t>(n), value) {}
+  void assign(Idx n, double value) { buf_.assign(static_cast<std::size_t>(n), value); }
+  Idx size() const noexcept { return static_cast<Idx>(buf_.size()); }
+  double* data() noexcept { return buf_.data(); }
+  const double* data() const noexcept { return buf_.data(); }
+  double& operator[](Idx i) noexcept { return buf_[static_cast<std::size_t>(i)]; }
+  double operator[](Idx i) const noexcept { return buf_[static_cast<std::size_t>(i)]; }
+  Eigen::Map<Vec> map() noexcept { return {buf_.data(), size()}; }
+  Eigen::Map<const Vec> map() const noexcept { return {buf_.data(), size()}; }
+
+ private:
+  BigVector<double> buf_;
+};
+
 /// Static structure of a problem: variable blocks (f first, then eliminated e blocks), active
 /// residuals, Jacobian storage and the block pattern of the reduced system.
 struct Structure {
@@ -299,14 +319,14 @@ class LinearizationT {
   LinearizationT(const Problem& p, const Structure& st) : p_(p), st_(st) {
     r_.resize(static_cast<std::size_t>(st.num_rows));
     jac_.resize(static_cast<std::size_t>(st.jac_size));
-    scale_ = Vec::Ones(st.n_dim);
+    scale_.assign(st.n_dim, 1.0);
     plus_jac_.resize(static_cast<std::size_t>(st.num_vars));
     var_has_fixed_.assign(static_cast<std::size_t>(st.num_vars), 0);
     for (int v = 0; v < st.num_vars; ++v)
       for (int c = 0; c < st.tsize[static_cast<std::size_t>(v)]; ++c)
         if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(v)] + c)]) var_has_fixed_[static_cast<std::size_t>(v)] = 1;
-    g_ = Vec::Zero(st.n_dim);
-    col_norm2_ = Vec::Zero(st.n_dim);
+    g_.assign(st.n_dim, 0.0);
+    col_norm2_.assign(st.n_dim, 0.0);
   }
 
   /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
@@ -451,6 +471,7 @@ class LinearizationT {
   /// Scale every Jacobian column c by 1/(1 + |J_c|) (Ceres' Jacobi scaling).
   void apply_jacobi_scaling(int threads) {
     for (Idx c = 0; c < st_.n_dim; ++c) scale_[c] = 1.0 / (1.0 + std::sqrt(col_norm2_[c]));
+    const double* sc = scale_.data();
     const int nr = static_cast<int>(st_.res_id.size());
     parallel_chunks(threads, nr, kGrain, [&](int, int b, int e) {
       for (int i = b; i < e; ++i) {
@@ -461,7 +482,7 @@ class LinearizationT {
           const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
           double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
           for (int row = 0; row < m; ++row)
-            for (int col = 0; col < ts; ++col) J[row * ts + col] *= scale_[off + col];
+            for (int col = 0; col < ts; ++col) J[row * ts + col] *= sc[off + col];
         }
       }
     });
@@ -473,8 +494,8 @@ class LinearizationT {
   }
 
   /// g = Jᵀ r (tangent, in the current scaling; computed with the Jacobians, scaled with them).
-  const Vec& gradient() const noexcept {
-    return g_;
+  Eigen::Map<const Vec> gradient() const noexcept {
+    return g_.map();
   }
 
   /// ½|r + J dx|² (model cost, current scaling).
@@ -513,8 +534,8 @@ class LinearizationT {
 
   const BigVector<double>& residuals() const noexcept { return r_; }
   const BigVector<double>& jacobian_values() const noexcept { return jac_; }
-  const Vec& column_norms2() const noexcept { return col_norm2_; }
-  const Vec& scale() const noexcept { return scale_; }
+  Eigen::Map<const Vec> column_norms2() const noexcept { return col_norm2_.map(); }
+  Eigen::Map<const Vec> scale() const noexcept { return scale_.map(); }
   bool jacobi_applied() const noexcept { return jacobi_applied_; }
   const Structure& structure() const noexcept { return st_; }
 
@@ -525,13 +546,17 @@ class LinearizationT {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
     if (parts_.size() < 2 * static_cast<std::size_t>(nt)) parts_.resize(2 * static_cast<std::size_t>(nt));
+    for (int t = 1; t < nt; ++t)
+      for (int k = 0; k < 2; ++k)
+        if (parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].size() != st_.n_dim)
+          parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].assign(st_.n_dim, 0.0);
     const double* jac = jac_.data();
     const double* res = r_.data();
     parallel_for(nt, nr, [&](int t, int b, int e) {
-      Vec& n2 = t == 0 ? col_norm2_ : parts_[2 * static_cast<std::size_t>(t)];
-      Vec& g = t == 0 ? g_ : parts_[2 * static_cast<std::size_t>(t) + 1];
-      n2.setZero(st_.n_dim);
-      g.setZero(st_.n_dim);
+      Eigen::Map<Vec> n2 = t == 0 ? col_norm2_.map() : parts_[2 * static_cast<std::size_t>(t)].map();
+      Eigen::Map<Vec> g = t == 0 ? g_.map() : parts_[2 * static_cast<std::size_t>(t) + 1].map();
+      n2.setZero();
+      g.setZero();
       for (int i = b; i < e; ++i) {
         const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
         const double* r = res + st_.row[static_cast<std::size_t>(i)];
@@ -552,10 +577,10 @@ class LinearizationT {
       }
     });
     for (int t = 1; t < nt; ++t) {
-      col_norm2_ += parts_[2 * static_cast<std::size_t>(t)];
-      g_ += parts_[2 * static_cast<std::size_t>(t) + 1];
+      col_norm2_.map() += parts_[2 * static_cast<std::size_t>(t)].map();
+      g_.map() += parts_[2 * static_cast<std::size_t>(t) + 1].map();
     }
-    scale_.setOnes(st_.n_dim);
+    scale_.map().setOnes();
   }
 
   static constexpr int kGrain = 1024;       // residual blocks per chunk
@@ -563,10 +588,10 @@ class LinearizationT {
   const Problem& p_;
   const Structure& st_;
   BigVector<double> r_, jac_;
-  std::vector<std::vector<double>> plus_jac_;
+  BigVector<std::vector<double>> plus_jac_;  // per var (non-Euclidean only filled)
   std::vector<char> var_has_fixed_;
-  std::vector<Vec> parts_;  // per-thread partials (threads 1..), kept across calls
-  Vec col_norm2_, scale_, g_;
+  std::vector<BigVec> parts_;  // per-thread partials (threads 1..), kept across calls
+  BigVec col_norm2_, scale_, g_;
   bool jacobi_applied_ = false;
 };
 

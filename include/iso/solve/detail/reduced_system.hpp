@@ -51,7 +51,7 @@ class ReducedSystemT {
   ReducedSystemT& operator=(const ReducedSystemT&) = delete;
 
   /// Build S and the reduced gradient for N + diag(D) from the linearisation.
-  void build(const Linearization& lin, const Vec& D, int threads) {
+  void build(const Linearization& lin, const Eigen::Ref<const Vec>& D, int threads) {
     const int ne = st_.num_vars - st_.num_f;
     const int nt = std::max(1, threads);
     bufs_.resize(static_cast<std::size_t>(nt - 1));
@@ -607,7 +607,7 @@ class ReducedSystemT {
   }
 
   template <int kR, int kE, int kF>
-  void eliminate_single(const Linearization& lin, const Vec& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
+  void eliminate_single(const Linearization& lin, const Eigen::Ref<const Vec>& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
     using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
     using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
     using MatV = Eigen::Matrix<double, kE, kE, Eigen::RowMajor>;
@@ -726,7 +726,7 @@ class ReducedSystemT {
   }
 
   template <int kR, int kE, int kF>
-  void eliminate(const Linearization& lin, const Vec& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
+  void eliminate(const Linearization& lin, const Eigen::Ref<const Vec>& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
     using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
     using MatF = Eigen::Matrix<double, kR, kF, Eigen::RowMajor>;
     using MatW = Eigen::Matrix<double, kF, kE, Eigen::RowMajor>;
