@@ -146,15 +146,24 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
       return degree[static_cast<std::size_t>(a)] < degree[static_cast<std::size_t>(b)];
     });
     // residuals of each block
-    std::vector<std::vector<int>> res_of(static_cast<std::size_t>(nb));
-    for (int r : st.res_id) {
-      const auto& rb = res[static_cast<std::size_t>(r)];
-      for (int k = 0; k < rb.num_blocks; ++k) res_of[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])].push_back(r);
+    // (CSR in residual order: one allocation instead of one vector per block)
+    std::vector<int> res_of_begin(static_cast<std::size_t>(nb) + 1, 0), res_of(num_slots);
+    for (int b = 0; b < nb; ++b) res_of_begin[static_cast<std::size_t>(b) + 1] = res_of_begin[static_cast<std::size_t>(b)] + degree[static_cast<std::size_t>(b)];
+    {
+      std::vector<int> fill(res_of_begin.begin(), res_of_begin.end() - 1);
+      for (int r : st.res_id) {
+        const auto& rb = res[static_cast<std::size_t>(r)];
+        for (int k = 0; k < rb.num_blocks; ++k)
+          res_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])]++)] = r;
+      }
     }
+    auto residuals_of = [&](int b) {
+      return std::make_pair(res_of.begin() + res_of_begin[static_cast<std::size_t>(b)], res_of.begin() + res_of_begin[static_cast<std::size_t>(b) + 1]);
+    };
     std::vector<char> res_has_e(res.size(), 0);
     for (int b : order) {
       bool ok = true;
-      for (int r : res_of[static_cast<std::size_t>(b)]) ok = ok && !res_has_e[static_cast<std::size_t>(r)];
+      for (auto [it, end] = residuals_of(b); it != end; ++it) ok = ok && !res_has_e[static_cast<std::size_t>(*it)];
       if (!ok) {
         if (blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate)
           return core::Status::invalid_argument("parameter block #" + std::to_string(b) +
@@ -162,7 +171,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
         continue;
       }
       is_e[static_cast<std::size_t>(b)] = 1;
-      for (int r : res_of[static_cast<std::size_t>(b)]) res_has_e[static_cast<std::size_t>(r)] = 1;
+      for (auto [it, end] = residuals_of(b); it != end; ++it) res_has_e[static_cast<std::size_t>(*it)] = 1;
     }
   }
   // variables: f first, then e
@@ -192,7 +201,8 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   // residual slots and Jacobian storage
   const int nr = static_cast<int>(st.res_id.size());
   st.slot_begin.reserve(static_cast<std::size_t>(nr) + 1);
-  std::vector<std::vector<int>> e_res_lists(static_cast<std::size_t>(ne));
+  std::vector<int> e_of_res;  // per active residual: its e block or -1 (lists per e block below)
+  e_of_res.reserve(static_cast<std::size_t>(nr));
   for (int i = 0; i < nr; ++i) {
     const auto& rb = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])];
     st.row.push_back(st.num_rows);
@@ -208,17 +218,35 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
         st.jac_size += static_cast<Idx>(rb.num_residuals) * st.tsize[static_cast<std::size_t>(v)];
         if (v >= st.num_f) {
           e_slot = static_cast<int>(st.slot_var.size()) - 1;
-          e_res_lists[static_cast<std::size_t>(v - st.num_f)].push_back(i);
         }
       } else {
         st.slot_jac.push_back(-1);
       }
     }
     st.res_e_slot.push_back(e_slot);
+    e_of_res.push_back(e_slot >= 0 ? st.slot_var[static_cast<std::size_t>(e_slot)] - st.num_f : -1);
     if (e_slot < 0) st.free_res.push_back(i);
     st.num_rows += rb.num_residuals;
   }
   st.slot_begin.push_back(static_cast<int>(st.slot_var.size()));
+  // residuals of each e block, ascending (CSR)
+  std::vector<int> e_list_begin(static_cast<std::size_t>(ne) + 1, 0), e_list(static_cast<std::size_t>(nr));
+  for (int e : e_of_res)
+    if (e >= 0) ++e_list_begin[static_cast<std::size_t>(e) + 1];
+  for (int j = 0; j < ne; ++j) e_list_begin[static_cast<std::size_t>(j) + 1] += e_list_begin[static_cast<std::size_t>(j)];
+  {
+    std::vector<int> fill(e_list_begin.begin(), e_list_begin.end() - 1);
+    for (int i = 0; i < nr; ++i)
+      if (e_of_res[static_cast<std::size_t>(i)] >= 0) e_list[static_cast<std::size_t>(fill[static_cast<std::size_t>(e_of_res[static_cast<std::size_t>(i)])]++)] = i;
+  }
+  struct IntRange {
+    const int *b, *e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+  };
+  auto e_residuals = [&](int j) {
+    return IntRange{e_list.data() + e_list_begin[static_cast<std::size_t>(j)], e_list.data() + e_list_begin[static_cast<std::size_t>(j) + 1]};
+  };
   // uniform sizes (for the fixed-size Schur kernels)
   for (int v = 0; v < st.num_vars; ++v) {
     int& u = v < st.num_f ? st.uniform_f : st.uniform_e;
@@ -254,7 +282,10 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
   {
     std::size_t pairs = 0, ff = 0;  // upper bounds (reserved once: no regrowth of large arrays)
-    for (const auto& lst : e_res_lists) pairs += lst.size() * (lst.size() + 1) / 2;
+    for (int j = 0; j < ne; ++j) {
+      const std::size_t k = static_cast<std::size_t>(e_list_begin[static_cast<std::size_t>(j) + 1] - e_list_begin[static_cast<std::size_t>(j)]);
+      pairs += k * (k + 1) / 2;
+    }
     for (int i = 0; i < nr; ++i) {
       const std::size_t k = static_cast<std::size_t>(st.slot_begin[static_cast<std::size_t>(i) + 1] - st.slot_begin[static_cast<std::size_t>(i)]);
       ff += k * (k + 1) / 2;
@@ -265,7 +296,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   }
   std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
-    const auto& lst = e_res_lists[static_cast<std::size_t>(j)];
+    const auto lst = e_residuals(j);
     nbs.clear();
     for (int i : lst) {
       st.e_res.push_back(i);
