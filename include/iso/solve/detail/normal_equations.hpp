@@ -28,6 +28,26 @@ namespace iso::solve::detail {
 using Vec = Eigen::VectorXd;
 using Idx = std::ptrdiff_t;
 
+/// An n-vector on huge-page memory (BigVector), used through Eigen maps: the n-vectors of a large
+/// problem (gradient, column norms, scaling, per-thread partials, damping, step) then cost a few
+/// 2 MiB page faults at set-up instead of one 4 KiB fault per page each.
+class BigVec {
+ public:
+  BigVec() = default;
+  explicit BigVec(Idx n, double value = 0.0) : buf_(static_cast<std::size_t>(n), value) {}
+  void assign(Idx n, double value) { buf_.assign(static_cast<std::size_t>(n), value); }
+  Idx size() const noexcept { return static_cast<Idx>(buf_.size()); }
+  double* data() noexcept { return buf_.data(); }
+  const double* data() const noexcept { return buf_.data(); }
+  double& operator[](Idx i) noexcept { return buf_[static_cast<std::size_t>(i)]; }
+  double operator[](Idx i) const noexcept { return buf_[static_cast<std::size_t>(i)]; }
+  Eigen::Map<Vec> map() noexcept { return {buf_.data(), size()}; }
+  Eigen::Map<const Vec> map() const noexcept { return {buf_.data(), size()}; }
+
+ private:
+  BigVector<double> buf_;
+};
+
 /// Static structure of a problem: variable blocks (f first, then eliminated e blocks), active
 /// residuals, Jacobian storage and the block pattern of the reduced system.
 struct Structure {
@@ -126,15 +146,24 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
       return degree[static_cast<std::size_t>(a)] < degree[static_cast<std::size_t>(b)];
     });
     // residuals of each block
-    std::vector<std::vector<int>> res_of(static_cast<std::size_t>(nb));
-    for (int r : st.res_id) {
-      const auto& rb = res[static_cast<std::size_t>(r)];
-      for (int k = 0; k < rb.num_blocks; ++k) res_of[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])].push_back(r);
+    // (CSR in residual order: one allocation instead of one vector per block)
+    std::vector<int> res_of_begin(static_cast<std::size_t>(nb) + 1, 0), res_of(num_slots);
+    for (int b = 0; b < nb; ++b) res_of_begin[static_cast<std::size_t>(b) + 1] = res_of_begin[static_cast<std::size_t>(b)] + degree[static_cast<std::size_t>(b)];
+    {
+      std::vector<int> fill(res_of_begin.begin(), res_of_begin.end() - 1);
+      for (int r : st.res_id) {
+        const auto& rb = res[static_cast<std::size_t>(r)];
+        for (int k = 0; k < rb.num_blocks; ++k)
+          res_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])]++)] = r;
+      }
     }
+    auto residuals_of = [&](int b) {
+      return std::make_pair(res_of.begin() + res_of_begin[static_cast<std::size_t>(b)], res_of.begin() + res_of_begin[static_cast<std::size_t>(b) + 1]);
+    };
     std::vector<char> res_has_e(res.size(), 0);
     for (int b : order) {
       bool ok = true;
-      for (int r : res_of[static_cast<std::size_t>(b)]) ok = ok && !res_has_e[static_cast<std::size_t>(r)];
+      for (auto [it, end] = residuals_of(b); it != end; ++it) ok = ok && !res_has_e[static_cast<std::size_t>(*it)];
       if (!ok) {
         if (blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate)
           return core::Status::invalid_argument("parameter block #" + std::to_string(b) +
@@ -142,7 +171,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
         continue;
       }
       is_e[static_cast<std::size_t>(b)] = 1;
-      for (int r : res_of[static_cast<std::size_t>(b)]) res_has_e[static_cast<std::size_t>(r)] = 1;
+      for (auto [it, end] = residuals_of(b); it != end; ++it) res_has_e[static_cast<std::size_t>(*it)] = 1;
     }
   }
   // variables: f first, then e
@@ -172,7 +201,8 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   // residual slots and Jacobian storage
   const int nr = static_cast<int>(st.res_id.size());
   st.slot_begin.reserve(static_cast<std::size_t>(nr) + 1);
-  std::vector<std::vector<int>> e_res_lists(static_cast<std::size_t>(ne));
+  std::vector<int> e_of_res;  // per active residual: its e block or -1 (lists per e block below)
+  e_of_res.reserve(static_cast<std::size_t>(nr));
   for (int i = 0; i < nr; ++i) {
     const auto& rb = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])];
     st.row.push_back(st.num_rows);
@@ -188,17 +218,35 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
         st.jac_size += static_cast<Idx>(rb.num_residuals) * st.tsize[static_cast<std::size_t>(v)];
         if (v >= st.num_f) {
           e_slot = static_cast<int>(st.slot_var.size()) - 1;
-          e_res_lists[static_cast<std::size_t>(v - st.num_f)].push_back(i);
         }
       } else {
         st.slot_jac.push_back(-1);
       }
     }
     st.res_e_slot.push_back(e_slot);
+    e_of_res.push_back(e_slot >= 0 ? st.slot_var[static_cast<std::size_t>(e_slot)] - st.num_f : -1);
     if (e_slot < 0) st.free_res.push_back(i);
     st.num_rows += rb.num_residuals;
   }
   st.slot_begin.push_back(static_cast<int>(st.slot_var.size()));
+  // residuals of each e block, ascending (CSR)
+  std::vector<int> e_list_begin(static_cast<std::size_t>(ne) + 1, 0), e_list(static_cast<std::size_t>(nr));
+  for (int e : e_of_res)
+    if (e >= 0) ++e_list_begin[static_cast<std::size_t>(e) + 1];
+  for (int j = 0; j < ne; ++j) e_list_begin[static_cast<std::size_t>(j) + 1] += e_list_begin[static_cast<std::size_t>(j)];
+  {
+    std::vector<int> fill(e_list_begin.begin(), e_list_begin.end() - 1);
+    for (int i = 0; i < nr; ++i)
+      if (e_of_res[static_cast<std::size_t>(i)] >= 0) e_list[static_cast<std::size_t>(fill[static_cast<std::size_t>(e_of_res[static_cast<std::size_t>(i)])]++)] = i;
+  }
+  struct IntRange {
+    const int *b, *e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+  };
+  auto e_residuals = [&](int j) {
+    return IntRange{e_list.data() + e_list_begin[static_cast<std::size_t>(j)], e_list.data() + e_list_begin[static_cast<std::size_t>(j) + 1]};
+  };
   // uniform sizes (for the fixed-size Schur kernels)
   for (int v = 0; v < st.num_vars; ++v) {
     int& u = v < st.num_f ? st.uniform_f : st.uniform_e;
@@ -234,7 +282,10 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
   {
     std::size_t pairs = 0, ff = 0;  // upper bounds (reserved once: no regrowth of large arrays)
-    for (const auto& lst : e_res_lists) pairs += lst.size() * (lst.size() + 1) / 2;
+    for (int j = 0; j < ne; ++j) {
+      const std::size_t k = static_cast<std::size_t>(e_list_begin[static_cast<std::size_t>(j) + 1] - e_list_begin[static_cast<std::size_t>(j)]);
+      pairs += k * (k + 1) / 2;
+    }
     for (int i = 0; i < nr; ++i) {
       const std::size_t k = static_cast<std::size_t>(st.slot_begin[static_cast<std::size_t>(i) + 1] - st.slot_begin[static_cast<std::size_t>(i)]);
       ff += k * (k + 1) / 2;
@@ -245,7 +296,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   }
   std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
-    const auto& lst = e_res_lists[static_cast<std::size_t>(j)];
+    const auto lst = e_residuals(j);
     nbs.clear();
     for (int i : lst) {
       st.e_res.push_back(i);
@@ -299,14 +350,14 @@ class LinearizationT {
   LinearizationT(const Problem& p, const Structure& st) : p_(p), st_(st) {
     r_.resize(static_cast<std::size_t>(st.num_rows));
     jac_.resize(static_cast<std::size_t>(st.jac_size));
-    scale_ = Vec::Ones(st.n_dim);
+    scale_.assign(st.n_dim, 1.0);
     plus_jac_.resize(static_cast<std::size_t>(st.num_vars));
     var_has_fixed_.assign(static_cast<std::size_t>(st.num_vars), 0);
     for (int v = 0; v < st.num_vars; ++v)
       for (int c = 0; c < st.tsize[static_cast<std::size_t>(v)]; ++c)
         if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(v)] + c)]) var_has_fixed_[static_cast<std::size_t>(v)] = 1;
-    g_ = Vec::Zero(st.n_dim);
-    col_norm2_ = Vec::Zero(st.n_dim);
+    g_.assign(st.n_dim, 0.0);
+    col_norm2_.assign(st.n_dim, 0.0);
   }
 
   /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
@@ -451,6 +502,7 @@ class LinearizationT {
   /// Scale every Jacobian column c by 1/(1 + |J_c|) (Ceres' Jacobi scaling).
   void apply_jacobi_scaling(int threads) {
     for (Idx c = 0; c < st_.n_dim; ++c) scale_[c] = 1.0 / (1.0 + std::sqrt(col_norm2_[c]));
+    const double* sc = scale_.data();
     const int nr = static_cast<int>(st_.res_id.size());
     parallel_chunks(threads, nr, kGrain, [&](int, int b, int e) {
       for (int i = b; i < e; ++i) {
@@ -461,7 +513,7 @@ class LinearizationT {
           const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
           double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s)];
           for (int row = 0; row < m; ++row)
-            for (int col = 0; col < ts; ++col) J[row * ts + col] *= scale_[off + col];
+            for (int col = 0; col < ts; ++col) J[row * ts + col] *= sc[off + col];
         }
       }
     });
@@ -473,8 +525,8 @@ class LinearizationT {
   }
 
   /// g = Jᵀ r (tangent, in the current scaling; computed with the Jacobians, scaled with them).
-  const Vec& gradient() const noexcept {
-    return g_;
+  Eigen::Map<const Vec> gradient() const noexcept {
+    return g_.map();
   }
 
   /// ½|r + J dx|² (model cost, current scaling).
@@ -513,8 +565,8 @@ class LinearizationT {
 
   const BigVector<double>& residuals() const noexcept { return r_; }
   const BigVector<double>& jacobian_values() const noexcept { return jac_; }
-  const Vec& column_norms2() const noexcept { return col_norm2_; }
-  const Vec& scale() const noexcept { return scale_; }
+  Eigen::Map<const Vec> column_norms2() const noexcept { return col_norm2_.map(); }
+  Eigen::Map<const Vec> scale() const noexcept { return scale_.map(); }
   bool jacobi_applied() const noexcept { return jacobi_applied_; }
   const Structure& structure() const noexcept { return st_; }
 
@@ -525,13 +577,17 @@ class LinearizationT {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
     if (parts_.size() < 2 * static_cast<std::size_t>(nt)) parts_.resize(2 * static_cast<std::size_t>(nt));
+    for (int t = 1; t < nt; ++t)
+      for (int k = 0; k < 2; ++k)
+        if (parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].size() != st_.n_dim)
+          parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].assign(st_.n_dim, 0.0);
     const double* jac = jac_.data();
     const double* res = r_.data();
     parallel_for(nt, nr, [&](int t, int b, int e) {
-      Vec& n2 = t == 0 ? col_norm2_ : parts_[2 * static_cast<std::size_t>(t)];
-      Vec& g = t == 0 ? g_ : parts_[2 * static_cast<std::size_t>(t) + 1];
-      n2.setZero(st_.n_dim);
-      g.setZero(st_.n_dim);
+      Eigen::Map<Vec> n2 = t == 0 ? col_norm2_.map() : parts_[2 * static_cast<std::size_t>(t)].map();
+      Eigen::Map<Vec> g = t == 0 ? g_.map() : parts_[2 * static_cast<std::size_t>(t) + 1].map();
+      n2.setZero();
+      g.setZero();
       for (int i = b; i < e; ++i) {
         const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
         const double* r = res + st_.row[static_cast<std::size_t>(i)];
@@ -552,10 +608,10 @@ class LinearizationT {
       }
     });
     for (int t = 1; t < nt; ++t) {
-      col_norm2_ += parts_[2 * static_cast<std::size_t>(t)];
-      g_ += parts_[2 * static_cast<std::size_t>(t) + 1];
+      col_norm2_.map() += parts_[2 * static_cast<std::size_t>(t)].map();
+      g_.map() += parts_[2 * static_cast<std::size_t>(t) + 1].map();
     }
-    scale_.setOnes(st_.n_dim);
+    scale_.map().setOnes();
   }
 
   static constexpr int kGrain = 1024;       // residual blocks per chunk
@@ -563,10 +619,10 @@ class LinearizationT {
   const Problem& p_;
   const Structure& st_;
   BigVector<double> r_, jac_;
-  std::vector<std::vector<double>> plus_jac_;
+  BigVector<std::vector<double>> plus_jac_;  // per var (non-Euclidean only filled)
   std::vector<char> var_has_fixed_;
-  std::vector<Vec> parts_;  // per-thread partials (threads 1..), kept across calls
-  Vec col_norm2_, scale_, g_;
+  std::vector<BigVec> parts_;  // per-thread partials (threads 1..), kept across calls
+  BigVec col_norm2_, scale_, g_;
   bool jacobi_applied_ = false;
 };
 
