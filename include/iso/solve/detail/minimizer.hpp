@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/reduced_system.hpp"
 #include "iso/solve/options.hpp"
@@ -80,7 +81,7 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
   if (bad >= 0) {
     const int b = st.block_of_var[static_cast<std::size_t>(st.num_f + bad)];
     return core::Status::rank_deficient(
-        "parameter block #" + std::to_string(b) + " (size " + std::to_string(p.parameter_block(b).info.size) +
+        "parameter block #" + core::to_text(b) + " (size " + core::to_text(p.parameter_block(b).info.size) +
         ") is not determined by its observations (singular normal-equation block, e.g. a point seen by a single ray)");
   }
   if (st.nf_dim == 0) return {};
@@ -216,7 +217,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     lg.gradient_max_norm = gmax;
     if (gmax <= o.gradient_tolerance) {
       sum.termination = Termination::kConvergence;
-      sum.message = "gradient tolerance reached: max |g| = " + std::to_string(gmax);
+      sum.message = "gradient tolerance reached: max |g| = " + core::to_text(gmax);
       break;
     }
     if (kind == Kind::kLevenbergMarquardt) {
@@ -262,7 +263,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     state.save();
     if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
       sum.termination = Termination::kConvergence;
-      sum.message = "parameter tolerance reached: |dx| = " + std::to_string(lg.step_norm);
+      sum.message = "parameter tolerance reached: |dx| = " + core::to_text(lg.step_norm);
       ++sum.iterations;
       record(lg, ti, cost, true);  // converged: the state is kept
       break;
@@ -311,13 +312,13 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       record(lg, ti, cost, true);
       if (std::abs(old - cost) <= o.function_tolerance * old) {
         sum.termination = Termination::kConvergence;
-        sum.message = "function tolerance reached: |dF|/F = " + std::to_string(std::abs(old - cost) / old);
+        sum.message = "function tolerance reached: |dF|/F = " + core::to_text(std::abs(old - cost) / old);
         break;
       }
       if (kind == Kind::kGaussNewton &&
           lg.max_correction <= o.parameter_tolerance * (state.saved_max_abs() + o.parameter_tolerance)) {
         sum.termination = Termination::kConvergence;
-        sum.message = "maximal correction below the tolerance: " + std::to_string(lg.max_correction);
+        sum.message = "maximal correction below the tolerance: " + core::to_text(lg.max_correction);
         break;
       }
     } else {
@@ -339,7 +340,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   }
   if (sum.message.empty()) {
     sum.termination = Termination::kNoConvergence;
-    sum.message = "iteration limit " + std::to_string(o.max_iterations) + " reached";
+    sum.message = "iteration limit " + core::to_text(o.max_iterations) + " reached";
     sum.status = core::Status::not_converged(sum.message);
   }
   sum.final_cost = cost;

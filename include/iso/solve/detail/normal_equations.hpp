@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/solve/detail/buffer.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/linear.hpp"
@@ -124,8 +125,8 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
       const int b = ids[static_cast<std::size_t>(rb.first_block + k)];
       for (int k2 = 0; k2 < k; ++k2)
         if (ids[static_cast<std::size_t>(rb.first_block + k2)] == b)
-          return core::Status::invalid_argument("residual block " + std::to_string(r) +
-                                                " uses parameter block #" + std::to_string(b) + " twice");
+          return core::Status::invalid_argument("residual block " + core::to_text(r) +
+                                                " uses parameter block #" + core::to_text(b) + " twice");
       ++degree[static_cast<std::size_t>(b)];
     }
     st.res_id.push_back(r);
@@ -166,7 +167,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
       for (auto [it, end] = residuals_of(b); it != end; ++it) ok = ok && !res_has_e[static_cast<std::size_t>(*it)];
       if (!ok) {
         if (blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate)
-          return core::Status::invalid_argument("parameter block #" + std::to_string(b) +
+          return core::Status::invalid_argument("parameter block #" + core::to_text(b) +
                                                 " is marked for elimination but shares a residual with another eliminated block");
         continue;
       }
