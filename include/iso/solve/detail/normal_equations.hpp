@@ -49,6 +49,31 @@ class BigVec {
   BigVector<double> buf_;
 };
 
+/// Lists of ints per key in CSR form (one allocation instead of a vector per key): size with
+/// reset(counts), then push(key, item) in the order the items are to be listed.
+class IntLists {
+ public:
+  struct Range {
+    const int *b, *e;
+    const int* begin() const noexcept { return b; }
+    const int* end() const noexcept { return e; }
+    std::size_t size() const noexcept { return static_cast<std::size_t>(e - b); }
+  };
+  void reset(const std::vector<int>& counts) {
+    begin_.assign(counts.size() + 1, 0);
+    for (std::size_t k = 0; k < counts.size(); ++k) begin_[k + 1] = begin_[k] + counts[k];
+    items_.assign(static_cast<std::size_t>(begin_.back()), 0);
+    fill_.assign(begin_.begin(), begin_.end() - 1);
+  }
+  void push(int key, int item) { items_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(key)]++)] = item; }
+  Range operator[](int key) const noexcept {
+    return {items_.data() + begin_[static_cast<std::size_t>(key)], items_.data() + begin_[static_cast<std::size_t>(key) + 1]};
+  }
+
+ private:
+  std::vector<int> begin_, items_, fill_;
+};
+
 /// Static structure of a problem: variable blocks (f first, then eliminated e blocks), active
 /// residuals, Jacobian storage and the block pattern of the reduced system.
 struct Structure {
@@ -146,25 +171,17 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
       if (fa != fb) return fa;
       return degree[static_cast<std::size_t>(a)] < degree[static_cast<std::size_t>(b)];
     });
-    // residuals of each block
-    // (CSR in residual order: one allocation instead of one vector per block)
-    std::vector<int> res_of_begin(static_cast<std::size_t>(nb) + 1, 0), res_of(num_slots);
-    for (int b = 0; b < nb; ++b) res_of_begin[static_cast<std::size_t>(b) + 1] = res_of_begin[static_cast<std::size_t>(b)] + degree[static_cast<std::size_t>(b)];
-    {
-      std::vector<int> fill(res_of_begin.begin(), res_of_begin.end() - 1);
-      for (int r : st.res_id) {
-        const auto& rb = res[static_cast<std::size_t>(r)];
-        for (int k = 0; k < rb.num_blocks; ++k)
-          res_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(ids[static_cast<std::size_t>(rb.first_block + k)])]++)] = r;
-      }
+    // residuals of each block, in residual order
+    IntLists res_of;
+    res_of.reset(degree);
+    for (int r : st.res_id) {
+      const auto& rb = res[static_cast<std::size_t>(r)];
+      for (int k = 0; k < rb.num_blocks; ++k) res_of.push(ids[static_cast<std::size_t>(rb.first_block + k)], r);
     }
-    auto residuals_of = [&](int b) {
-      return std::make_pair(res_of.begin() + res_of_begin[static_cast<std::size_t>(b)], res_of.begin() + res_of_begin[static_cast<std::size_t>(b) + 1]);
-    };
     std::vector<char> res_has_e(res.size(), 0);
     for (int b : order) {
       bool ok = true;
-      for (auto [it, end] = residuals_of(b); it != end; ++it) ok = ok && !res_has_e[static_cast<std::size_t>(*it)];
+      for (int r : res_of[b]) ok = ok && !res_has_e[static_cast<std::size_t>(r)];
       if (!ok) {
         if (blocks[static_cast<std::size_t>(b)].elimination == Elimination::kEliminate)
           return core::Status::invalid_argument("parameter block #" + core::to_text(b) +
@@ -172,7 +189,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
         continue;
       }
       is_e[static_cast<std::size_t>(b)] = 1;
-      for (auto [it, end] = residuals_of(b); it != end; ++it) res_has_e[static_cast<std::size_t>(*it)] = 1;
+      for (int r : res_of[b]) res_has_e[static_cast<std::size_t>(r)] = 1;
     }
   }
   // variables: f first, then e
@@ -230,24 +247,16 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
     st.num_rows += rb.num_residuals;
   }
   st.slot_begin.push_back(static_cast<int>(st.slot_var.size()));
-  // residuals of each e block, ascending (CSR)
-  std::vector<int> e_list_begin(static_cast<std::size_t>(ne) + 1, 0), e_list(static_cast<std::size_t>(nr));
-  for (int e : e_of_res)
-    if (e >= 0) ++e_list_begin[static_cast<std::size_t>(e) + 1];
-  for (int j = 0; j < ne; ++j) e_list_begin[static_cast<std::size_t>(j) + 1] += e_list_begin[static_cast<std::size_t>(j)];
+  // residuals of each e block, ascending
+  IntLists e_residuals;
   {
-    std::vector<int> fill(e_list_begin.begin(), e_list_begin.end() - 1);
+    std::vector<int> count(static_cast<std::size_t>(ne), 0);
+    for (int e : e_of_res)
+      if (e >= 0) ++count[static_cast<std::size_t>(e)];
+    e_residuals.reset(count);
     for (int i = 0; i < nr; ++i)
-      if (e_of_res[static_cast<std::size_t>(i)] >= 0) e_list[static_cast<std::size_t>(fill[static_cast<std::size_t>(e_of_res[static_cast<std::size_t>(i)])]++)] = i;
+      if (e_of_res[static_cast<std::size_t>(i)] >= 0) e_residuals.push(e_of_res[static_cast<std::size_t>(i)], i);
   }
-  struct IntRange {
-    const int *b, *e;
-    const int* begin() const { return b; }
-    const int* end() const { return e; }
-  };
-  auto e_residuals = [&](int j) {
-    return IntRange{e_list.data() + e_list_begin[static_cast<std::size_t>(j)], e_list.data() + e_list_begin[static_cast<std::size_t>(j) + 1]};
-  };
   // uniform sizes (for the fixed-size Schur kernels)
   for (int v = 0; v < st.num_vars; ++v) {
     int& u = v < st.num_f ? st.uniform_f : st.uniform_e;
@@ -284,7 +293,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   {
     std::size_t pairs = 0, ff = 0;  // upper bounds (reserved once: no regrowth of large arrays)
     for (int j = 0; j < ne; ++j) {
-      const std::size_t k = static_cast<std::size_t>(e_list_begin[static_cast<std::size_t>(j) + 1] - e_list_begin[static_cast<std::size_t>(j)]);
+      const std::size_t k = e_residuals[j].size();
       pairs += k * (k + 1) / 2;
     }
     for (int i = 0; i < nr; ++i) {
@@ -297,7 +306,7 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   }
   std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
-    const auto lst = e_residuals(j);
+    const auto lst = e_residuals[j];
     nbs.clear();
     for (int i : lst) {
       st.e_res.push_back(i);

@@ -140,8 +140,8 @@ class ReducedSystemT {
       const std::size_t nn = static_cast<std::size_t>(st_.nf_dim) * static_cast<std::size_t>(st_.nf_dim);
       if (l_.size() != nn) l_.resize(nn);
       std::copy(s_.begin(), s_.begin() + static_cast<std::ptrdiff_t>(nn), l_.begin());
-      dense_ok_ = dense_cholesky(l_.data(), st_.nf_dim, threads_);  // blocked, parallel (dense_factor.hpp)
-      if (!dense_ok_) return core::Status::rank_deficient("reduced normal equations are not positive definite");
+      if (!dense_cholesky(l_.data(), st_.nf_dim, threads_))  // blocked, parallel (dense_factor.hpp)
+        return core::Status::rank_deficient("reduced normal equations are not positive definite");
       return {};
     }
     if (!sparse_ready_) {
@@ -402,11 +402,11 @@ class ReducedSystemT {
     const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
     return {vinv_.data() + vinv_off_[static_cast<std::size_t>(j)], te, te};
   }
-  /// W block (f var a at nb position p of e block j): ta x te, row-major (a copy: when every
-  /// residual of an e block has one f block, W = Fᵀ E is recomputed from the Jacobians, not stored).
   /// The stored W block of neighbour entry p (row-major tsize(a) x te), or nullptr when W is not
   /// stored (single-slot structure: use w_block).
   const double* w_data(int p) const { return single_slot_ ? nullptr : w_.data() + st_.w_offset[static_cast<std::size_t>(p)]; }
+  /// W block (f var a at nb position p of e block j): ta x te, row-major (a copy: when every
+  /// residual of an e block has one f block, W = Fᵀ E is recomputed from the Jacobians, not stored).
   RowMat w_block(int p) const {
     const int a = st_.e_nb[static_cast<std::size_t>(p)];
     int j = static_cast<int>(std::upper_bound(st_.e_nb_begin.begin(), st_.e_nb_begin.end(), p) - st_.e_nb_begin.begin()) - 1;
@@ -881,8 +881,7 @@ class ReducedSystemT {
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
   BigVector<double> l_;  // dense: the Cholesky factor (in place of a copy of S)
-  bool dense_ok_ = false;  // dense: l_ holds the factor of the last factorize()
-  int threads_ = 1;        // of the last build
+  int threads_ = 1;  // of the last build
 
   Eigen::SparseMatrix<double> sp_;
   std::vector<Idx> sp_map_;
