@@ -1,12 +1,15 @@
 // The blocked, threaded dense Cholesky factorisation and inverse of the reduced system
 // (detail/dense_factor.hpp) against Eigen's unblocked references: several panels (sizes that are
 // and are not multiples of the panel), 1, 2 and 3 threads with bit-identical results, and the
-// failure on a matrix that is not positive definite.
+// failure on a matrix that is not positive definite; each with Eigen's products and with the
+// AVX2+FMA kernel (detail/dense_kernel.hpp, where the CPU has it), whose general product is
+// checked against a plain triple loop for every transpose combination and edge shape.
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "iso/solve/detail/dense_factor.hpp"
@@ -17,6 +20,16 @@ namespace iso_tests_solve_dense_factor_test {
 using iso::solve::detail::dense_cholesky;
 using iso::solve::detail::dense_cholesky_solve_in_place;
 using iso::solve::detail::dense_inverse_from_cholesky;
+using iso::solve::detail::DenseKernel;
+using iso::solve::detail::GemmOp;
+
+// Selects a kernel for one scope, then restores the automatic choice.
+struct KernelScope {
+  explicit KernelScope(DenseKernel k) { iso::solve::detail::set_dense_kernel(k); }
+  ~KernelScope() { iso::solve::detail::set_dense_kernel(DenseKernel::kAuto); }
+  KernelScope(const KernelScope&) = delete;
+  KernelScope& operator=(const KernelScope&) = delete;
+};
 
 namespace {
 
@@ -36,9 +49,65 @@ Eigen::MatrixXd spd(Eigen::Index n, unsigned seed) {
 
 }  // namespace
 
+TEST_CASE("general product C += alpha op(A) op(B) of both kernels equals a triple loop") {
+  const std::string simd = iso::solve::detail::dense_kernel_simd() ? "yes" : "no";
+  MESSAGE("AVX2+FMA kernel on this CPU: " << simd);
+  const Eigen::MatrixXd P = spd(700, 5u) / 700.0, Q = spd(700, 9u) / 700.0;  // entries ~ ±0.5/700 .. 1
+  struct Shape {
+    Eigen::Index m, n, k;
+  };
+  // edges of the 8 x 6 register tile, of the 128-row A slices, 256-long k slices and 512-column B slices
+  for (const Shape sh : {Shape{1, 1, 1}, Shape{8, 6, 1}, Shape{7, 5, 3}, Shape{9, 7, 257}, Shape{129, 13, 300},
+                         Shape{300, 130, 128}, Shape{40, 517, 20}, Shape{136, 12, 513}}) {
+    for (GemmOp opa : {GemmOp::kN, GemmOp::kT})
+      for (GemmOp opb : {GemmOp::kN, GemmOp::kT})
+        for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kEigen}) {
+          CAPTURE(sh.m);
+          CAPTURE(sh.n);
+          CAPTURE(sh.k);
+          CAPTURE(static_cast<int>(opa));
+          CAPTURE(static_cast<int>(opb));
+          CAPTURE(static_cast<int>(kern));
+          const KernelScope scope(kern);
+          const Eigen::Index lda = 700, ldb = 700, ldc = sh.m + 3;  // sub-blocks of larger matrices
+          const double* a = P.data() + 11;
+          const double* b = Q.data() + 5 * 700 + 2;
+          auto opA = [&](Eigen::Index i, Eigen::Index p) { return opa == GemmOp::kN ? a[i + p * lda] : a[p + i * lda]; };
+          auto opB = [&](Eigen::Index p, Eigen::Index j) { return opb == GemmOp::kN ? b[p + j * ldb] : b[j + p * ldb]; };
+          std::vector<double> c(static_cast<std::size_t>(ldc * sh.n), 0.0), ref;
+          for (std::size_t i = 0; i < c.size(); ++i) c[i] = 0.001 * static_cast<double>(i % 17);
+          ref = c;
+          const double alpha = -0.75;
+          iso::solve::detail::gemm(sh.m, sh.n, sh.k, alpha, a, lda, opa, b, ldb, opb, c.data(), ldc);
+          double worst = 0, scale = 0;
+          for (Eigen::Index j = 0; j < sh.n; ++j)
+            for (Eigen::Index i = 0; i < sh.m; ++i) {
+              double sum = 0, abs_sum = 0;
+              for (Eigen::Index p = 0; p < sh.k; ++p) {
+                sum += opA(i, p) * opB(p, j);
+                abs_sum += std::abs(opA(i, p) * opB(p, j));
+              }
+              const double want = ref[static_cast<std::size_t>(i + j * ldc)] + alpha * sum;
+              worst = std::max(worst, std::abs(c[static_cast<std::size_t>(i + j * ldc)] - want));
+              scale = std::max(scale, abs_sum + 1.0);
+            }
+          CHECK(worst <= 4e-16 * static_cast<double>(sh.k + 2) * scale);
+          // the padding rows of C (between m and ldc) are never written
+          bool pad_kept = true;
+          for (Eigen::Index j = 0; j < sh.n; ++j)
+            for (Eigen::Index i = sh.m; i < ldc; ++i)
+              pad_kept = pad_kept && c[static_cast<std::size_t>(i + j * ldc)] == ref[static_cast<std::size_t>(i + j * ldc)];
+          CHECK(pad_kept);
+        }
+  }
+}
+
 TEST_CASE("blocked dense Cholesky and inverse agree with Eigen's, the same bits for 1, 2 and 3 threads") {
-  for (Eigen::Index n : {1, 7, 128, 129, 300, 517}) {
+  for (Eigen::Index n : {1, 7, 128, 129, 300, 517})
+  for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kEigen}) {
     CAPTURE(n);
+    CAPTURE(static_cast<int>(kern));
+    const KernelScope scope(kern);
     const Eigen::MatrixXd A = spd(n, 17u + static_cast<unsigned>(n));
     Eigen::MatrixXd Aj = A;  // junk in the strict upper triangle: never read
     Aj.triangularView<Eigen::StrictlyUpper>().setConstant(1e30);

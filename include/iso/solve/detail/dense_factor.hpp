@@ -2,11 +2,13 @@
 // Dense Cholesky factorisation S = L Lᵀ and the inverse S⁻¹ from L, blocked, with the level-3 work
 // (triangular panel solves, trailing updates, products with the inverse) split over threads in
 // fixed tiles: every tile is one product of fixed shape, so the result is the same for every thread
-// count. Private to module solve (the dense reduced camera system).
+// count. The products run through `gemm` (dense_kernel.hpp: AVX2+FMA when the CPU has it).
+// Private to module solve (the dense reduced camera system).
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 
+#include "iso/solve/detail/dense_kernel.hpp"
 #include "iso/solve/detail/parallel.hpp"
 
 namespace iso::solve::detail {
@@ -38,7 +40,7 @@ bool dense_cholesky(Scalar* a, Eigen::Index n, int threads) {
     // upper part of the diagonal square is updated too, never read)
     parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
       const Eigen::Index c0 = r0 + b, w = e - b, h = n - c0;
-      A.block(c0, c0, h, w).noalias() -= A.block(c0, k0, h, kb) * A.block(c0, k0, w, kb).transpose();
+      gemm<Scalar>(h, w, kb, Scalar(-1), a + c0 + k0 * n, n, GemmOp::kN, a + c0 + k0 * n, n, GemmOp::kT, a + c0 + c0 * n, n);
     });
   }
   return true;
@@ -62,15 +64,20 @@ void dense_inverse_from_cholesky(const Scalar* l, Eigen::Index n, Scalar* x, int
     X.block(j0, j0, nc, nc).noalias() = Wi.transpose() * Wi;
     if (nr == 0) continue;
     U.resize(nr, nc);
+    U.setZero(nr, nc);
     parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
-      U.middleRows(b, e - b).noalias() = L.block(r0 + b, j0, e - b, nc) * Wi;
+      gemm<Scalar>(e - b, nc, nc, Scalar(1), l + (r0 + b) + j0 * n, n, GemmOp::kN, Wi.data(), nc, GemmOp::kN,
+                   U.data() + b, nr);
     });
     parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(kDenseTile), [&](int, int b, int e) {
-      X.block(r0 + b, j0, e - b, nc).noalias() = -(X.block(r0 + b, r0, e - b, nr) * U);
+      X.block(r0 + b, j0, e - b, nc).setZero();
+      gemm<Scalar>(e - b, nc, nr, Scalar(-1), x + (r0 + b) + r0 * n, n, GemmOp::kN, U.data(), nr, GemmOp::kN,
+                   x + (r0 + b) + j0 * n, n);
     });
     X.block(j0, r0, nc, nr) = X.block(r0, j0, nr, nc).transpose();
     parallel_chunks(threads, static_cast<int>(nc), 32, [&](int, int b, int e) {
-      X.block(j0, j0 + b, nc, e - b).noalias() -= U.transpose() * X.block(r0, j0 + b, nr, e - b);
+      gemm<Scalar>(nc, e - b, nr, Scalar(-1), U.data(), nr, GemmOp::kT, x + r0 + (j0 + b) * n, n, GemmOp::kN,
+                   x + j0 + (j0 + b) * n, n);
     });
   }
 }

@@ -1,0 +1,204 @@
+#pragma once
+// General matrix product C += alpha op(A) op(B) on column-major storage (op = identity or
+// transpose), the level-3 work of the dense reduced camera system (dense_factor.hpp).
+//
+// For double on x86-64 with GCC or Clang, a packed AVX2+FMA kernel chosen at run time when the
+// CPU has both (function-level `target` attributes: the library's users compile for the baseline
+// ISA, so Eigen's own kernels use SSE2 only, 4 flops per cycle at best; AVX2+FMA allows 16).
+// Otherwise (other scalars, compilers, CPUs) Eigen's product. Blocking: C in micro-tiles of
+// kGemmMr x kGemmNr accumulated in registers over kGemmKc-long slices of the inner dimension
+// (A slices of kGemmMc rows and B slices packed contiguously, zero-padded at the edges). The
+// order of the additions into each element of C depends only on (m, n, k), never on the thread
+// that runs the call, so the callers' fixed tiles stay bit-identical for every thread count; the
+// two kernels round differently, so results are identical only for the same kernel (same CPU).
+// Private to module solve.
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+#include <vector>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ISO_SOLVE_HAVE_AVX2_KERNEL 1
+#include <immintrin.h>
+#endif
+
+namespace iso::solve::detail {
+
+enum class GemmOp { kN, kT };  ///< op(M) = M or Mᵀ
+
+/// Which kernel `gemm` uses for double: kAuto (AVX2+FMA when the CPU has it) or kEigen (tests and
+/// benchmarks compare the two).
+enum class DenseKernel { kAuto, kEigen };
+inline std::atomic<int>& dense_kernel_setting() {
+  static std::atomic<int> k{static_cast<int>(DenseKernel::kAuto)};
+  return k;
+}
+inline void set_dense_kernel(DenseKernel k) { dense_kernel_setting().store(static_cast<int>(k)); }
+
+/// True when `gemm` runs the AVX2+FMA kernel for double (CPU support and not kEigen).
+inline bool dense_kernel_simd() {
+#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
+  static const bool cpu = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
+  return cpu && dense_kernel_setting().load(std::memory_order_relaxed) == static_cast<int>(DenseKernel::kAuto);
+#else
+  return false;
+#endif
+}
+
+/// C (m x n, leading dimension ldc) += alpha op(A) op(B) with op(A) m x k and op(B) k x n, by
+/// Eigen's product (any scalar).
+template <class Scalar>
+void gemm_eigen(Eigen::Index m, Eigen::Index n, Eigen::Index k, Scalar alpha, const Scalar* a, Eigen::Index lda,
+                GemmOp opa, const Scalar* b, Eigen::Index ldb, GemmOp opb, Scalar* c, Eigen::Index ldc) {
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using CMap = Eigen::Map<const Mat, 0, Eigen::OuterStride<>>;
+  Eigen::Map<Mat, 0, Eigen::OuterStride<>> C(c, m, n, Eigen::OuterStride<>(ldc));
+  const CMap A(a, opa == GemmOp::kN ? m : k, opa == GemmOp::kN ? k : m, Eigen::OuterStride<>(lda));
+  const CMap B(b, opb == GemmOp::kN ? k : n, opb == GemmOp::kN ? n : k, Eigen::OuterStride<>(ldb));
+  if (opa == GemmOp::kN && opb == GemmOp::kN) C.noalias() += alpha * A * B;
+  else if (opa == GemmOp::kN) C.noalias() += alpha * A * B.transpose();
+  else if (opb == GemmOp::kN) C.noalias() += alpha * A.transpose() * B;
+  else C.noalias() += alpha * A.transpose() * B.transpose();
+}
+
+#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
+inline constexpr Eigen::Index kGemmMr = 8;    // rows of a register tile (two 4-double vectors)
+inline constexpr Eigen::Index kGemmNr = 6;    // columns of a register tile (12 accumulators)
+inline constexpr Eigen::Index kGemmKc = 256;  // inner-dimension slice (a packed B panel: 12 KiB)
+inline constexpr Eigen::Index kGemmMc = 128;  // rows of a packed A slice (256 KiB, in L2)
+inline constexpr Eigen::Index kGemmNc = 512;  // columns of a packed B slice
+
+// c (mr x nr valid of a kGemmMr x kGemmNr tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps.
+__attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, const double* a, const double* b,
+                                                                double* c, Eigen::Index ldc, double alpha,
+                                                                Eigen::Index mr, Eigen::Index nr) {
+  __m256d c00 = _mm256_setzero_pd(), c01 = _mm256_setzero_pd(), c02 = _mm256_setzero_pd();
+  __m256d c03 = _mm256_setzero_pd(), c04 = _mm256_setzero_pd(), c05 = _mm256_setzero_pd();
+  __m256d c10 = _mm256_setzero_pd(), c11 = _mm256_setzero_pd(), c12 = _mm256_setzero_pd();
+  __m256d c13 = _mm256_setzero_pd(), c14 = _mm256_setzero_pd(), c15 = _mm256_setzero_pd();
+  for (Eigen::Index p = 0; p < kc; ++p, a += kGemmMr, b += kGemmNr) {
+    const __m256d a0 = _mm256_loadu_pd(a), a1 = _mm256_loadu_pd(a + 4);
+    __m256d bj = _mm256_broadcast_sd(b);
+    c00 = _mm256_fmadd_pd(a0, bj, c00);
+    c10 = _mm256_fmadd_pd(a1, bj, c10);
+    bj = _mm256_broadcast_sd(b + 1);
+    c01 = _mm256_fmadd_pd(a0, bj, c01);
+    c11 = _mm256_fmadd_pd(a1, bj, c11);
+    bj = _mm256_broadcast_sd(b + 2);
+    c02 = _mm256_fmadd_pd(a0, bj, c02);
+    c12 = _mm256_fmadd_pd(a1, bj, c12);
+    bj = _mm256_broadcast_sd(b + 3);
+    c03 = _mm256_fmadd_pd(a0, bj, c03);
+    c13 = _mm256_fmadd_pd(a1, bj, c13);
+    bj = _mm256_broadcast_sd(b + 4);
+    c04 = _mm256_fmadd_pd(a0, bj, c04);
+    c14 = _mm256_fmadd_pd(a1, bj, c14);
+    bj = _mm256_broadcast_sd(b + 5);
+    c05 = _mm256_fmadd_pd(a0, bj, c05);
+    c15 = _mm256_fmadd_pd(a1, bj, c15);
+  }
+  const __m256d al = _mm256_set1_pd(alpha);
+  const __m256d lo[6] = {c00, c01, c02, c03, c04, c05}, hi[6] = {c10, c11, c12, c13, c14, c15};
+  if (mr == kGemmMr && nr == kGemmNr) {
+    for (int j = 0; j < 6; ++j) {
+      double* cj = c + j * ldc;
+      _mm256_storeu_pd(cj, _mm256_fmadd_pd(al, lo[j], _mm256_loadu_pd(cj)));
+      _mm256_storeu_pd(cj + 4, _mm256_fmadd_pd(al, hi[j], _mm256_loadu_pd(cj + 4)));
+    }
+    return;
+  }
+  alignas(32) double t[kGemmMr * kGemmNr];
+  for (int j = 0; j < 6; ++j) {
+    _mm256_store_pd(t + j * kGemmMr, lo[j]);
+    _mm256_store_pd(t + j * kGemmMr + 4, hi[j]);
+  }
+  for (Eigen::Index j = 0; j < nr; ++j)
+    for (Eigen::Index i = 0; i < mr; ++i) c[i + j * ldc] = std::fma(alpha, t[i + j * kGemmMr], c[i + j * ldc]);
+}
+
+// Packs `lanes` (<= W) rows of a k-major panel: dst[p W + l] = src[l lane_step + p p_step] for
+// p < kc, zeros in the lanes from `lanes` to W.
+template <Eigen::Index W>
+__attribute__((target("avx2,fma"))) inline void gemm_pack_avx2(double* dst, const double* src, Eigen::Index lanes,
+                                                                Eigen::Index lane_step, Eigen::Index p_step,
+                                                                Eigen::Index kc) {
+  if (lanes == W && lane_step == 1) {  // the lanes are adjacent: vector copies
+    for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
+      _mm256_storeu_pd(dst, _mm256_loadu_pd(src));
+      if constexpr (W == 8) _mm256_storeu_pd(dst + 4, _mm256_loadu_pd(src + 4));
+      else _mm_storeu_pd(dst + 4, _mm_loadu_pd(src + 4));
+    }
+    return;
+  }
+  for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
+    Eigen::Index l = 0;
+    for (; l < lanes; ++l) dst[l] = src[l * lane_step];
+    for (; l < W; ++l) dst[l] = 0.0;
+  }
+}
+
+// The packed product: slices of B (kc x nb, column panels of kGemmNr, k-major) and of A (mb x kc,
+// row panels of kGemmMr, k-major), then every register tile of C.
+__attribute__((target("avx2,fma"))) inline void gemm_avx2(Eigen::Index m, Eigen::Index n, Eigen::Index k,
+                                                           double alpha, const double* a, Eigen::Index lda, GemmOp opa,
+                                                           const double* b, Eigen::Index ldb, GemmOp opb, double* c,
+                                                           Eigen::Index ldc) {
+  using Index = Eigen::Index;
+  thread_local std::vector<double> ap, bp;  // per thread: the pool's workers reuse theirs
+  // element (i, p) of op(A) at a + i as_i + p as_p; (p, j) of op(B) at b + j bs_j + p bs_p
+  const Index as_i = opa == GemmOp::kN ? 1 : lda, as_p = opa == GemmOp::kN ? lda : 1;
+  const Index bs_j = opb == GemmOp::kN ? ldb : 1, bs_p = opb == GemmOp::kN ? 1 : ldb;
+  for (Index j0 = 0; j0 < n; j0 += kGemmNc) {
+    const Index nb = std::min(kGemmNc, n - j0), npan = (nb + kGemmNr - 1) / kGemmNr;
+    for (Index p0 = 0; p0 < k; p0 += kGemmKc) {
+      const Index kc = std::min(kGemmKc, k - p0);
+      if (bp.size() < static_cast<std::size_t>(npan * kGemmNr * kc)) bp.resize(static_cast<std::size_t>(npan * kGemmNr * kc));
+      for (Index jp = 0; jp < npan; ++jp) {
+        const Index jc = j0 + jp * kGemmNr;
+        gemm_pack_avx2<kGemmNr>(bp.data() + jp * kGemmNr * kc, b + jc * bs_j + p0 * bs_p, std::min(kGemmNr, nb - jp * kGemmNr),
+                                bs_j, bs_p, kc);
+      }
+      for (Index i0 = 0; i0 < m; i0 += kGemmMc) {
+        const Index mb = std::min(kGemmMc, m - i0), mpan = (mb + kGemmMr - 1) / kGemmMr;
+        if (ap.size() < static_cast<std::size_t>(mpan * kGemmMr * kc)) ap.resize(static_cast<std::size_t>(mpan * kGemmMr * kc));
+        for (Index ip = 0; ip < mpan; ++ip) {
+          const Index ic = i0 + ip * kGemmMr;
+          gemm_pack_avx2<kGemmMr>(ap.data() + ip * kGemmMr * kc, a + ic * as_i + p0 * as_p, std::min(kGemmMr, mb - ip * kGemmMr),
+                                  as_i, as_p, kc);
+        }
+        for (Index jp = 0; jp < npan; ++jp)
+          for (Index ip = 0; ip < mpan; ++ip)
+            gemm_tile_avx2(kc, ap.data() + ip * kGemmMr * kc, bp.data() + jp * kGemmNr * kc,
+                           c + (i0 + ip * kGemmMr) + (j0 + jp * kGemmNr) * ldc, ldc, alpha,
+                           std::min(kGemmMr, mb - ip * kGemmMr), std::min(kGemmNr, nb - jp * kGemmNr));
+      }
+    }
+  }
+}
+#endif
+
+/// C (m x n at `c`, leading dimension ldc) += alpha op(A) op(B), op(A) m x k and op(B) k x n, all
+/// column-major (A: lda, B: ldb). C must not overlap A or B. Double: the AVX2+FMA kernel when
+/// available (see above), else Eigen's product.
+template <class Scalar>
+void gemm(Eigen::Index m, Eigen::Index n, Eigen::Index k, Scalar alpha, const Scalar* a, Eigen::Index lda, GemmOp opa,
+          const Scalar* b, Eigen::Index ldb, GemmOp opb, Scalar* c, Eigen::Index ldc) {
+  if (m <= 0 || n <= 0 || k <= 0) return;
+#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
+  if constexpr (std::is_same_v<Scalar, double>) {
+    if (dense_kernel_simd()) {
+      gemm_avx2(m, n, k, alpha, a, lda, opa, b, ldb, opb, c, ldc);
+      return;
+    }
+  }
+#endif
+  gemm_eigen(m, n, k, alpha, a, lda, opa, b, ldb, opb, c, ldc);
+}
+
+}  // namespace iso::solve::detail
