@@ -103,9 +103,17 @@ TEST_CASE("general product C += alpha op(A) op(B) of both kernels equals a tripl
 }
 
 TEST_CASE("blocked dense Cholesky and inverse agree with Eigen's, the same bits for 1, 2 and 3 threads") {
-  for (Eigen::Index n : {1, 7, 128, 129, 300, 517})
+  CHECK(iso::solve::detail::dense_panel(1536) == 64);
+  CHECK(iso::solve::detail::dense_panel(1537) == 128);
+  struct Case {
+    Eigen::Index n, panel;  // panel 0: the default for n (64 for these sizes)
+  };
+  for (const Case cs : {Case{1, 0}, Case{7, 0}, Case{64, 0}, Case{129, 0}, Case{300, 0}, Case{517, 0}, Case{300, 128},
+                        Case{517, 128}})
   for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kEigen}) {
+    const Eigen::Index n = cs.n;
     CAPTURE(n);
+    CAPTURE(cs.panel);
     CAPTURE(static_cast<int>(kern));
     const KernelScope scope(kern);
     const Eigen::MatrixXd A = spd(n, 17u + static_cast<unsigned>(n));
@@ -119,13 +127,13 @@ TEST_CASE("blocked dense Cholesky and inverse agree with Eigen's, the same bits 
     for (int t = 1; t <= 3; ++t) {
       auto& Lt = L[static_cast<std::size_t>(t - 1)];
       Lt = Aj;
-      REQUIRE(dense_cholesky(Lt.data(), n, t));
+      REQUIRE(dense_cholesky(Lt.data(), n, t, cs.panel));
       Eigen::MatrixXd lower = Lt.triangularView<Eigen::Lower>();
       CHECK((lower - Lref).cwiseAbs().maxCoeff() < 1e-12 * Lref.cwiseAbs().maxCoeff());
       CHECK((lower * lower.transpose() - A).cwiseAbs().maxCoeff() < 1e-12 * A.cwiseAbs().maxCoeff());
       auto& Xt = X[static_cast<std::size_t>(t - 1)];
       Xt.setConstant(n, n, -7.0);
-      dense_inverse_from_cholesky(Lt.data(), n, Xt.data(), t);
+      dense_inverse_from_cholesky(Lt.data(), n, Xt.data(), t, cs.panel);
       CHECK((Xt - Xref).cwiseAbs().maxCoeff() < 1e-12 * Xref.cwiseAbs().maxCoeff());
       CHECK((A * Xt - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff() < 1e-11);
       // solves: one column and a block of 70 (several column tiles)

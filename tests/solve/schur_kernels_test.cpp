@@ -15,6 +15,7 @@
 
 #include "examples/solve/bal_problem.hpp"
 #include "iso/solve.hpp"
+#include "iso/solve/detail/dense_kernel.hpp"
 
 // This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
 namespace iso_tests_solve_schur_kernels_test {
@@ -88,6 +89,30 @@ TEST_CASE("single-slot and general Schur kernels give the same LM step") {
   CHECK(max_rel_diff(cams6, d9.cameras) < 1e-9);
   CHECK(max_rel_diff(start.points, d9.points) < 1e-9);
   CHECK(max_rel_diff(start.points, iso_examples::simulate_bal(6, 40, 11).points) > 1e-6);  // the points moved
+}
+
+TEST_CASE("the single-slot Schur kernel gives the same LM step with the AVX2 pair kernel and with Eigen's products") {
+  // (the AVX2+FMA camera-pair kernel of dense_kernel.hpp runs where the CPU has it; elsewhere both
+  // runs take Eigen's path and agree trivially)
+  std::vector<std::vector<double>> cams, pts;
+  std::vector<double> cost;
+  for (auto kern : {iso::solve::detail::DenseKernel::kAuto, iso::solve::detail::DenseKernel::kEigen}) {
+    iso::solve::detail::set_dense_kernel(kern);
+    auto d = iso_examples::simulate_bal(7, 50, 23);
+    Problem p;
+    REQUIRE(iso_examples::build_bal_problem(d, p).ok());
+    const Summary s = solve(p, LevenbergMarquardt<linear::SchurDense>{one_step()});
+    iso::solve::detail::set_dense_kernel(iso::solve::detail::DenseKernel::kAuto);
+    REQUIRE(s.usable());
+    REQUIRE(s.successful_iterations == 1);
+    cams.push_back(d.cameras);
+    pts.push_back(d.points);
+    cost.push_back(s.final_cost);
+  }
+  CHECK(cost[0] == doctest::Approx(cost[1]).epsilon(1e-12));
+  CHECK(max_rel_diff(cams[0], cams[1]) < 1e-11);
+  CHECK(max_rel_diff(pts[0], pts[1]) < 1e-11);
+  CHECK(max_rel_diff(pts[0], iso_examples::simulate_bal(7, 50, 23).points) > 1e-6);  // the points moved
 }
 
 TEST_CASE("sparse and dense factorisation of the reduced system give the same LM step") {

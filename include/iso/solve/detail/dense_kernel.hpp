@@ -181,6 +181,30 @@ __attribute__((target("avx2,fma"))) inline void gemm_avx2(Eigen::Index m, Eigen:
     }
   }
 }
+
+// One camera pair of a point in the Schur complement of a BAL-type block (2 residual rows, camera
+// blocks of 9): X = P Fb, B += Faᵀ X with P 2 x 2, Fa and Fb 2 x 9, all row-major, and B a 9 x 9
+// row-major block of S with row stride `stride` (ReducedSystem::eliminate_single; the same sums as
+// its Eigen path, in 4-wide vectors with fused multiply-adds).
+__attribute__((target("avx2,fma"))) inline void schur_pair_2x9_avx2(const double* P, const double* fa, const double* fb,
+                                                                     double* B, Eigen::Index stride) {
+  const __m256d p00 = _mm256_set1_pd(P[0]), p01 = _mm256_set1_pd(P[1]), p10 = _mm256_set1_pd(P[2]),
+                p11 = _mm256_set1_pd(P[3]);
+  const __m256d f0a = _mm256_loadu_pd(fb), f0b = _mm256_loadu_pd(fb + 4), f1a = _mm256_loadu_pd(fb + 9),
+                f1b = _mm256_loadu_pd(fb + 13);
+  const __m256d x0a = _mm256_fmadd_pd(p01, f1a, _mm256_mul_pd(p00, f0a));
+  const __m256d x0b = _mm256_fmadd_pd(p01, f1b, _mm256_mul_pd(p00, f0b));
+  const __m256d x1a = _mm256_fmadd_pd(p11, f1a, _mm256_mul_pd(p10, f0a));
+  const __m256d x1b = _mm256_fmadd_pd(p11, f1b, _mm256_mul_pd(p10, f0b));
+  const double x08 = std::fma(P[1], fb[17], P[0] * fb[8]), x18 = std::fma(P[3], fb[17], P[2] * fb[8]);
+  for (int r = 0; r < 9; ++r) {
+    double* br = B + r * stride;
+    const __m256d a0 = _mm256_set1_pd(fa[r]), a1 = _mm256_set1_pd(fa[9 + r]);
+    _mm256_storeu_pd(br, _mm256_fmadd_pd(a1, x1a, _mm256_fmadd_pd(a0, x0a, _mm256_loadu_pd(br))));
+    _mm256_storeu_pd(br + 4, _mm256_fmadd_pd(a1, x1b, _mm256_fmadd_pd(a0, x0b, _mm256_loadu_pd(br + 4))));
+    br[8] = std::fma(fa[9 + r], x18, std::fma(fa[r], x08, br[8]));
+  }
+}
 #endif
 
 /// C (m x n at `c`, leading dimension ldc) += alpha op(A) op(B), op(A) m x k and op(B) k x n, all

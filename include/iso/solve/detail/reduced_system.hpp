@@ -17,6 +17,7 @@
 #include "iso/core/status.hpp"
 #include "iso/solve/detail/buffer.hpp"
 #include "iso/solve/detail/dense_factor.hpp"
+#include "iso/solve/detail/dense_kernel.hpp"
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/linear.hpp"
@@ -626,6 +627,7 @@ class ReducedSystemT {
       Idx stride;
     };
     std::vector<Slot> slots;
+    [[maybe_unused]] const bool simd = dense_kernel_simd();  // the AVX2+FMA pair kernel (dense_kernel.hpp)
     for (int j = jb; j < je; ++j) {
       const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], offe = st_.offset[static_cast<std::size_t>(v)];
       const int nb0 = st_.e_nb_begin[static_cast<std::size_t>(j)], n = st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - nb0;
@@ -679,10 +681,19 @@ class ReducedSystemT {
           MatR P(sa.m, sb.m);
           P.noalias() = -Qa.lazyProduct(Eb.transpose());
           if (q == p) P.diagonal().array() += 1.0;
+          double* const Bp = S + st_.e_pair_off[static_cast<std::size_t>(pp)];
+          ++pp;
+#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
+          if constexpr (kR == 2 && kF == 9) {
+            if (simd) {
+              schur_pair_2x9_avx2(P.data(), sa.f, sb.f, Bp, sb.stride);
+              continue;
+            }
+          }
+#endif
           MatF X(sa.m, sb.tf);
           p_times_f<kR, kF>(P, Fb, X);
-          FBlock<kF> B(S + st_.e_pair_off[static_cast<std::size_t>(pp)], sa.tf, sb.tf, Eigen::OuterStride<>(sb.stride));
-          ++pp;
+          FBlock<kF> B(Bp, sa.tf, sb.tf, Eigen::OuterStride<>(sb.stride));
           add_at_x<kR, kF>(Fa, X, B);  // diagonal blocks: the lower triangle is overwritten by the mirror after the build
         }
       }
