@@ -256,7 +256,12 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       }
       continue;
     }
-    const double model = cost - lin.model_cost(dx, threads);
+    // model decrease F - ½|r + J dx|² = -gᵀdx - ½ dxᵀJᵀJ dx; a direct solve gives (JᵀJ + D) dx = -g
+    // to rounding, so it equals ½ (-gᵀdx + dxᵀ D dx) (two non-negative terms, no pass over J); PCG
+    // leaves a residual in the system: the model is evaluated on J
+    const double model = solver == linear::ReducedSolver::kPcg
+                             ? cost - lin.model_cost(dx, threads)
+                             : 0.5 * (-lin.gradient().dot(dx) + dx.dot(D.cwiseProduct(dx)));
     step = dx.cwiseProduct(sc);
     lg.step_norm = step.norm();
     lg.max_correction = step.cwiseAbs().maxCoeff();
