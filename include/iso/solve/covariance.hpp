@@ -23,6 +23,7 @@
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/detail/reduced_system.hpp"
+#include "iso/solve/memory.hpp"  // the buffer cache the covariance path reuses (set_buffer_cache_limit)
 #include "iso/solve/problem.hpp"
 
 namespace iso::solve {
@@ -72,15 +73,10 @@ struct NormalSystemT {
   double cost = 0;
 
   core::Status setup(const Problem& problem, int threads, int dense_limit, double dense_fill = 2.0) {
-    // the block-sparse structure first: its size and fill decide; rebuilt dense for small or full systems
-    core::Status s = build_structure<Lazy>(problem, true, false, st);
+    // S dense up to dense_limit, or up to 2 dense_limit when its block pattern fills dense_fill of
+    // the matrix (decided inside build_structure from the pattern: one build, see DenseChoice)
+    core::Status s = build_structure<Lazy>(problem, true, DenseChoice{dense_limit, dense_fill}, st);
     if (!s.ok()) return s;
-    const double nf = static_cast<double>(st.nf_dim);
-    if (st.nf_dim <= dense_limit ||
-        (st.nf_dim <= 2.0 * dense_limit && 2.0 * static_cast<double>(st.s_size) >= dense_fill * nf * nf)) {
-      s = build_structure<Lazy>(problem, true, true, st);
-      if (!s.ok()) return s;
-    }
     lin = std::make_unique<LinearizationT<Lazy>>(problem, st);
     if (!lin->evaluate(true, threads, cost))
       return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");

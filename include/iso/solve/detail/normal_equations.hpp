@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -115,14 +116,81 @@ struct Structure {
   Idx stride(int b) const { return dense ? nf_dim : tsize[static_cast<std::size_t>(b)]; }
 };
 
+/// How build_structure stores the reduced system S: dense (nf_dim x nf_dim, column-major) when
+/// nf_dim <= limit, or when nf_dim <= 2 limit and its block pattern (upper triangle with the
+/// diagonal blocks, s_size of the block-sparse layout) fills at least `fill` of the matrix,
+/// 2 s_size >= fill nf_dim²; block-sparse otherwise. The default is always dense.
+struct DenseChoice {
+  int limit = std::numeric_limits<int>::max();
+  double fill = 2.0;
+  static DenseChoice always(bool dense) { return dense ? DenseChoice{} : DenseChoice{-1, 2.0}; }
+};
+
+namespace structure_detail {
+
+/// s_size of the block-sparse layout (Σ t_a t_b over the distinct block pairs a <= b of S: the
+/// diagonal, the neighbours of each e block, the f blocks of each residual) without building it:
+/// a bit per pair for up to `bit_limit` f blocks (a bit matrix of up to 32 MiB; 2 MiB for the
+/// default dense_limit), beyond it the sorted list of pair keys.
+inline Idx sparse_s_size(const Structure& st, std::uint64_t bit_limit = std::uint64_t{1} << 14) {
+  const auto nf = static_cast<std::uint64_t>(st.num_f);
+  const int ne = st.num_vars - st.num_f;
+  const auto ts = [&](std::uint64_t a) { return static_cast<Idx>(st.tsize[static_cast<std::size_t>(a)]); };
+  Idx size = 0;
+  const auto each_pair = [&](auto&& mark) {
+    for (std::uint64_t a = 0; a < nf; ++a) mark(a, a);
+    for (int j = 0; j < ne; ++j) {
+      const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], p1 = st.e_nb_begin[static_cast<std::size_t>(j) + 1];
+      for (int p = p0; p < p1; ++p)
+        for (int q = p; q < p1; ++q)  // e_nb ascending per e block
+          mark(static_cast<std::uint64_t>(st.e_nb[static_cast<std::size_t>(p)]), static_cast<std::uint64_t>(st.e_nb[static_cast<std::size_t>(q)]));
+    }
+    const int nr = static_cast<int>(st.res_id.size());
+    for (int i = 0; i < nr; ++i) {
+      const int s0 = st.slot_begin[static_cast<std::size_t>(i)], s1 = st.slot_begin[static_cast<std::size_t>(i) + 1];
+      for (int s = s0; s < s1; ++s) {
+        const int va = st.slot_var[static_cast<std::size_t>(s)];
+        if (va < 0 || va >= st.num_f) continue;
+        for (int t = s; t < s1; ++t) {
+          const int vb = st.slot_var[static_cast<std::size_t>(t)];
+          if (vb < 0 || vb >= st.num_f) continue;
+          mark(static_cast<std::uint64_t>(std::min(va, vb)), static_cast<std::uint64_t>(std::max(va, vb)));
+        }
+      }
+    }
+  };
+  if (nf <= bit_limit) {
+    std::vector<std::uint64_t> bits(static_cast<std::size_t>((nf * nf + 63) / 64), 0);
+    each_pair([&](std::uint64_t a, std::uint64_t b) {
+      const std::uint64_t k = a * nf + b;
+      std::uint64_t& w = bits[static_cast<std::size_t>(k >> 6)];
+      const std::uint64_t m = std::uint64_t{1} << (k & 63);
+      if ((w & m) == 0) {
+        w |= m;
+        size += ts(a) * ts(b);
+      }
+    });
+  } else {
+    std::vector<std::uint64_t> keys;
+    each_pair([&](std::uint64_t a, std::uint64_t b) { keys.push_back(a * nf + b); });
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (std::uint64_t k : keys) size += ts(k / nf) * ts(k % nf);
+  }
+  return size;
+}
+
+}  // namespace structure_detail
+
+/// The structure of `problem` (Schur elimination of point-like blocks when `schur`), S stored as
+/// `choice` decides (see DenseChoice).
 template <class Lazy = void>
-core::Status build_structure(const Problem& problem, bool schur, bool dense, Structure& st) {
+core::Status build_structure(const Problem& problem, bool schur, const DenseChoice& choice, Structure& st) {
   const auto& blocks = problem.parameter_blocks();
   const auto& res = problem.residual_blocks();
   const auto& ids = problem.block_ids();
   const int nb = static_cast<int>(blocks.size());
   st = Structure{};
-  st.dense = dense;
   // active residuals and block degrees
   std::vector<int> degree(static_cast<std::size_t>(nb), 0);
   // Reserve every per-residual / per-slot array once: on this kind of machine each new 4 KiB page
@@ -268,6 +336,50 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
     const int m = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])].num_residuals;
     st.uniform_rows = (st.uniform_rows == -1 || st.uniform_rows == m) ? m : -2;
   }
+  // e blocks: their residuals and neighbour f lists (CSR), W storage
+  st.e_slot_pos.assign(st.slot_var.size(), -1);
+  st.e_res_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  st.e_nb_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
+  st.e_res_begin.push_back(0);
+  st.e_nb_begin.push_back(0);
+  {
+    std::vector<int> nbs;
+    for (int j = 0; j < ne; ++j) {
+      const auto lst = e_residuals[j];
+      nbs.clear();
+      for (int i : lst) {
+        st.e_res.push_back(i);
+        for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st.slot_var[static_cast<std::size_t>(s)];
+          if (v >= 0 && v < st.num_f) nbs.push_back(v);
+        }
+      }
+      std::sort(nbs.begin(), nbs.end());
+      nbs.erase(std::unique(nbs.begin(), nbs.end()), nbs.end());
+      for (int i : lst)
+        for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
+          const int v = st.slot_var[static_cast<std::size_t>(s)];
+          if (v >= 0 && v < st.num_f)
+            st.e_slot_pos[static_cast<std::size_t>(s)] = static_cast<int>(std::lower_bound(nbs.begin(), nbs.end(), v) - nbs.begin());
+        }
+      const int te = st.tsize[static_cast<std::size_t>(st.num_f + j)];
+      for (std::size_t p = 0; p < nbs.size(); ++p) {
+        st.e_nb.push_back(nbs[p]);
+        st.w_offset.push_back(st.w_size);
+        st.w_size += static_cast<Idx>(st.tsize[static_cast<std::size_t>(nbs[p])]) * te;
+      }
+      st.e_res_begin.push_back(static_cast<int>(st.e_res.size()));
+      st.e_nb_begin.push_back(static_cast<int>(st.e_nb.size()));
+    }
+  }
+  // dense or block-sparse S (the fill from the pattern alone when the size leaves the choice open)
+  {
+    const double n = static_cast<double>(st.nf_dim);
+    if (st.nf_dim <= choice.limit) st.dense = true;
+    else if (n > 2.0 * static_cast<double>(choice.limit)) st.dense = false;
+    else st.dense = 2.0 * static_cast<double>(structure_detail::sparse_s_size(st)) >= choice.fill * n * n;
+  }
   // reduced-system block pattern
   std::map<std::pair<int, int>, Idx> block_map;
   auto block_of = [&](int a, int b) -> Idx {  // a <= b (var indices)
@@ -282,18 +394,14 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
   };
   if (st.dense) st.s_size = static_cast<Idx>(st.nf_dim) * st.nf_dim;
   for (int a = 0; a < st.num_f; ++a) st.diag_off.push_back(block_of(a, a));
-  // e blocks
-  st.e_slot_pos.assign(st.slot_var.size(), -1);
-  st.e_res_begin.push_back(0);
-  st.e_nb_begin.push_back(0);
+  // the S blocks of the neighbour pairs of each e block
   st.e_pair_begin.push_back(0);
-  st.e_res_begin.reserve(static_cast<std::size_t>(ne) + 1);
-  st.e_nb_begin.reserve(static_cast<std::size_t>(ne) + 1);
-  st.e_pair_begin.reserve(static_cast<std::size_t>(ne) + 1);
   {
-    std::size_t pairs = 0, ff = 0;  // upper bounds (reserved once: no regrowth of large arrays)
+    // reserved once (no regrowth of large arrays): the neighbour pairs exactly (a residual may
+    // touch several f blocks: its e block's residual count does not bound them), ff from above
+    std::size_t pairs = 0, ff = 0;
     for (int j = 0; j < ne; ++j) {
-      const std::size_t k = e_residuals[j].size();
+      const auto k = static_cast<std::size_t>(st.e_nb_begin[static_cast<std::size_t>(j) + 1] - st.e_nb_begin[static_cast<std::size_t>(j)]);
       pairs += k * (k + 1) / 2;
     }
     for (int i = 0; i < nr; ++i) {
@@ -304,34 +412,11 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
     st.ff_off.reserve(ff);
     st.ff_transposed.reserve(ff);
   }
-  std::vector<int> nbs;
   for (int j = 0; j < ne; ++j) {
-    const auto lst = e_residuals[j];
-    nbs.clear();
-    for (int i : lst) {
-      st.e_res.push_back(i);
-      for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
-        const int v = st.slot_var[static_cast<std::size_t>(s)];
-        if (v >= 0 && v < st.num_f) nbs.push_back(v);
-      }
-    }
-    std::sort(nbs.begin(), nbs.end());
-    nbs.erase(std::unique(nbs.begin(), nbs.end()), nbs.end());
-    for (int i : lst)
-      for (int s = st.slot_begin[static_cast<std::size_t>(i)]; s < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
-        const int v = st.slot_var[static_cast<std::size_t>(s)];
-        if (v >= 0 && v < st.num_f)
-          st.e_slot_pos[static_cast<std::size_t>(s)] = static_cast<int>(std::lower_bound(nbs.begin(), nbs.end(), v) - nbs.begin());
-      }
-    const int te = st.tsize[static_cast<std::size_t>(st.num_f + j)];
-    for (std::size_t p = 0; p < nbs.size(); ++p) {
-      st.e_nb.push_back(nbs[p]);
-      st.w_offset.push_back(st.w_size);
-      st.w_size += static_cast<Idx>(st.tsize[static_cast<std::size_t>(nbs[p])]) * te;
-      for (std::size_t q = p; q < nbs.size(); ++q) st.e_pair_off.push_back(block_of(nbs[p], nbs[q]));
-    }
-    st.e_res_begin.push_back(static_cast<int>(st.e_res.size()));
-    st.e_nb_begin.push_back(static_cast<int>(st.e_nb.size()));
+    const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], p1 = st.e_nb_begin[static_cast<std::size_t>(j) + 1];
+    for (int p = p0; p < p1; ++p)
+      for (int q = p; q < p1; ++q)
+        st.e_pair_off.push_back(block_of(st.e_nb[static_cast<std::size_t>(p)], st.e_nb[static_cast<std::size_t>(q)]));
     st.e_pair_begin.push_back(static_cast<Idx>(st.e_pair_off.size()));
   }
   // f-f pairs of every residual
@@ -351,6 +436,12 @@ core::Status build_structure(const Problem& problem, bool schur, bool dense, Str
     st.ff_begin.push_back(static_cast<Idx>(st.ff_off.size()));
   }
   return {};
+}
+
+/// The structure with S dense (`dense`) or block-sparse.
+template <class Lazy = void>
+core::Status build_structure(const Problem& problem, bool schur, bool dense, Structure& st) {
+  return build_structure<Lazy>(problem, schur, DenseChoice::always(dense), st);
 }
 
 /// Per-linearisation numeric state.

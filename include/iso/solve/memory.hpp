@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// Memory of the engine's large buffers. The Jacobian, the reduced system, its factor and inverse
+/// and the per-thread accumulators live on 2 MiB-aligned anonymous mappings (transparent huge
+/// pages); freed ones are kept in a bounded process-wide cache and reused by later solves and
+/// covariance calls of similar size, which saves the kernel's zeroing of fresh pages (about 15 %
+/// of a whole aerial adjustment with sigmas). Default limit 512 MiB of cached (freed, still
+/// resident) memory; the oldest cached mappings are unmapped first to stay under it. Thread-safe.
+/// Only on Linux (elsewhere the buffers come from operator new and these functions do nothing).
+
+#include <cstddef>
+
+#include "iso/solve/detail/buffer.hpp"
+
+namespace iso::solve {
+
+/// Bytes of freed buffers the cache may keep (0: no cache; the cached mappings over the new
+/// limit, all for 0, are unmapped at once).
+inline void set_buffer_cache_limit(std::size_t bytes) { detail::HugePageCache::instance().set_limit(bytes); }
+/// The current limit (default 512 MiB).
+inline std::size_t buffer_cache_limit() { return detail::HugePageCache::instance().limit(); }
+/// Unmap every cached buffer (e.g. after the last adjustment of a long-running program); the
+/// limit stays.
+inline void release_buffer_cache() { detail::HugePageCache::instance().release(); }
+/// Bytes currently held by the cache (freed buffers kept for reuse).
+inline std::size_t buffer_cache_bytes() { return detail::HugePageCache::instance().bytes(); }
+
+}  // namespace iso::solve

@@ -1,0 +1,185 @@
+// The cache of freed huge-page buffers (detail/buffer.hpp, iso/solve/memory.hpp): a freed large
+// BigVector is reused by the next allocation of a size it covers (same address), the cached bytes
+// never exceed the limit (oldest unmapped first; mincore reports an unmapped range as ENOMEM),
+// limit 0 unmaps everything, and 4 threads allocating, filling, checking and freeing buffers of
+// mixed sizes through a small cache never see another thread's values.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "iso/solve/detail/buffer.hpp"
+#include "iso/solve/memory.hpp"
+#if defined(__linux__)
+#include <cerrno>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+// This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+namespace iso_tests_solve_buffer_cache_test {
+
+using namespace iso::solve;
+using Buf = detail::BigVector<double>;
+
+namespace {
+constexpr std::size_t kMiB = std::size_t{1} << 20;
+constexpr std::size_t doubles(std::size_t mib) { return mib * kMiB / sizeof(double); }
+
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+constexpr bool kCached = true;
+// true when [p, p + bytes) is mapped in this process
+bool mapped(const void* p, std::size_t bytes) {
+  const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  std::vector<unsigned char> v((bytes + page - 1) / page);
+  errno = 0;
+  const int r = ::mincore(const_cast<void*>(p), bytes, v.data());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  return r == 0;
+}
+#else
+constexpr bool kCached = false;
+bool mapped(const void*, std::size_t) { return false; }
+#endif
+
+// restores the default limit and an empty cache around each test
+struct Fresh {
+  Fresh() {
+    set_buffer_cache_limit(detail::HugePageCache::kDefaultLimit);
+    release_buffer_cache();
+  }
+  ~Fresh() {
+    set_buffer_cache_limit(detail::HugePageCache::kDefaultLimit);
+    release_buffer_cache();
+  }
+};
+}  // namespace
+
+TEST_CASE("a freed huge-page buffer is reused by the next one of its size, zero-filled by the vector") {
+  if (!kCached) return;
+  const Fresh fresh;
+  CHECK(buffer_cache_limit() == std::size_t{512} * kMiB);
+  const double* addr = nullptr;
+  {
+    Buf a(doubles(4), 7.0);
+    addr = a.data();
+    CHECK(buffer_cache_bytes() == 0);
+  }
+  CHECK(buffer_cache_bytes() == 4 * kMiB);
+  CHECK(mapped(addr, 4 * kMiB));  // kept, not unmapped
+  Buf b(doubles(4) - 100, 0.0);  // rounds up to the same 4 MiB
+  CHECK(b.data() == addr);
+  CHECK(buffer_cache_bytes() == 0);
+  bool zero = true;
+  for (double x : b) zero = zero && x == 0.0;
+  CHECK(zero);  // the old 7.0 overwritten by the vector's fill
+  Buf small(1000, 1.0);  // below the threshold: operator new, no cache
+  CHECK(buffer_cache_bytes() == 0);
+}
+
+TEST_CASE("a cached buffer serves requests from 2/3 of its size up, its tail unmapped") {
+  if (!kCached) return;
+  const Fresh fresh;
+  const double* addr = nullptr;
+  { Buf a(doubles(8)); addr = a.data(); }
+  CHECK(buffer_cache_bytes() == 8 * kMiB);
+  {
+    Buf c(doubles(4));  // 8 MiB is more than 1.5 x 4 MiB: a fresh mapping
+    CHECK(c.data() != addr);
+    CHECK(buffer_cache_bytes() == 8 * kMiB);
+  }
+  CHECK(buffer_cache_bytes() == 12 * kMiB);
+  release_buffer_cache();
+  CHECK(buffer_cache_bytes() == 0);
+  CHECK(!mapped(addr, 8 * kMiB));
+  { Buf a(doubles(8)); addr = a.data(); }
+  {
+    Buf d(doubles(6));  // 8 <= 1.5 x 6: reused, its last 2 MiB unmapped
+    CHECK(d.data() == addr);
+    CHECK(buffer_cache_bytes() == 0);
+    CHECK(mapped(addr, 6 * kMiB));
+    CHECK(!mapped(reinterpret_cast<const char*>(addr) + 6 * kMiB, 2 * kMiB));
+  }
+  CHECK(buffer_cache_bytes() == 6 * kMiB);  // returned with its new length
+}
+
+TEST_CASE("the cache stays under its limit, unmapping the oldest buffers first") {
+  if (!kCached) return;
+  const Fresh fresh;
+  set_buffer_cache_limit(10 * kMiB);
+  CHECK(buffer_cache_limit() == 10 * kMiB);
+  std::vector<const double*> addr;
+  {
+    std::vector<Buf> bufs;
+    for (int i = 0; i < 3; ++i) {
+      bufs.emplace_back(doubles(4), 1.0 + i);
+      addr.push_back(bufs.back().data());
+    }
+  }  // freed in order 0, 1, 2: 0 is unmapped to make room for 2
+  CHECK(buffer_cache_bytes() == 8 * kMiB);
+  CHECK(!mapped(addr[0], 4 * kMiB));
+  CHECK(mapped(addr[1], 4 * kMiB));
+  CHECK(mapped(addr[2], 4 * kMiB));
+  const double* big = nullptr;
+  { Buf b(doubles(12)); big = b.data(); }  // larger than the limit: unmapped at once
+  CHECK(buffer_cache_bytes() == 8 * kMiB);
+  CHECK(!mapped(big, 12 * kMiB));
+  set_buffer_cache_limit(5 * kMiB);  // lowering the limit unmaps the oldest
+  CHECK(buffer_cache_bytes() == 4 * kMiB);
+  CHECK(!mapped(addr[1], 4 * kMiB));
+  CHECK(mapped(addr[2], 4 * kMiB));
+}
+
+TEST_CASE("limit 0 unmaps the cached buffers and every freed one") {
+  if (!kCached) return;
+  const Fresh fresh;
+  const double* a0 = nullptr;
+  { Buf a(doubles(4)); a0 = a.data(); }
+  CHECK(mapped(a0, 4 * kMiB));
+  set_buffer_cache_limit(0);
+  CHECK(buffer_cache_bytes() == 0);
+  CHECK(!mapped(a0, 4 * kMiB));
+  const double* b0 = nullptr;
+  { Buf b(doubles(4), 2.0); b0 = b.data(); CHECK(b[12345] == 2.0); }
+  CHECK(buffer_cache_bytes() == 0);
+  CHECK(!mapped(b0, 4 * kMiB));
+}
+
+TEST_CASE("4 threads allocating and freeing cached buffers see only their own values") {
+  const Fresh fresh;
+  set_buffer_cache_limit(24 * kMiB);  // smaller than the 4 threads' peak: reuse and eviction
+  std::atomic<int> bad{0};
+  std::vector<std::thread> th;
+  for (int t = 0; t < 4; ++t)
+    th.emplace_back([t, &bad]() {
+      const std::size_t mib[] = {1, 2, 3, 5, 2, 4};
+      // every 512th value tag + i, the others tag - i
+      const auto check = [](const Buf& b, double tag) {
+        for (std::size_t i = 0; i < b.size(); ++i)
+          if (b[i] != (i % 512 == 0 ? tag + static_cast<double>(i) : tag - static_cast<double>(i))) return false;
+        return true;
+      };
+      std::vector<std::pair<Buf, double>> keep;  // some live across iterations
+      for (int it = 0; it < 60; ++it) {
+        const std::size_t n = doubles(mib[static_cast<std::size_t>(it + t) % 6]) - static_cast<std::size_t>(it % 3) * 1000;
+        const double tag = 1e7 * (t + 1) + 1e5 * it;
+        Buf b(n);
+        for (std::size_t i = 0; i < n; ++i) b[i] = tag - static_cast<double>(i);
+        for (std::size_t i = 0; i < n; i += 512) b[i] = tag + static_cast<double>(i);
+        std::this_thread::yield();
+        if (!check(b, tag)) bad.fetch_add(1);
+        if (it % 4 == 0) keep.emplace_back(std::move(b), tag);
+        if (keep.size() > 3) keep.erase(keep.begin());
+        for (const auto& k : keep)
+          if (!check(k.first, k.second)) bad.fetch_add(1);
+      }
+    });
+  for (auto& x : th) x.join();
+  CHECK(bad.load() == 0);
+  CHECK(buffer_cache_bytes() <= 24 * kMiB);
+}
+
+}  // namespace iso_tests_solve_buffer_cache_test
