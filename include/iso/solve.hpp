@@ -27,6 +27,11 @@
 /// - Free networks (datum.hpp): the datum of inner constraints on chosen datum points by Baarda's
 ///   S-transformation of the cofactors of any minimal datum, and the similarity fit of the
 ///   coordinates onto their approximations (the free-network result of AICON-like reports).
+/// - Memory (memory.hpp): the large buffers live on huge pages; freed ones are kept in a bounded
+///   process-wide cache (default 512 MiB, `set_buffer_cache_limit`, `release_buffer_cache`).
+/// - Dense kernels: the dense reduced system's Cholesky factorisation and inverse, and the BAL-type
+///   camera-pair Schur updates, use AVX2+FMA kernels chosen at run time when the CPU has them
+///   (x86-64, GCC/Clang), else Eigen's products; results differ between the two in rounding only.
 /// - Compile time (instantiate.hpp): the engine is one set of templates on an unused parameter;
 ///   a program may compile it once (one TU includes iso/solve/instantiate.hpp, all TUs define
 ///   ISO_SOLVE_EXTERN_TEMPLATES) instead of in every TU that calls solve() or covariance().
@@ -58,6 +63,7 @@
 #include "iso/solve/levenberg_marquardt.hpp"
 #include "iso/solve/linear.hpp"
 #include "iso/solve/loss.hpp"
+#include "iso/solve/memory.hpp"
 #include "iso/solve/manifold.hpp"
 #include "iso/solve/observation.hpp"
 #include "iso/solve/options.hpp"

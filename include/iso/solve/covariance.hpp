@@ -82,6 +82,7 @@ struct NormalSystemT {
       return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
     rs = std::make_unique<ReducedSystemT<Lazy>>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
     rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
+    rs->release_accumulators();  // one build only: their memory serves the factor and the inverse
     if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
     s = rs->factorize();
     if (!s.ok()) {
@@ -98,7 +99,7 @@ struct NormalSystemT {
   /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize): solved for, or
   /// copied from `zs` = S⁻¹ when that is the full inverse (dense S, inverse_on_pattern).
   Eigen::MatrixXd inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off,
-                                  const std::vector<double>* zs = nullptr) const {
+                                  const detail::BigVector<double>* zs = nullptr) const {
     int n = 0;
     col_off.assign(static_cast<std::size_t>(st.num_f), -1);
     for (int a : cols) {
@@ -132,7 +133,7 @@ struct NormalSystemT {
   /// Marginal Q of var v (f or e) from S⁻¹ on the pattern of S (`zs`, ReducedSystem::inverse_on_pattern):
   /// Q_aa = (S⁻¹)_aa for a kept block; for an eliminated block j with neighbours p, q and
   /// W_p = N_{f_p e_j}: Q_jj = V_j⁻¹ + V_j⁻¹ (Σ_pq W_pᵀ (S⁻¹)_pq W_q) V_j⁻¹. Fixed coordinates: zero.
-  Eigen::MatrixXd marginal(int v, const std::vector<double>& zs, std::vector<Eigen::MatrixXd>& wbuf, M3Buffer& w3) const {
+  Eigen::MatrixXd marginal(int v, const BigVector<double>& zs, std::vector<Eigen::MatrixXd>& wbuf, M3Buffer& w3) const {
     using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     using Blk = Eigen::Map<const RowMat, 0, Eigen::OuterStride<>>;
     const int tv = st.tsize[static_cast<std::size_t>(v)];
@@ -178,7 +179,7 @@ struct NormalSystemT {
 
   /// `marginal` of eliminated block j when every block has 3 coordinates (points; X0 and w of an
   /// aerial block): fixed-size products, no allocation per pair.
-  Eigen::MatrixXd marginal3(int j, const std::vector<double>& zs, M3Buffer& w3) const {
+  Eigen::MatrixXd marginal3(int j, const BigVector<double>& zs, M3Buffer& w3) const {
     using Blk = Eigen::Map<const M3, 0, Eigen::OuterStride<>>;
     const int p0 = st.e_nb_begin[static_cast<std::size_t>(j)], n = st.e_nb_begin[static_cast<std::size_t>(j) + 1] - p0;
     auto& W = w3;  // the caller's (per thread), reused across points
@@ -234,7 +235,7 @@ struct CovarianceColumnsT {
 
   // zs: S⁻¹ on the pattern of S when already computed (used when it is the full inverse)
   core::Status compute(const Problem& problem, const NormalSystemT<Lazy>& ns, const std::vector<const double*>& blocks,
-                       const std::vector<double>* zs = nullptr) {
+                       const detail::BigVector<double>* zs = nullptr) {
     const auto& st = ns.st;
     for (const double* b : blocks) {
       const int id = problem.block_id(b);
@@ -354,7 +355,7 @@ core::Result<Covariances> covariances(const Problem& problem, const std::vector<
     vars.push_back(ns.st.var_of_block[static_cast<std::size_t>(id)]);
   }
   // S⁻¹ on the pattern of S; for a dense S the full inverse, which also gives the joint columns
-  std::vector<double> zs;
+  detail::BigVector<double> zs;
   if (!marginal.empty()) zs = ns.rs->inverse_on_pattern();
   Covariances out;
   if (!joint.empty()) {

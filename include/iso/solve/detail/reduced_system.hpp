@@ -125,6 +125,11 @@ class ReducedSystemT {
     }
   }
 
+  /// Frees the per-thread accumulators of S (kept by `build` for the next iteration): after the
+  /// only build of a covariance computation, their huge-page mappings go back to the buffer cache,
+  /// where the factor and the inverse pick them up instead of fresh memory.
+  void release_accumulators() { std::vector<BigVector<double>>().swap(bufs_); }
+
   /// Index of an e block whose N_ee is singular, or -1.
   int bad_e_block() const {
     for (std::size_t j = 0; j < e_bad_.size(); ++j)
@@ -248,7 +253,7 @@ class ReducedSystemT {
 
   // A dense n x n inverse X of S, written into the storage of S's pattern (the full matrix when
   // S is stored dense, else the row-major blocks of the pattern pairs).
-  void scatter_on_pattern(const Eigen::MatrixXd& X, std::vector<double>& out) const {
+  void scatter_on_pattern(const Eigen::MatrixXd& X, BigVector<double>& out) const {
     const Idx n = st_.nf_dim;
     if (st_.dense) {
       Eigen::Map<Eigen::MatrixXd>(out.data(), n, n) = X;
@@ -270,8 +275,8 @@ class ReducedSystemT {
   /// where every Z_ik needed lies in the pattern of L (the rows of a column form a clique of the
   /// filled graph). Cost of the order of the factorisation (CHOLMOD: per supernode, dense blocks).
   /// Dense: the same recurrence by column blocks (the full inverse).
-  std::vector<double> inverse_on_pattern() const {
-    std::vector<double> out(s_.size(), 0.0);
+  BigVector<double> inverse_on_pattern() const {
+    BigVector<double> out(s_.size(), 0.0);  // huge pages (64 MB for FW1's n = 2830), reused from the buffer cache
     const Idx n = st_.nf_dim;
     if (n == 0) return out;
     if (solver_ == linear::ReducedSolver::kDense) {
