@@ -128,6 +128,20 @@ struct DenseChoice {
 
 namespace structure_detail {
 
+/// fn(va, vb) for the kept vars of every slot pair s <= t of active residual i (slot order).
+template <class Fn>
+void for_each_ff_slot_pair(const Structure& st, int i, Fn&& fn) {
+  const int s0 = st.slot_begin[static_cast<std::size_t>(i)], s1 = st.slot_begin[static_cast<std::size_t>(i) + 1];
+  for (int s = s0; s < s1; ++s) {
+    const int va = st.slot_var[static_cast<std::size_t>(s)];
+    if (va < 0 || va >= st.num_f) continue;
+    for (int t = s; t < s1; ++t) {
+      const int vb = st.slot_var[static_cast<std::size_t>(t)];
+      if (vb >= 0 && vb < st.num_f) fn(va, vb);
+    }
+  }
+}
+
 /// s_size of the block-sparse layout (Σ t_a t_b over the distinct block pairs a <= b of S: the
 /// diagonal, the neighbours of each e block, the f blocks of each residual) without building it:
 /// a bit per pair for up to `bit_limit` f blocks (a bit matrix of up to 32 MiB; 2 MiB for the
@@ -146,18 +160,10 @@ inline Idx sparse_s_size(const Structure& st, std::uint64_t bit_limit = std::uin
           mark(static_cast<std::uint64_t>(st.e_nb[static_cast<std::size_t>(p)]), static_cast<std::uint64_t>(st.e_nb[static_cast<std::size_t>(q)]));
     }
     const int nr = static_cast<int>(st.res_id.size());
-    for (int i = 0; i < nr; ++i) {
-      const int s0 = st.slot_begin[static_cast<std::size_t>(i)], s1 = st.slot_begin[static_cast<std::size_t>(i) + 1];
-      for (int s = s0; s < s1; ++s) {
-        const int va = st.slot_var[static_cast<std::size_t>(s)];
-        if (va < 0 || va >= st.num_f) continue;
-        for (int t = s; t < s1; ++t) {
-          const int vb = st.slot_var[static_cast<std::size_t>(t)];
-          if (vb < 0 || vb >= st.num_f) continue;
-          mark(static_cast<std::uint64_t>(std::min(va, vb)), static_cast<std::uint64_t>(std::max(va, vb)));
-        }
-      }
-    }
+    for (int i = 0; i < nr; ++i)
+      for_each_ff_slot_pair(st, i, [&](int va, int vb) {
+        mark(static_cast<std::uint64_t>(std::min(va, vb)), static_cast<std::uint64_t>(std::max(va, vb)));
+      });
   };
   if (nf <= bit_limit) {
     std::vector<std::uint64_t> bits(static_cast<std::size_t>((nf * nf + 63) / 64), 0);
@@ -422,17 +428,10 @@ core::Status build_structure(const Problem& problem, bool schur, const DenseChoi
   // f-f pairs of every residual
   st.ff_begin.push_back(0);
   for (int i = 0; i < nr; ++i) {
-    const int s0 = st.slot_begin[static_cast<std::size_t>(i)], s1 = st.slot_begin[static_cast<std::size_t>(i) + 1];
-    for (int s = s0; s < s1; ++s) {
-      const int va = st.slot_var[static_cast<std::size_t>(s)];
-      if (va < 0 || va >= st.num_f) continue;
-      for (int t = s; t < s1; ++t) {
-        const int vb = st.slot_var[static_cast<std::size_t>(t)];
-        if (vb < 0 || vb >= st.num_f) continue;
-        st.ff_off.push_back(va <= vb ? block_of(va, vb) : block_of(vb, va));
-        st.ff_transposed.push_back(va <= vb ? 0 : 1);
-      }
-    }
+    structure_detail::for_each_ff_slot_pair(st, i, [&](int va, int vb) {
+      st.ff_off.push_back(va <= vb ? block_of(va, vb) : block_of(vb, va));
+      st.ff_transposed.push_back(va <= vb ? 0 : 1);
+    });
     st.ff_begin.push_back(static_cast<Idx>(st.ff_off.size()));
   }
   return {};
