@@ -3,7 +3,8 @@
 # Declares module <name>: the INTERFACE target iso_<name> (alias iso::<name>) with a header file set
 # holding include/iso/<name>.hpp and include/iso/<name>/**. DEPENDS lists the iso modules whose
 # headers <name> may include directly; THIRD_PARTY the include prefixes of external libraries it may
-# include (Eigen is allowed everywhere); LINK the imported targets it needs.
+# include (Eigen is allowed everywhere; a platform header without folder by its full name, e.g.
+# immintrin.h); LINK the imported targets it needs.
 # The declaration is the single source of truth of the module DAG: it is written to
 # ${PROJECT_BINARY_DIR}/iso_modules.txt and read by the layering check (tests/support/layering_check).
 # A module whose facade header does not exist yet is recorded but creates no target.

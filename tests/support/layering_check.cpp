@@ -1,7 +1,8 @@
 // Layering check: every header under <include-root>/iso may include only
 //  - headers of its own module (including its own detail/),
 //  - facades and headers of the modules its declaration lists in DEPENDS (never their detail/),
-//  - the C++ standard library, Eigen, and the third-party prefixes its declaration lists.
+//  - the C++ standard library, Eigen, and the third-party prefixes its declaration lists (a header
+//    without folder, such as the compiler intrinsics <immintrin.h>, by its full name).
 // The module table (name|dep,dep|prefix,prefix per line) is written by CMake (iso_add_module).
 // Usage: layering_check <modules.txt> <include-root>. Prints each violation and a summary line
 // "layering: N violations"; exits 1 when N > 0.
@@ -166,7 +167,9 @@ int main(int argc, char** argv) {
       }
       auto s = inc.find('/');
       if (s == std::string::npos) {
-        if (standard_headers().count(inc) == 0)
+        // a platform header without folder (compiler intrinsics: <immintrin.h>) is declared by its
+        // full name in THIRD_PARTY
+        if (standard_headers().count(inc) == 0 && (umbrella || modules[owner].third_party.count(inc) == 0))
           report(file, lineno, "include <" + inc + "> is neither a standard header nor a declared third-party header");
         continue;
       }
