@@ -23,7 +23,6 @@
 #include "iso/solve/detail/normal_equations.hpp"
 #include "iso/solve/detail/parallel.hpp"
 #include "iso/solve/detail/reduced_system.hpp"
-#include "iso/solve/memory.hpp"  // the buffer cache the covariance path reuses (set_buffer_cache_limit)
 #include "iso/solve/problem.hpp"
 
 namespace iso::solve {

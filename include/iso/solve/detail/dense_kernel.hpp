@@ -74,7 +74,8 @@ inline constexpr Eigen::Index kGemmKc = 256;  // inner-dimension slice (a packed
 inline constexpr Eigen::Index kGemmMc = 128;  // rows of a packed A slice (256 KiB, in L2)
 inline constexpr Eigen::Index kGemmNc = 512;  // columns of a packed B slice
 
-// c (mr x nr valid of a kGemmMr x kGemmNr tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps.
+// c (mr x nr valid of a kGemmMr x kGemmNr tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps. The
+// six column steps are written out: twelve named accumulators stay in registers.
 __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, const double* a, const double* b,
                                                                 double* c, Eigen::Index ldc, double alpha,
                                                                 Eigen::Index mr, Eigen::Index nr) {
