@@ -7,7 +7,8 @@
 //   Fw1Iso / Fw1Ceres: the solver only (manual time = Summary::seconds_total), no covariances.
 //   Fw1IsoWhole: the whole adjustment, orient() wall time, with the a-posteriori sigmas of the
 //     calibration parameters, of every EO and of every object point (config.covariance); counters
-//     solve_s (minimizer), sigmas_s (covariances), other_s (problem set-up, data checks, check points).
+//     solve_s (minimizer; of it linearize_s and linear_solver_s as the solver's summary reports them),
+//     sigmas_s (covariances), other_s (problem set-up, data checks, check points).
 //   Fw1CeresWhole: the same orient() call through the Ceres backend; its sigmas are computed by
 //     iso's covariance code (ceres::Covariance is not used: see the note there), so compare
 //     Fw1IsoWhole with Fw1Ceres (Ceres' solve alone) for the speed-up of the whole adjustment.
@@ -81,7 +82,7 @@ void run(benchmark::State& state, bool whole, Orient&& orient) {
     state.SkipWithError("simulation of the FW1 block failed");
     return;
   }
-  double per_it = 0, cost = 0, solve_s = 0, sigmas_s = 0, total_s = 0;
+  double per_it = 0, cost = 0, solve_s = 0, sigmas_s = 0, total_s = 0, linearize_s = 0, linear_solver_s = 0;
   int iterations = 0;
   bool have_sigmas = false;
   for (auto _ : state) {
@@ -94,6 +95,8 @@ void run(benchmark::State& state, bool whole, Orient&& orient) {
     state.SetIterationTime(whole ? r->seconds : r->summary.seconds_total);
     iterations = r->summary.iterations;
     solve_s = r->summary.seconds_total;
+    linearize_s = r->summary.seconds_linearize;
+    linear_solver_s = r->summary.seconds_linear_solver;
     sigmas_s = r->seconds_covariance;
     total_s = r->seconds;
     per_it = iterations > 0 ? solve_s / iterations : 0;
@@ -104,6 +107,8 @@ void run(benchmark::State& state, bool whole, Orient&& orient) {
   state.counters["iterations"] = iterations;
   state.counters["final_cost"] = cost;
   state.counters["solve_s"] = solve_s;
+  state.counters["linearize_s"] = linearize_s;
+  state.counters["linear_solver_s"] = linear_solver_s;
   if (whole) {
     state.counters["sigmas_s"] = sigmas_s;
     state.counters["other_s"] = total_s - solve_s - sigmas_s;

@@ -1,10 +1,10 @@
 // Dense kernels of the reduced camera system (solve/detail/dense_factor.hpp, dense_kernel.hpp):
-// the blocked Cholesky factorisation and the inverse from it, 1 thread, with the AVX2+FMA product
-// kernel chosen at run time (kernel:0, when the CPU has it; counter simd = 1) and with Eigen's
-// products (kernel:1), in the same run. Sizes: n = 441 (BAL ladybug-49: 49 cameras of 9) and
-// n = 2830 (the FW1 aerial block). Counter gflops: n³/3 (factorisation) or 2n³/3 (inverse) per
-// second. The SPD matrix is A = B Bᵀ + n I with a fixed pseudo-random B; the copy into the work
-// buffer is outside the timing.
+// the blocked Cholesky factorisation and the inverse from it, 1 thread, in the same run with the
+// widest SIMD product kernel the CPU has (kernel:0; counter simd = 2 for AVX-512F, 1 for
+// AVX2+FMA), with Eigen's products (kernel:1, simd = 0) and with AVX2+FMA forced (kernel:2).
+// Sizes: n = 441 (BAL ladybug-49: 49 cameras of 9) and n = 2830 (the FW1 aerial block). Counter
+// gflops: n³/3 (factorisation) or 2n³/3 (inverse) per second. The SPD matrix is A = B Bᵀ + n I
+// with a fixed pseudo-random B; the copy into the work buffer is outside the timing.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -33,7 +33,8 @@ const Eigen::MatrixXd& spd(Eigen::Index n) {
 }
 
 void kernel_from(const benchmark::State& state) {
-  iso::solve::detail::set_dense_kernel(state.range(1) == 0 ? DenseKernel::kAuto : DenseKernel::kEigen);
+  const auto k = state.range(1);
+  iso::solve::detail::set_dense_kernel(k == 0 ? DenseKernel::kAuto : k == 1 ? DenseKernel::kEigen : DenseKernel::kAvx2);
 }
 
 void BM_DenseCholesky(benchmark::State& state) {
@@ -50,13 +51,13 @@ void BM_DenseCholesky(benchmark::State& state) {
     benchmark::DoNotOptimize(l.data());
     benchmark::ClobberMemory();
   }
-  const bool simd = iso::solve::detail::dense_kernel_simd();
+  const int simd = iso::solve::detail::dense_kernel_level();
   iso::solve::detail::set_dense_kernel(DenseKernel::kAuto);
   if (!ok) state.SkipWithError("factorisation failed");
-  state.counters["simd"] = simd ? 1 : 0;
+  state.counters["simd"] = simd;
   state.counters["gflops"] = benchmark::Counter(static_cast<double>(n) * n * n / 3e9, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_DenseCholesky)->ArgNames({"n", "kernel"})->ArgsProduct({{441, 2830}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseCholesky)->ArgNames({"n", "kernel"})->ArgsProduct({{441, 2830}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 void BM_DenseInverse(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
@@ -68,12 +69,12 @@ void BM_DenseInverse(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
     benchmark::ClobberMemory();
   }
-  const bool simd = iso::solve::detail::dense_kernel_simd();
+  const int simd = iso::solve::detail::dense_kernel_level();
   iso::solve::detail::set_dense_kernel(DenseKernel::kAuto);
   if (!ok) state.SkipWithError("factorisation failed");
-  state.counters["simd"] = simd ? 1 : 0;
+  state.counters["simd"] = simd;
   state.counters["gflops"] = benchmark::Counter(2.0 * static_cast<double>(n) * n * n / 3e9, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_DenseInverse)->ArgNames({"n", "kernel"})->ArgsProduct({{441, 2830}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseInverse)->ArgNames({"n", "kernel"})->ArgsProduct({{441, 2830}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace

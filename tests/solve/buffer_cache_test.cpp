@@ -2,10 +2,13 @@
 // BigVector is reused by the next allocation of a size it covers (same address), the cached bytes
 // never exceed the limit (oldest unmapped first; mincore reports an unmapped range as ENOMEM),
 // limit 0 unmaps everything, and 4 threads allocating, filling, checking and freeing buffers of
-// mixed sizes through a small cache never see another thread's values.
+// mixed sizes through a small cache never see another thread's values. LargeVector aligns
+// over-aligned elements (small buffers from operator new, large ones mapped) and rejects a size
+// whose byte count overflows.
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <new>
 #include <cstddef>
 #include <cstdint>
 #include <thread>
@@ -180,6 +183,21 @@ TEST_CASE("4 threads allocating and freeing cached buffers see only their own va
   for (auto& x : th) x.join();
   CHECK(bad.load() == 0);
   CHECK(buffer_cache_bytes() <= 24 * kMiB);
+}
+
+TEST_CASE("LargeVector holds over-aligned elements and refuses sizes beyond its reach") {
+  struct alignas(64) Wide {
+    double v[3];
+  };
+  for (const std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{100000}}) {  // operator new, then a mapping
+    CAPTURE(n);
+    LargeVector<Wide> a(n);
+    CHECK(reinterpret_cast<std::uintptr_t>(a.data()) % 64 == 0);
+    a.back().v[2] = 1.5;
+    CHECK(a.back().v[2] == 1.5);
+  }
+  detail::HugePageAllocator<double> alloc;
+  CHECK_THROWS_AS(static_cast<void>(alloc.allocate(static_cast<std::size_t>(-1) / 4)), std::bad_array_new_length);
 }
 
 }  // namespace iso_tests_solve_buffer_cache_test

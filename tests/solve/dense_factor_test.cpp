@@ -49,19 +49,21 @@ Eigen::MatrixXd spd(Eigen::Index n, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("general product C += alpha op(A) op(B) of both kernels equals a triple loop") {
-  const std::string simd = iso::solve::detail::dense_kernel_simd() ? "yes" : "no";
-  MESSAGE("AVX2+FMA kernel on this CPU: " << simd);
+TEST_CASE("general product C += alpha op(A) op(B) of every kernel equals a triple loop") {
+  const int level = iso::solve::detail::dense_kernel_level();
+  MESSAGE("SIMD kernel on this CPU: " << (level == 2 ? "AVX-512F" : level == 1 ? "AVX2+FMA" : "none (Eigen)"));
   const Eigen::MatrixXd P = spd(700, 5u) / 700.0, Q = spd(700, 9u) / 700.0;  // entries ~ ±0.5/700 .. 1
   struct Shape {
     Eigen::Index m, n, k;
   };
-  // edges of the 8 x 6 register tile, of the 128-row A slices, 256-long k slices and 512-column B slices
+  // edges of the register tiles (8 x 6, 16 x 12), of the A slices (128, 144 rows), k slices (256, 192)
+  // and B slices (512, 528 columns)
   for (const Shape sh : {Shape{1, 1, 1}, Shape{8, 6, 1}, Shape{7, 5, 3}, Shape{9, 7, 257}, Shape{129, 13, 300},
-                         Shape{300, 130, 128}, Shape{40, 517, 20}, Shape{136, 12, 513}}) {
+                         Shape{300, 130, 128}, Shape{40, 517, 20}, Shape{136, 12, 513}, Shape{16, 12, 1},
+                         Shape{15, 11, 193}, Shape{17, 13, 385}, Shape{145, 25, 200}, Shape{33, 529, 10}}) {
     for (GemmOp opa : {GemmOp::kN, GemmOp::kT})
       for (GemmOp opb : {GemmOp::kN, GemmOp::kT})
-        for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kEigen}) {
+        for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kAvx2, DenseKernel::kEigen}) {
           CAPTURE(sh.m);
           CAPTURE(sh.n);
           CAPTURE(sh.k);
@@ -110,7 +112,7 @@ TEST_CASE("blocked dense Cholesky and inverse agree with Eigen's, the same bits 
   };
   for (const Case cs : {Case{1, 0}, Case{7, 0}, Case{64, 0}, Case{129, 0}, Case{300, 0}, Case{517, 0}, Case{300, 128},
                         Case{517, 128}})
-  for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kEigen}) {
+  for (DenseKernel kern : {DenseKernel::kAuto, DenseKernel::kAvx2, DenseKernel::kEigen}) {
     const Eigen::Index n = cs.n;
     CAPTURE(n);
     CAPTURE(cs.panel);

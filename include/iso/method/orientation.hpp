@@ -64,6 +64,7 @@
 #include "iso/observation/stochastic.hpp"
 #include "iso/solve/covariance.hpp"
 #include "iso/solve/data_snooping.hpp"
+#include "iso/solve/memory.hpp"
 #include "iso/solve/problem.hpp"
 #include "iso/solve/statistics.hpp"
 #include "iso/solve/solve.hpp"
@@ -230,15 +231,16 @@ struct ResidualTag {
   int index = -1;  ///< measurement, point or aerial index
   int image = -1;
   int point = -1;
-  std::vector<double> sigma;
+  std::array<double, 8> sigma{};  ///< per residual component (at most 8: ComponentPrior<8>)
 };
 
 template <class O, class... P>
-core::Status add_tagged(solve::Problem& problem, std::vector<ResidualTag>& tags, ResidualTag tag, O obs,
+core::Status add_tagged(solve::Problem& problem, solve::LargeVector<ResidualTag>& tags, ResidualTag tag, O obs,
                         const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma, P*... blocks) {
   auto id = add_whitened(problem, std::move(obs), sigma, blocks...);
   if (!id.ok()) return id.status();
-  tag.sigma.assign(sigma.data(), sigma.data() + sigma.size());
+  static_assert(O::kNumResiduals <= static_cast<int>(std::tuple_size<decltype(tag.sigma)>::value), "ResidualTag::sigma too short");
+  for (int c = 0; c < O::kNumResiduals; ++c) tag.sigma[static_cast<std::size_t>(c)] = sigma[c];
   const auto r = static_cast<std::size_t>(*id);
   if (r >= tags.size()) tags.resize(r + 1);
   tags[r] = std::move(tag);
@@ -248,7 +250,7 @@ core::Status add_tagged(solve::Problem& problem, std::vector<ResidualTag>& tags,
 /// Residual RMS per observation type in the type's units, the image and GNSS position residuals
 /// per observation, and the redundancy-number sums (when statistics are given).
 template <class Lazy = void>
-void residual_groups(const solve::Problem& problem, const std::vector<ResidualTag>& tags,
+void residual_groups(const solve::Problem& problem, const solve::LargeVector<ResidualTag>& tags,
                             const solve::Statistics* stats, const ImageBlock& block, OrientationResult& res) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   res.image_residuals_mm.assign(block.measurements.size(), Eigen::Vector2d::Constant(nan));
@@ -615,7 +617,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   const Eigen::Matrix3d M = block.system.nominal_c_from_b;
 
   solve::Problem problem;
-  std::vector<detail::ResidualTag> tags;
+  solve::LargeVector<detail::ResidualTag> tags;  // huge pages, as the problem's residual storage
+  tags.reserve(block.measurements.size() + block.points.size() + 6 * block.aerial.size() + 16);
   using Sig2 = Eigen::Matrix<double, 2, 1>;
   using Sig3 = Eigen::Matrix<double, 3, 1>;
   for (std::size_t k = 0; k < block.measurements.size(); ++k) {

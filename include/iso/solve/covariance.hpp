@@ -95,38 +95,44 @@ struct NormalSystemT {
     return {};
   }
 
-  /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize): solved for, or
-  /// copied from `zs` = S⁻¹ when that is the full inverse (dense S, inverse_on_pattern).
-  Eigen::MatrixXd inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off,
-                                  const detail::BigVector<double>* zs = nullptr) const {
+  /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize, on huge-page
+  /// memory): copied from `zs` = S⁻¹ when that is the full inverse (dense S, inverse_on_pattern);
+  /// for a dense S and at least nf_dim / 3 columns from the full inverse computed here (2 nf³/3
+  /// flops against 2 nf² per column for the solves); solved for otherwise.
+  void inverse_columns(const std::vector<int>& cols, std::vector<int>& col_off, BigMat& X,
+                       const detail::BigVector<double>* zs = nullptr) const {
     int n = 0;
     col_off.assign(static_cast<std::size_t>(st.num_f), -1);
     for (int a : cols) {
       col_off[static_cast<std::size_t>(a)] = n;
       n += st.tsize[static_cast<std::size_t>(a)];
     }
-    Eigen::MatrixXd X;
+    detail::BigVector<double> own;
+    if (zs == nullptr && st.dense && 3 * static_cast<Idx>(n) >= st.nf_dim) {
+      own = rs->inverse_on_pattern();
+      zs = &own;
+    }
+    X.resize(st.nf_dim, n);
+    auto Xm = X.map();
     if (zs != nullptr && st.dense) {
       const Eigen::Map<const Eigen::MatrixXd> Z(zs->data(), st.nf_dim, st.nf_dim);
-      X.resize(st.nf_dim, n);
       for (int a : cols)
-        X.middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) =
+        Xm.middleCols(col_off[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]) =
             Z.middleCols(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]);
     } else {
       Eigen::MatrixXd B = Eigen::MatrixXd::Zero(st.nf_dim, n);
       for (int a : cols)
         for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
           B(st.offset[static_cast<std::size_t>(a)] + i, col_off[static_cast<std::size_t>(a)] + i) = 1.0;
-      X = rs->solve_reduced(B);
+      Xm = rs->solve_reduced(B);
     }
     // fixed coordinates: zero
     for (Eigen::Index i = 0; i < st.nf_dim; ++i)
-      if (st.fixed[static_cast<std::size_t>(i)]) X.row(i).setZero();
+      if (st.fixed[static_cast<std::size_t>(i)]) Xm.row(i).setZero();
     for (int a : cols)
       for (int i = 0; i < st.tsize[static_cast<std::size_t>(a)]; ++i)
         if (st.fixed[static_cast<std::size_t>(st.offset[static_cast<std::size_t>(a)] + i)])
-          X.col(col_off[static_cast<std::size_t>(a)] + i).setZero();
-    return X;
+          Xm.col(col_off[static_cast<std::size_t>(a)] + i).setZero();
   }
 
   /// Marginal Q of var v (f or e) from S⁻¹ on the pattern of S (`zs`, ReducedSystem::inverse_on_pattern):
@@ -209,7 +215,7 @@ struct NormalSystemT {
 
   /// G_j = Σ_p X[rows, cols of nb_p] ... helper: U_j = Σ_p X_{(:), nb_p}ᵀ ... (see covariance()).
   /// Returns -T_jᵀ X (te x X.cols()), i.e. Q(e_j, cols), for an e block j whose nbs are in X's rows.
-  Eigen::MatrixXd e_times(int j, const Eigen::MatrixXd& X) const {
+  Eigen::MatrixXd e_times(int j, const Eigen::Ref<const Eigen::MatrixXd>& X) const {
     const int te = st.tsize[static_cast<std::size_t>(st.num_f + j)];
     Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(te, X.cols());
     for (int p = st.e_nb_begin[static_cast<std::size_t>(j)]; p < st.e_nb_begin[static_cast<std::size_t>(j) + 1]; ++p) {
@@ -229,7 +235,7 @@ namespace detail {
 template <class Lazy = void>
 struct CovarianceColumnsT {
   std::vector<int> vars, sizes, col_off;
-  Eigen::MatrixXd X;
+  BigMat X;
   std::vector<Eigen::MatrixXd> qe;
 
   // zs: S⁻¹ on the pattern of S when already computed (used when it is the full inverse)
@@ -256,10 +262,10 @@ struct CovarianceColumnsT {
     std::vector<int> cols;
     for (int a = 0; a < st.num_f; ++a)
       if (need[static_cast<std::size_t>(a)]) cols.push_back(a);
-    X = ns.inverse_columns(cols, col_off, zs);
+    ns.inverse_columns(cols, col_off, X, zs);
     qe.resize(vars.size());
     for (std::size_t i = 0; i < vars.size(); ++i)
-      if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X);
+      if (vars[i] >= st.num_f) qe[i] = ns.e_times(vars[i] - st.num_f, X.map());
     return {};
   }
 
@@ -271,7 +277,7 @@ struct CovarianceColumnsT {
     const auto ti = st.tsize[static_cast<std::size_t>(vi)], tk = st.tsize[static_cast<std::size_t>(vk)];
     Eigen::MatrixXd B;
     if (vi < st.num_f && vk < st.num_f) {
-      B = X.block(st.offset[static_cast<std::size_t>(vi)], col_off[static_cast<std::size_t>(vk)], ti, tk);
+      B = X.map().block(st.offset[static_cast<std::size_t>(vi)], col_off[static_cast<std::size_t>(vk)], ti, tk);
     } else if (vi >= st.num_f && vk < st.num_f) {
       B = qe[i].middleCols(col_off[static_cast<std::size_t>(vk)], tk);
     } else if (vi < st.num_f && vk >= st.num_f) {

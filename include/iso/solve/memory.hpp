@@ -7,12 +7,23 @@
 /// of a whole aerial adjustment with sigmas). Default limit 512 MiB of cached (freed, still
 /// resident) memory; the oldest cached mappings are unmapped first to stay under it. Thread-safe.
 /// Only on Linux (elsewhere the buffers come from operator new and these functions do nothing).
+///
+/// `LargeVector<T>` is a std::vector on the same memory: buffers of 256 KiB and more are 2 MiB
+/// mappings (from the cache when it holds one of the size), smaller ones come from operator new
+/// (aligned for over-aligned T). The Problem's residual storage uses it. Why: on the 2-core VM
+/// of the benchmarks every fresh 4 KiB page costs ~14 µs at its first touch (64 MB: 227 ms,
+/// against 5-110 ms on huge pages), and building the FW1 problem touched ~60 MB of them.
 
 #include <cstddef>
+#include <vector>
 
 #include "iso/solve/detail/buffer.hpp"
 
 namespace iso::solve {
+
+/// std::vector on the engine's huge-page buffers (see above); same interface as std::vector<T>.
+template <class T>
+using LargeVector = std::vector<T, detail::HugePageAllocator<T>>;
 
 /// Bytes of freed buffers the cache may keep (0: no cache; the cached mappings over the new
 /// limit, all for 0, are unmapped at once).

@@ -23,6 +23,7 @@
 #include "iso/core/text.hpp"
 #include "iso/solve/loss.hpp"
 #include "iso/solve/manifold.hpp"
+#include "iso/solve/memory.hpp"
 #include "iso/solve/observation.hpp"
 
 namespace iso::solve {
@@ -65,7 +66,7 @@ class ResidualGroup final : public ResidualGroupBase {
   }
 
  private:
-  std::vector<O> obs_;
+  LargeVector<O> obs_;  // huge pages: 188k image points of an aerial block are ~8 MB
 };
 
 }  // namespace detail
@@ -227,9 +228,9 @@ class Problem {
   const ParameterBlock& parameter_block(BlockId id) const { return blocks_[static_cast<std::size_t>(id)]; }
   const std::vector<ParameterBlock>& parameter_blocks() const noexcept { return blocks_; }
   const ResidualBlock& residual_block(ResidualId id) const { return residuals_[static_cast<std::size_t>(id)]; }
-  const std::vector<ResidualBlock>& residual_blocks() const noexcept { return residuals_; }
+  const LargeVector<ResidualBlock>& residual_blocks() const noexcept { return residuals_; }
   /// Block ids of residual block r: block_ids()[first_block .. first_block + num_blocks).
-  const std::vector<int>& block_ids() const noexcept { return block_ids_; }
+  const LargeVector<int>& block_ids() const noexcept { return block_ids_; }
   const detail::ResidualGroupBase& group(int g) const { return *groups_[static_cast<std::size_t>(g)]; }
   int num_groups() const noexcept { return static_cast<int>(groups_.size()); }
 
@@ -251,8 +252,8 @@ class Problem {
 
   std::vector<ParameterBlock> blocks_;
   std::unordered_map<const double*, int> index_;
-  std::vector<ResidualBlock> residuals_;
-  std::vector<int> block_ids_;
+  LargeVector<ResidualBlock> residuals_;  // huge pages (memory.hpp)
+  LargeVector<int> block_ids_;
   std::vector<std::unique_ptr<detail::ResidualGroupBase>> groups_;
   std::unordered_map<std::string, int> group_of_type_;
   int num_residuals_ = 0;

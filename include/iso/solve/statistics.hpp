@@ -68,7 +68,9 @@ core::Result<Statistics> statistics(const Problem& problem, const StatisticsOpti
   std::vector<int> all(static_cast<std::size_t>(st.num_f));
   for (int a = 0; a < st.num_f; ++a) all[static_cast<std::size_t>(a)] = a;
   std::vector<int> col_off;
-  const Eigen::MatrixXd X = ns.inverse_columns(all, col_off);  // S⁻¹ (nf x nf)
+  detail::BigMat xbuf;
+  ns.inverse_columns(all, col_off, xbuf);  // S⁻¹ (nf x nf)
+  const auto X = xbuf.map();
   const int ne = st.num_vars - st.num_f;
   // per e block: Q(e_j, f_q) for its neighbours and Q(e_j, e_j)
   std::vector<std::vector<Eigen::MatrixXd>> qef(static_cast<std::size_t>(ne));

@@ -178,6 +178,7 @@ struct HugePageAllocator {
   HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
 
   T* allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (bytes >= kHugeThreshold) {
@@ -194,7 +195,10 @@ struct HugePageAllocator {
       return reinterpret_cast<T*>(aligned);
     }
 #endif
-    return static_cast<T*>(::operator new(bytes));
+    if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__)
+      return static_cast<T*>(::operator new(bytes, std::align_val_t{alignof(T)}));
+    else
+      return static_cast<T*>(::operator new(bytes));
   }
   void deallocate(T* p, std::size_t n) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -204,7 +208,10 @@ struct HugePageAllocator {
       return;
     }
 #endif
-    ::operator delete(p);
+    if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__)
+      ::operator delete(p, std::align_val_t{alignof(T)});
+    else
+      ::operator delete(p);
     static_cast<void>(n);
   }
   static std::size_t round_up(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }

@@ -2,15 +2,17 @@
 // General matrix product C += alpha op(A) op(B) on column-major storage (op = identity or
 // transpose), the level-3 work of the dense reduced camera system (dense_factor.hpp).
 //
-// For double on x86-64 with GCC or Clang, a packed AVX2+FMA kernel chosen at run time when the
-// CPU has both (function-level `target` attributes: the library's users compile for the baseline
-// ISA, so Eigen's own kernels use SSE2 only, 4 flops per cycle at best; AVX2+FMA allows 16).
-// Otherwise (other scalars, compilers, CPUs) Eigen's product. Blocking: C in micro-tiles of
-// kGemmMr x kGemmNr accumulated in registers over kGemmKc-long slices of the inner dimension
-// (A slices of kGemmMc rows and B slices packed contiguously, zero-padded at the edges). The
-// order of the additions into each element of C depends only on (m, n, k), never on the thread
-// that runs the call, so the callers' fixed tiles stay bit-identical for every thread count; the
-// two kernels round differently, so results are identical only for the same kernel (same CPU).
+// For double on x86-64 with GCC or Clang, a packed SIMD kernel chosen at run time from what the
+// CPU has: AVX-512F (16 x 12 register tiles), else AVX2+FMA (8 x 6), each compiled with a
+// function-level `target` attribute (the library's users compile for the baseline ISA, so
+// Eigen's own kernels use SSE2 only, 4 flops per cycle at best; AVX2+FMA allows 16, AVX-512 32 on
+// CPUs with full-width units). Otherwise (other scalars, compilers, CPUs) Eigen's product.
+// Blocking (GemmAvx2 / GemmAvx512): C in micro-tiles of kMr x kNr accumulated in registers over
+// kKc-long slices of the inner dimension (A slices of kMc rows and B slices of kNc columns packed
+// contiguously, zero-padded at the edges). The order of the additions into each element of C
+// depends only on (m, n, k), never on the thread that runs the call, so the callers' fixed tiles
+// stay bit-identical for every thread count; the kernels round differently, so results are
+// identical only for the same kernel (same CPU).
 // Private to module solve.
 #include <Eigen/Core>
 #include <algorithm>
@@ -29,27 +31,35 @@ namespace iso::solve::detail {
 
 enum class GemmOp { kN, kT };  ///< op(M) = M or Mᵀ
 
-/// Which kernel `gemm` uses for double: kAuto (AVX2+FMA when the CPU has it) or kEigen (tests and
-/// benchmarks compare the two).
-enum class DenseKernel { kAuto, kEigen };
+/// Which kernel `gemm` uses for double: kAuto (the widest the CPU has: AVX-512F, AVX2+FMA), kAvx2
+/// (AVX2+FMA even when AVX-512 is there; Eigen without AVX2) or kEigen (tests and benchmarks
+/// compare them).
+enum class DenseKernel { kAuto, kEigen, kAvx2 };
 inline std::atomic<int>& dense_kernel_setting() {
   static std::atomic<int> k{static_cast<int>(DenseKernel::kAuto)};
   return k;
 }
 inline void set_dense_kernel(DenseKernel k) { dense_kernel_setting().store(static_cast<int>(k)); }
 
-/// True when `gemm` runs the AVX2+FMA kernel for double (CPU support and not kEigen).
-inline bool dense_kernel_simd() {
+/// The SIMD level `gemm` runs for double: 0 Eigen, 1 AVX2+FMA, 2 AVX-512F (CPU support and the
+/// setting).
+inline int dense_kernel_level() {
 #ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
-  static const bool cpu = [] {
+  static const int cpu = [] {
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) return 0;
+    return __builtin_cpu_supports("avx512f") ? 2 : 1;
   }();
-  return cpu && dense_kernel_setting().load(std::memory_order_relaxed) == static_cast<int>(DenseKernel::kAuto);
+  const int setting = dense_kernel_setting().load(std::memory_order_relaxed);
+  if (setting == static_cast<int>(DenseKernel::kEigen)) return 0;
+  if (setting == static_cast<int>(DenseKernel::kAvx2)) return std::min(cpu, 1);
+  return cpu;
 #else
-  return false;
+  return 0;
 #endif
 }
+/// True when `gemm` runs a SIMD kernel for double (AVX2+FMA or AVX-512F).
+inline bool dense_kernel_simd() { return dense_kernel_level() > 0; }
 
 /// C (m x n, leading dimension ldc) += alpha op(A) op(B) with op(A) m x k and op(B) k x n, by
 /// Eigen's product (any scalar).
@@ -68,14 +78,8 @@ void gemm_eigen(Eigen::Index m, Eigen::Index n, Eigen::Index k, Scalar alpha, co
 }
 
 #ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
-inline constexpr Eigen::Index kGemmMr = 8;    // rows of a register tile (two 4-double vectors)
-inline constexpr Eigen::Index kGemmNr = 6;    // columns of a register tile (12 accumulators)
-inline constexpr Eigen::Index kGemmKc = 256;  // inner-dimension slice (a packed B panel: 12 KiB)
-inline constexpr Eigen::Index kGemmMc = 128;  // rows of a packed A slice (256 KiB, in L2)
-inline constexpr Eigen::Index kGemmNc = 512;  // columns of a packed B slice
-
-// c (mr x nr valid of a kGemmMr x kGemmNr tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps. The
-// six column steps are written out: twelve named accumulators stay in registers.
+// c (mr x nr valid of an 8 x 6 tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps. The six column
+// steps are written out: twelve named accumulators stay in registers.
 __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, const double* a, const double* b,
                                                                 double* c, Eigen::Index ldc, double alpha,
                                                                 Eigen::Index mr, Eigen::Index nr) {
@@ -83,7 +87,7 @@ __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, 
   __m256d c03 = _mm256_setzero_pd(), c04 = _mm256_setzero_pd(), c05 = _mm256_setzero_pd();
   __m256d c10 = _mm256_setzero_pd(), c11 = _mm256_setzero_pd(), c12 = _mm256_setzero_pd();
   __m256d c13 = _mm256_setzero_pd(), c14 = _mm256_setzero_pd(), c15 = _mm256_setzero_pd();
-  for (Eigen::Index p = 0; p < kc; ++p, a += kGemmMr, b += kGemmNr) {
+  for (Eigen::Index p = 0; p < kc; ++p, a += 8, b += 6) {
     const __m256d a0 = _mm256_loadu_pd(a), a1 = _mm256_loadu_pd(a + 4);
     __m256d bj = _mm256_broadcast_sd(b);
     c00 = _mm256_fmadd_pd(a0, bj, c00);
@@ -106,7 +110,7 @@ __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, 
   }
   const __m256d al = _mm256_set1_pd(alpha);
   const __m256d lo[6] = {c00, c01, c02, c03, c04, c05}, hi[6] = {c10, c11, c12, c13, c14, c15};
-  if (mr == kGemmMr && nr == kGemmNr) {
+  if (mr == 8 && nr == 6) {
     for (int j = 0; j < 6; ++j) {
       double* cj = c + j * ldc;
       _mm256_storeu_pd(cj, _mm256_fmadd_pd(al, lo[j], _mm256_loadu_pd(cj)));
@@ -114,13 +118,13 @@ __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, 
     }
     return;
   }
-  alignas(32) double t[kGemmMr * kGemmNr];
+  alignas(32) double t[8 * 6];
   for (int j = 0; j < 6; ++j) {
-    _mm256_store_pd(t + j * kGemmMr, lo[j]);
-    _mm256_store_pd(t + j * kGemmMr + 4, hi[j]);
+    _mm256_store_pd(t + j * 8, lo[j]);
+    _mm256_store_pd(t + j * 8 + 4, hi[j]);
   }
   for (Eigen::Index j = 0; j < nr; ++j)
-    for (Eigen::Index i = 0; i < mr; ++i) c[i + j * ldc] = std::fma(alpha, t[i + j * kGemmMr], c[i + j * ldc]);
+    for (Eigen::Index i = 0; i < mr; ++i) c[i + j * ldc] = std::fma(alpha, t[i + j * 8], c[i + j * ldc]);
 }
 
 // Packs `lanes` (<= W) rows of a k-major panel: dst[p W + l] = src[l lane_step + p p_step] for
@@ -144,40 +148,159 @@ __attribute__((target("avx2,fma"))) inline void gemm_pack_avx2(double* dst, cons
   }
 }
 
-// The packed product: slices of B (kc x nb, column panels of kGemmNr, k-major) and of A (mb x kc,
-// row panels of kGemmMr, k-major), then every register tile of C.
-__attribute__((target("avx2,fma"))) inline void gemm_avx2(Eigen::Index m, Eigen::Index n, Eigen::Index k,
-                                                           double alpha, const double* a, Eigen::Index lda, GemmOp opa,
-                                                           const double* b, Eigen::Index ldb, GemmOp opb, double* c,
-                                                           Eigen::Index ldc) {
+// c (mr x nr valid of a 16 x 12 tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps: 24 named
+// accumulators (two 8-double vectors per column), the partial edge tiles by masked loads/stores.
+__attribute__((target("avx512f"))) inline void gemm_tile_avx512(Eigen::Index kc, const double* a, const double* b,
+                                                                 double* c, Eigen::Index ldc, double alpha,
+                                                                 Eigen::Index mr, Eigen::Index nr) {
+  __m512d c00 = _mm512_setzero_pd(), c01 = _mm512_setzero_pd(), c02 = _mm512_setzero_pd(), c03 = _mm512_setzero_pd();
+  __m512d c04 = _mm512_setzero_pd(), c05 = _mm512_setzero_pd(), c06 = _mm512_setzero_pd(), c07 = _mm512_setzero_pd();
+  __m512d c08 = _mm512_setzero_pd(), c09 = _mm512_setzero_pd(), c0a = _mm512_setzero_pd(), c0b = _mm512_setzero_pd();
+  __m512d c10 = _mm512_setzero_pd(), c11 = _mm512_setzero_pd(), c12 = _mm512_setzero_pd(), c13 = _mm512_setzero_pd();
+  __m512d c14 = _mm512_setzero_pd(), c15 = _mm512_setzero_pd(), c16 = _mm512_setzero_pd(), c17 = _mm512_setzero_pd();
+  __m512d c18 = _mm512_setzero_pd(), c19 = _mm512_setzero_pd(), c1a = _mm512_setzero_pd(), c1b = _mm512_setzero_pd();
+  for (Eigen::Index p = 0; p < kc; ++p, a += 16, b += 12) {
+    const __m512d a0 = _mm512_loadu_pd(a), a1 = _mm512_loadu_pd(a + 8);
+    __m512d bj = _mm512_set1_pd(b[0]);
+    c00 = _mm512_fmadd_pd(a0, bj, c00);
+    c10 = _mm512_fmadd_pd(a1, bj, c10);
+    bj = _mm512_set1_pd(b[1]);
+    c01 = _mm512_fmadd_pd(a0, bj, c01);
+    c11 = _mm512_fmadd_pd(a1, bj, c11);
+    bj = _mm512_set1_pd(b[2]);
+    c02 = _mm512_fmadd_pd(a0, bj, c02);
+    c12 = _mm512_fmadd_pd(a1, bj, c12);
+    bj = _mm512_set1_pd(b[3]);
+    c03 = _mm512_fmadd_pd(a0, bj, c03);
+    c13 = _mm512_fmadd_pd(a1, bj, c13);
+    bj = _mm512_set1_pd(b[4]);
+    c04 = _mm512_fmadd_pd(a0, bj, c04);
+    c14 = _mm512_fmadd_pd(a1, bj, c14);
+    bj = _mm512_set1_pd(b[5]);
+    c05 = _mm512_fmadd_pd(a0, bj, c05);
+    c15 = _mm512_fmadd_pd(a1, bj, c15);
+    bj = _mm512_set1_pd(b[6]);
+    c06 = _mm512_fmadd_pd(a0, bj, c06);
+    c16 = _mm512_fmadd_pd(a1, bj, c16);
+    bj = _mm512_set1_pd(b[7]);
+    c07 = _mm512_fmadd_pd(a0, bj, c07);
+    c17 = _mm512_fmadd_pd(a1, bj, c17);
+    bj = _mm512_set1_pd(b[8]);
+    c08 = _mm512_fmadd_pd(a0, bj, c08);
+    c18 = _mm512_fmadd_pd(a1, bj, c18);
+    bj = _mm512_set1_pd(b[9]);
+    c09 = _mm512_fmadd_pd(a0, bj, c09);
+    c19 = _mm512_fmadd_pd(a1, bj, c19);
+    bj = _mm512_set1_pd(b[10]);
+    c0a = _mm512_fmadd_pd(a0, bj, c0a);
+    c1a = _mm512_fmadd_pd(a1, bj, c1a);
+    bj = _mm512_set1_pd(b[11]);
+    c0b = _mm512_fmadd_pd(a0, bj, c0b);
+    c1b = _mm512_fmadd_pd(a1, bj, c1b);
+  }
+  const __m512d al = _mm512_set1_pd(alpha);
+  const __m512d lo[12] = {c00, c01, c02, c03, c04, c05, c06, c07, c08, c09, c0a, c0b};
+  const __m512d hi[12] = {c10, c11, c12, c13, c14, c15, c16, c17, c18, c19, c1a, c1b};
+  if (mr == 16 && nr == 12) {
+    for (int j = 0; j < 12; ++j) {
+      double* cj = c + j * ldc;
+      _mm512_storeu_pd(cj, _mm512_fmadd_pd(al, lo[j], _mm512_loadu_pd(cj)));
+      _mm512_storeu_pd(cj + 8, _mm512_fmadd_pd(al, hi[j], _mm512_loadu_pd(cj + 8)));
+    }
+    return;
+  }
+  const auto m0 = static_cast<__mmask8>((1u << std::min<Eigen::Index>(mr, 8)) - 1u);
+  const auto m1 = static_cast<__mmask8>((1u << std::max<Eigen::Index>(mr - 8, 0)) - 1u);
+  for (Eigen::Index j = 0; j < nr; ++j) {
+    double* cj = c + j * ldc;
+    _mm512_mask_storeu_pd(cj, m0, _mm512_fmadd_pd(al, lo[j], _mm512_maskz_loadu_pd(m0, cj)));
+    if (m1 != 0) _mm512_mask_storeu_pd(cj + 8, m1, _mm512_fmadd_pd(al, hi[j], _mm512_maskz_loadu_pd(m1, cj + 8)));
+  }
+}
+
+// Packs `lanes` (<= W) rows of a k-major panel: dst[p W + l] = src[l lane_step + p p_step] for
+// p < kc, zeros in the lanes from `lanes` to W (W = 12 or 16).
+template <Eigen::Index W>
+__attribute__((target("avx512f"))) inline void gemm_pack_avx512(double* dst, const double* src, Eigen::Index lanes,
+                                                                 Eigen::Index lane_step, Eigen::Index p_step,
+                                                                 Eigen::Index kc) {
+  if (lanes == W && lane_step == 1) {  // the lanes are adjacent: vector copies
+    for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
+      _mm512_storeu_pd(dst, _mm512_loadu_pd(src));
+      if constexpr (W == 16) _mm512_storeu_pd(dst + 8, _mm512_loadu_pd(src + 8));
+      else _mm256_storeu_pd(dst + 8, _mm256_loadu_pd(src + 8));
+    }
+    return;
+  }
+  for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
+    Eigen::Index l = 0;
+    for (; l < lanes; ++l) dst[l] = src[l * lane_step];
+    for (; l < W; ++l) dst[l] = 0.0;
+  }
+}
+
+/// The two packed kernels: register tile kMr x kNr, k slices of kKc, A slices of kMc rows (in
+/// L2), B slices of kNc columns; the B micro-panel (kKc x kNr) stays in L1 while the A
+/// micro-panels of a slice stream past it.
+struct GemmAvx2 {
+  static constexpr Eigen::Index kMr = 8, kNr = 6, kKc = 256, kMc = 128, kNc = 512;
+  static void tile(Eigen::Index kc, const double* a, const double* b, double* c, Eigen::Index ldc, double alpha,
+                   Eigen::Index mr, Eigen::Index nr) {
+    gemm_tile_avx2(kc, a, b, c, ldc, alpha, mr, nr);
+  }
+  static void pack_a(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
+    gemm_pack_avx2<kMr>(d, s, l, ls, ps, kc);
+  }
+  static void pack_b(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
+    gemm_pack_avx2<kNr>(d, s, l, ls, ps, kc);
+  }
+};
+struct GemmAvx512 {
+  static constexpr Eigen::Index kMr = 16, kNr = 12, kKc = 192, kMc = 144, kNc = 528;
+  static void tile(Eigen::Index kc, const double* a, const double* b, double* c, Eigen::Index ldc, double alpha,
+                   Eigen::Index mr, Eigen::Index nr) {
+    gemm_tile_avx512(kc, a, b, c, ldc, alpha, mr, nr);
+  }
+  static void pack_a(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
+    gemm_pack_avx512<kMr>(d, s, l, ls, ps, kc);
+  }
+  static void pack_b(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
+    gemm_pack_avx512<kNr>(d, s, l, ls, ps, kc);
+  }
+};
+
+// The packed product with kernel K: slices of B (kc x nb, column panels of kNr, k-major) and of A
+// (mb x kc, row panels of kMr, k-major), then every register tile of C. Compiled for the baseline
+// ISA: the tiles and packs are calls into their target.
+template <class K>
+void gemm_packed(Eigen::Index m, Eigen::Index n, Eigen::Index k, double alpha, const double* a, Eigen::Index lda,
+                 GemmOp opa, const double* b, Eigen::Index ldb, GemmOp opb, double* c, Eigen::Index ldc) {
   using Index = Eigen::Index;
+  constexpr Index MR = K::kMr, NR = K::kNr;
   thread_local std::vector<double> ap, bp;  // per thread: the pool's workers reuse theirs
   // element (i, p) of op(A) at a + i as_i + p as_p; (p, j) of op(B) at b + j bs_j + p bs_p
   const Index as_i = opa == GemmOp::kN ? 1 : lda, as_p = opa == GemmOp::kN ? lda : 1;
   const Index bs_j = opb == GemmOp::kN ? ldb : 1, bs_p = opb == GemmOp::kN ? 1 : ldb;
-  for (Index j0 = 0; j0 < n; j0 += kGemmNc) {
-    const Index nb = std::min(kGemmNc, n - j0), npan = (nb + kGemmNr - 1) / kGemmNr;
-    for (Index p0 = 0; p0 < k; p0 += kGemmKc) {
-      const Index kc = std::min(kGemmKc, k - p0);
-      if (bp.size() < static_cast<std::size_t>(npan * kGemmNr * kc)) bp.resize(static_cast<std::size_t>(npan * kGemmNr * kc));
+  for (Index j0 = 0; j0 < n; j0 += K::kNc) {
+    const Index nb = std::min(K::kNc, n - j0), npan = (nb + NR - 1) / NR;
+    for (Index p0 = 0; p0 < k; p0 += K::kKc) {
+      const Index kc = std::min(K::kKc, k - p0);
+      if (bp.size() < static_cast<std::size_t>(npan * NR * kc)) bp.resize(static_cast<std::size_t>(npan * NR * kc));
       for (Index jp = 0; jp < npan; ++jp) {
-        const Index jc = j0 + jp * kGemmNr;
-        gemm_pack_avx2<kGemmNr>(bp.data() + jp * kGemmNr * kc, b + jc * bs_j + p0 * bs_p, std::min(kGemmNr, nb - jp * kGemmNr),
-                                bs_j, bs_p, kc);
+        const Index jc = j0 + jp * NR;
+        K::pack_b(bp.data() + jp * NR * kc, b + jc * bs_j + p0 * bs_p, std::min(NR, nb - jp * NR), bs_j, bs_p, kc);
       }
-      for (Index i0 = 0; i0 < m; i0 += kGemmMc) {
-        const Index mb = std::min(kGemmMc, m - i0), mpan = (mb + kGemmMr - 1) / kGemmMr;
-        if (ap.size() < static_cast<std::size_t>(mpan * kGemmMr * kc)) ap.resize(static_cast<std::size_t>(mpan * kGemmMr * kc));
+      for (Index i0 = 0; i0 < m; i0 += K::kMc) {
+        const Index mb = std::min(K::kMc, m - i0), mpan = (mb + MR - 1) / MR;
+        if (ap.size() < static_cast<std::size_t>(mpan * MR * kc)) ap.resize(static_cast<std::size_t>(mpan * MR * kc));
         for (Index ip = 0; ip < mpan; ++ip) {
-          const Index ic = i0 + ip * kGemmMr;
-          gemm_pack_avx2<kGemmMr>(ap.data() + ip * kGemmMr * kc, a + ic * as_i + p0 * as_p, std::min(kGemmMr, mb - ip * kGemmMr),
-                                  as_i, as_p, kc);
+          const Index ic = i0 + ip * MR;
+          K::pack_a(ap.data() + ip * MR * kc, a + ic * as_i + p0 * as_p, std::min(MR, mb - ip * MR), as_i, as_p, kc);
         }
         for (Index jp = 0; jp < npan; ++jp)
           for (Index ip = 0; ip < mpan; ++ip)
-            gemm_tile_avx2(kc, ap.data() + ip * kGemmMr * kc, bp.data() + jp * kGemmNr * kc,
-                           c + (i0 + ip * kGemmMr) + (j0 + jp * kGemmNr) * ldc, ldc, alpha,
-                           std::min(kGemmMr, mb - ip * kGemmMr), std::min(kGemmNr, nb - jp * kGemmNr));
+            K::tile(kc, ap.data() + ip * MR * kc, bp.data() + jp * NR * kc, c + (i0 + ip * MR) + (j0 + jp * NR) * ldc, ldc,
+                    alpha, std::min(MR, mb - ip * MR), std::min(NR, nb - jp * NR));
       }
     }
   }
@@ -209,7 +332,7 @@ __attribute__((target("avx2,fma"))) inline void schur_pair_2x9_avx2(const double
 #endif
 
 /// C (m x n at `c`, leading dimension ldc) += alpha op(A) op(B), op(A) m x k and op(B) k x n, all
-/// column-major (A: lda, B: ldb). C must not overlap A or B. Double: the AVX2+FMA kernel when
+/// column-major (A: lda, B: ldb). C must not overlap A or B. Double: the widest SIMD kernel
 /// available (see above), else Eigen's product.
 template <class Scalar>
 void gemm(Eigen::Index m, Eigen::Index n, Eigen::Index k, Scalar alpha, const Scalar* a, Eigen::Index lda, GemmOp opa,
@@ -217,8 +340,13 @@ void gemm(Eigen::Index m, Eigen::Index n, Eigen::Index k, Scalar alpha, const Sc
   if (m <= 0 || n <= 0 || k <= 0) return;
 #ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
   if constexpr (std::is_same_v<Scalar, double>) {
-    if (dense_kernel_simd()) {
-      gemm_avx2(m, n, k, alpha, a, lda, opa, b, ldb, opb, c, ldc);
+    const int level = dense_kernel_level();
+    if (level == 2) {
+      gemm_packed<GemmAvx512>(m, n, k, alpha, a, lda, opa, b, ldb, opb, c, ldc);
+      return;
+    }
+    if (level == 1) {
+      gemm_packed<GemmAvx2>(m, n, k, alpha, a, lda, opa, b, ldb, opb, c, ldc);
       return;
     }
   }

@@ -50,6 +50,33 @@ class BigVec {
   BigVector<double> buf_;
 };
 
+/// A column-major matrix on huge-page memory (BigVector), used through Eigen maps: the large dense
+/// results of the covariance path (the columns of S⁻¹, 32 MB for FW1's joint calibration block,
+/// 64 MB for the redundancy numbers) then fault 2 MiB pages, or none when the buffer cache has a
+/// mapping, instead of one 4 KiB fault per page (~14 µs each on the 2-core VM).
+class BigMat {
+ public:
+  /// rows x cols, contents unspecified
+  void resize(Idx rows, Idx cols) {
+    buf_.resize(static_cast<std::size_t>(rows * cols));
+    rows_ = rows;
+    cols_ = cols;
+  }
+  void set_zero(Idx rows, Idx cols) {
+    buf_.assign(static_cast<std::size_t>(rows * cols), 0.0);
+    rows_ = rows;
+    cols_ = cols;
+  }
+  Idx rows() const noexcept { return rows_; }
+  Idx cols() const noexcept { return cols_; }
+  Eigen::Map<Eigen::MatrixXd> map() noexcept { return {buf_.data(), rows_, cols_}; }
+  Eigen::Map<const Eigen::MatrixXd> map() const noexcept { return {buf_.data(), rows_, cols_}; }
+
+ private:
+  BigVector<double> buf_;
+  Idx rows_ = 0, cols_ = 0;
+};
+
 /// Lists of ints per key in CSR form (one allocation instead of a vector per key): size with
 /// reset(counts), then push(key, item) in the order the items are to be listed.
 class IntLists {

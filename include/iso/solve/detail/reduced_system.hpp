@@ -890,7 +890,7 @@ class ReducedSystemT {
   static constexpr int kPointGrain = 512;  // e blocks per back-substitution chunk (dynamic balance)
   linear::ReducedSolver solver_;
   BigVector<double> s_;
-  std::vector<double> w_;
+  BigVector<double> w_;  // W blocks (27 MB for FW1: on 4 KiB pages its first touch alone took ~90 ms)
   BigVector<double> vinv_, ge_;
   std::vector<BigVector<double>> bufs_;
   std::vector<Idx> vinv_off_;
