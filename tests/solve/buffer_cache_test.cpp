@@ -2,7 +2,9 @@
 // BigVector is reused by the next allocation of a size it covers (same address), the cached bytes
 // never exceed the limit (oldest unmapped first; mincore reports an unmapped range as ENOMEM),
 // limit 0 unmaps everything, and 4 threads allocating, filling, checking and freeing buffers of
-// mixed sizes through a small cache never see another thread's values. LargeVector aligns
+// mixed sizes through a small cache never see another thread's values. Buffers of up to 1 MiB
+// share 2 MiB slabs (cut in order, the current slab reused from its start when empty, an empty
+// slab given to the cache). LargeVector aligns
 // over-aligned elements (small buffers from operator new, large ones mapped) and rejects a size
 // whose byte count overflows.
 #include <doctest/doctest.h>
@@ -151,6 +153,47 @@ TEST_CASE("limit 0 unmaps the cached buffers and every freed one") {
   CHECK(!mapped(b0, 4 * kMiB));
 }
 
+TEST_CASE("buffers of up to 1 MiB are cut from shared 2 MiB slabs, a freed slab goes to the cache") {
+  if (!kCached) return;
+  const Fresh fresh;
+  auto& cache = detail::HugePageCache::instance();
+  const std::size_t slab0 = cache.slab_bytes();  // a current slab of an earlier test may be open
+  const double *a0 = nullptr, *b0 = nullptr;
+  {
+    Buf a(doubles(1) / 4, 1.0);  // 256 KiB: 4 granules
+    Buf b(doubles(1) / 2, 2.0);  // 512 KiB, cut right after a (or from a new slab when a ended one)
+    a0 = a.data();
+    b0 = b.data();
+    if (b0 == a0 + doubles(1) / 4) {
+      CHECK(reinterpret_cast<std::uintptr_t>(a0) % (64 * 1024) == 0);
+    }
+    CHECK(a.back() == 1.0);
+    CHECK(b.front() == 2.0);
+    CHECK(buffer_cache_bytes() == 0);
+    CHECK(cache.slab_bytes() >= 2 * kMiB);
+  }
+  {
+    // both freed: their slab is the current one and is cut again from its start
+    Buf c(doubles(1) / 4, 3.0);
+    CHECK(c.data() == a0);
+  }
+  release_buffer_cache();  // the empty current slab is unmapped too
+  CHECK(cache.slab_bytes() <= slab0);
+  CHECK(!mapped(a0, kMiB));
+  {
+    std::vector<Buf> bufs;
+    for (int i = 0; i < 3; ++i) bufs.emplace_back(doubles(1), 1.0 * i);  // 1 MiB each: two slabs
+    CHECK(bufs[0].data() + doubles(1) == bufs[1].data());
+    const double* first = bufs[0].data();
+    bufs.erase(bufs.begin(), bufs.begin() + 2);  // the first slab holds no buffer now
+    CHECK(buffer_cache_bytes() == 2 * kMiB);
+    CHECK(mapped(first, 2 * kMiB));
+    Buf big(doubles(2), 4.0);  // a 2 MiB request takes that cached slab mapping
+    CHECK(big.data() == first);
+    CHECK(buffer_cache_bytes() == 0);
+  }
+}
+
 TEST_CASE("4 threads allocating and freeing cached buffers see only their own values") {
   const Fresh fresh;
   set_buffer_cache_limit(24 * kMiB);  // smaller than the 4 threads' peak: reuse and eviction
@@ -158,7 +201,7 @@ TEST_CASE("4 threads allocating and freeing cached buffers see only their own va
   std::vector<std::thread> th;
   for (int t = 0; t < 4; ++t)
     th.emplace_back([t, &bad]() {
-      const std::size_t mib[] = {1, 2, 3, 5, 2, 4};
+      const std::size_t kib[] = {1024, 2048, 3072, 5120, 2048, 4096, 300, 700};  // slab buffers up to 1 MiB
       // every 512th value tag + i, the others tag - i
       const auto check = [](const Buf& b, double tag) {
         for (std::size_t i = 0; i < b.size(); ++i)
@@ -167,7 +210,7 @@ TEST_CASE("4 threads allocating and freeing cached buffers see only their own va
       };
       std::vector<std::pair<Buf, double>> keep;  // some live across iterations
       for (int it = 0; it < 60; ++it) {
-        const std::size_t n = doubles(mib[static_cast<std::size_t>(it + t) % 6]) - static_cast<std::size_t>(it % 3) * 1000;
+        const std::size_t n = kib[static_cast<std::size_t>(it + t) % 8] * 128 - static_cast<std::size_t>(it % 3) * 1000;
         const double tag = 1e7 * (t + 1) + 1e5 * it;
         Buf b(n);
         for (std::size_t i = 0; i < n; ++i) b[i] = tag - static_cast<double>(i);
@@ -189,7 +232,7 @@ TEST_CASE("LargeVector holds over-aligned elements and refuses sizes beyond its 
   struct alignas(64) Wide {
     double v[3];
   };
-  for (const std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{100000}}) {  // operator new, then a mapping
+  for (const std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{5000}, std::size_t{100000}}) {  // operator new, a slab, a mapping
     CAPTURE(n);
     LargeVector<Wide> a(n);
     CHECK(reinterpret_cast<std::uintptr_t>(a.data()) % 64 == 0);

@@ -83,16 +83,11 @@ struct NormalSystemT {
     rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
     rs->release_accumulators();  // one build only: their memory serves the factor and the inverse
     if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
-    s = rs->factorize();
-    if (!s.ok()) {
-      core::Status d = st.nf_dim <= dense_limit ? datum_status(problem, st, *rs) : s;
-      return d.ok() ? s : d;
-    }
-    if (st.nf_dim <= dense_limit) {
+    if (st.nf_dim <= dense_limit) {  // before the factorisation, which overwrites a dense S
       core::Status d = datum_status(problem, st, *rs);
       if (!d.ok()) return d;
     }
-    return {};
+    return rs->factorize();
   }
 
   /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize, on huge-page

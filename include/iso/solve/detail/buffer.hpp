@@ -3,7 +3,10 @@
 // accumulators) on 2 MiB-aligned anonymous memory advised for transparent huge pages (Linux).
 // Reason, measured on the 2-core VM: the first touch of a fresh 6 MB buffer costs ~1500 page
 // faults, 20-35 ms (more than a whole BAL iteration); with MADV_HUGEPAGE it costs < 1 ms.
-// Buffers below kHugeThreshold bytes and other systems use ::operator new.
+// Buffers below kHugeThreshold bytes and other systems use ::operator new. Buffers of up to 1 MiB
+// are cut from shared 2 MiB slabs (in 64 KiB granules) instead of a huge page each: measured on
+// the same VM, a fresh huge page costs ~3.5 ms at its first touch (the host backs it), and the 30
+// index and n-vector arrays of a BAL problem of 300-900 KB each had taken 60 MB of huge pages.
 //
 // Freed mappings are kept for reuse in a bounded process-wide cache (HugePageCache) instead of
 // being unmapped: even on huge pages the kernel zeroes every fresh page at its first touch, and a
@@ -65,29 +68,42 @@ class HugePageCache {
   /// A cached mapping of `len` bytes (huge-page multiple), taken from the smallest cached one of
   /// len to 1.5 len bytes (its tail beyond len unmapped); nullptr when none fits.
   void* take(std::size_t len) noexcept {
-    Entry got{nullptr, 0};
-    {
-      const std::lock_guard<std::mutex> lock(m_);
-      std::size_t best = entries_.size();
-      for (std::size_t i = 0; i < entries_.size(); ++i) {
-        const std::size_t l = entries_[i].len;
-        if (l >= len && l - len <= len / 2 && (best == entries_.size() || l < entries_[best].len)) best = i;
-      }
-      if (best == entries_.size()) return nullptr;
-      got = entries_[best];
-      entries_.erase(entries_.begin() + static_cast<std::ptrdiff_t>(best));
-      total_ -= got.len;
-    }
-    // ours alone from here
-    unpoison(got.p, got.len);
-    if (got.len > len) unmap(static_cast<char*>(got.p) + len, got.len - len);
-    return got.p;
+    const std::lock_guard<std::mutex> lock(m_);
+    return take_locked(len);
   }
 
   /// Keep the mapping [p, p + len) for reuse, the oldest cached ones unmapped to stay under the
   /// limit; false (nothing kept) when the limit is below len: the caller unmaps it.
   bool give(void* p, std::size_t len) noexcept {
     const std::lock_guard<std::mutex> lock(m_);
+    return give_locked(p, len);
+  }
+
+  /// Bytes of the mapped 2 MiB slabs that hold small buffers (live or not yet given back).
+  std::size_t slab_bytes() const noexcept {
+    const std::lock_guard<std::mutex> lock(m_);
+    return slabs_.size() * kHugePage;
+  }
+
+  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  static constexpr std::size_t kGranule = std::size_t{64} << 10;  ///< unit of the slab buffers
+
+ private:
+  void* take_locked(std::size_t len) noexcept {
+    std::size_t best = entries_.size();
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      const std::size_t l = entries_[i].len;
+      if (l >= len && l - len <= len / 2 && (best == entries_.size() || l < entries_[best].len)) best = i;
+    }
+    if (best == entries_.size()) return nullptr;
+    const Entry got = entries_[best];
+    entries_.erase(entries_.begin() + static_cast<std::ptrdiff_t>(best));
+    total_ -= got.len;
+    unpoison(got.p, got.len);
+    if (got.len > len) unmap(static_cast<char*>(got.p) + len, got.len - len);
+    return got.p;
+  }
+  bool give_locked(void* p, std::size_t len) noexcept {
     if (len > limit_) return false;
     std::size_t drop = 0, freed = 0;
     while (total_ - freed + len > limit_) freed += entries_[drop++].len;
@@ -105,6 +121,72 @@ class HugePageCache {
     return true;
   }
 
+ public:
+  /// A buffer of `len` bytes (a multiple of kGranule, at most kHugePage) cut from a shared 2 MiB
+  /// slab, its first `usable` bytes addressable (the rest stays poisoned under AddressSanitizer);
+  /// nullptr when no slab can be mapped. Buffers are cut one after the other from the current
+  /// slab; a slab whose buffers are all freed goes back to the cache as one mapping (the current
+  /// one is cut again from its start).
+  void* take_small(std::size_t len, std::size_t usable) noexcept {
+    const std::lock_guard<std::mutex> lock(m_);
+    if (cur_ == kNone || slabs_[cur_].used + len > kHugePage) {
+      void* base = take_locked(kHugePage);
+      if (base == nullptr) base = map_fresh(kHugePage);
+      if (base == nullptr) return nullptr;
+      try {
+        slabs_.push_back({reinterpret_cast<std::uintptr_t>(base), 0, 0});
+      } catch (...) {
+        if (!give_locked(base, kHugePage)) unmap(base, kHugePage);
+        return nullptr;
+      }
+      cur_ = slabs_.size() - 1;
+    }
+    Slab& sl = slabs_[cur_];
+    void* p = reinterpret_cast<void*>(sl.base + sl.used);
+    sl.used += len;
+    ++sl.live;
+    poison(p, len);
+    unpoison(p, usable);
+    return p;
+  }
+  /// Return a buffer of take_small (same len).
+  void give_small(void* p, std::size_t len) noexcept {
+    const std::lock_guard<std::mutex> lock(m_);
+    const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(p) & ~static_cast<std::uintptr_t>(kHugePage - 1);
+    poison(p, len);
+    for (std::size_t i = 0; i < slabs_.size(); ++i) {
+      if (slabs_[i].base != base) continue;
+      if (--slabs_[i].live > 0) return;
+      if (i == cur_) {
+        slabs_[i].used = 0;  // cut again from its start
+        return;
+      }
+      slabs_.erase(slabs_.begin() + static_cast<std::ptrdiff_t>(i));
+      if (cur_ != kNone && cur_ > i) --cur_;
+      if (!give_locked(reinterpret_cast<void*>(base), kHugePage)) unmap(reinterpret_cast<void*>(base), kHugePage);
+      return;
+    }
+  }
+
+  /// A fresh 2 MiB-aligned mapping of `len` bytes (a kHugePage multiple) advised for huge pages;
+  /// nullptr when the system refuses it.
+  static void* map_fresh(std::size_t len) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    void* p = ::mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return nullptr;
+    const auto base = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t aligned = (base + kHugePage - 1) & ~static_cast<std::uintptr_t>(kHugePage - 1);
+    if (aligned > base) ::munmap(p, aligned - base);
+    const std::uintptr_t tail = aligned + len, end = base + len + kHugePage;
+    if (end > tail) ::munmap(reinterpret_cast<void*>(tail), end - tail);
+    ::madvise(reinterpret_cast<void*>(aligned), len, MADV_HUGEPAGE);  // advice only: failure is harmless
+    return reinterpret_cast<void*>(aligned);
+#else
+    static_cast<void>(len);
+    return nullptr;
+#endif
+  }
+
   void set_limit(std::size_t bytes) noexcept {
     const std::lock_guard<std::mutex> lock(m_);
     limit_ = bytes;
@@ -119,6 +201,11 @@ class HugePageCache {
     for (const Entry& e : entries_) unmap(e.p, e.len);
     entries_.clear();
     total_ = 0;
+    if (cur_ != kNone && slabs_[cur_].live == 0) {  // the current slab, when it holds no buffer
+      unmap(reinterpret_cast<void*>(slabs_[cur_].base), kHugePage);
+      slabs_.erase(slabs_.begin() + static_cast<std::ptrdiff_t>(cur_));
+      cur_ = kNone;
+    }
   }
   std::size_t limit() const noexcept {
     const std::lock_guard<std::mutex> lock(m_);
@@ -144,6 +231,11 @@ class HugePageCache {
     void* p;
     std::size_t len;
   };
+  struct Slab {
+    std::uintptr_t base;
+    std::size_t used;  // bytes cut from its start
+    int live;          // buffers not yet given back
+  };
   static void poison(void* p, std::size_t len) noexcept {
 #ifdef ISO_SOLVE_ASAN
     __asan_poison_memory_region(p, len);
@@ -165,12 +257,15 @@ class HugePageCache {
   mutable std::mutex m_;
   std::vector<Entry> entries_;  // oldest first
   std::size_t total_ = 0, limit_ = kDefaultLimit;
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<Slab> slabs_;  // with live buffers, and the current one
+  std::size_t cur_ = kNone;  // index of the slab new small buffers are cut from
 };
 
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
-  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  static constexpr std::size_t kHugePage = HugePageCache::kHugePage;
   static constexpr std::size_t kHugeThreshold = std::size_t{256} << 10;
 
   HugePageAllocator() noexcept = default;
@@ -182,17 +277,15 @@ struct HugePageAllocator {
     const std::size_t bytes = n * sizeof(T);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (bytes >= kHugeThreshold) {
+      HugePageCache& cache = HugePageCache::instance();
+      if (const std::size_t len = small_len(bytes); len != 0) {
+        if (void* p = cache.take_small(len, bytes)) return static_cast<T*>(p);
+        throw std::bad_alloc();
+      }
       const std::size_t len = round_up(bytes);
-      if (void* c = HugePageCache::instance().take(len)) return static_cast<T*>(c);
-      void* p = ::mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-      if (p == MAP_FAILED) throw std::bad_alloc();
-      const auto base = reinterpret_cast<std::uintptr_t>(p);
-      const std::uintptr_t aligned = (base + kHugePage - 1) & ~static_cast<std::uintptr_t>(kHugePage - 1);
-      if (aligned > base) ::munmap(p, aligned - base);
-      const std::uintptr_t tail = aligned + len, end = base + len + kHugePage;
-      if (end > tail) ::munmap(reinterpret_cast<void*>(tail), end - tail);
-      ::madvise(reinterpret_cast<void*>(aligned), len, MADV_HUGEPAGE);  // advice only: failure is harmless
-      return reinterpret_cast<T*>(aligned);
+      if (void* c = cache.take(len)) return static_cast<T*>(c);
+      if (void* p = HugePageCache::map_fresh(len)) return static_cast<T*>(p);
+      throw std::bad_alloc();
     }
 #endif
     if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__)
@@ -203,8 +296,13 @@ struct HugePageAllocator {
   void deallocate(T* p, std::size_t n) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (n * sizeof(T) >= kHugeThreshold) {
+      HugePageCache& cache = HugePageCache::instance();
+      if (const std::size_t len = small_len(n * sizeof(T)); len != 0) {
+        cache.give_small(p, len);
+        return;
+      }
       const std::size_t len = round_up(n * sizeof(T));
-      if (!HugePageCache::instance().give(p, len)) HugePageCache::unmap(p, len);
+      if (!cache.give(p, len)) HugePageCache::unmap(p, len);
       return;
     }
 #endif
@@ -215,6 +313,17 @@ struct HugePageAllocator {
     static_cast<void>(n);
   }
   static std::size_t round_up(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
+  /// Slab length of a buffer of `bytes` (granule multiple; under AddressSanitizer one more
+  /// granule, a poisoned redzone before the next buffer), 0 when it gets mappings of its own.
+  static std::size_t small_len(std::size_t bytes) {
+    constexpr std::size_t g = HugePageCache::kGranule;
+#ifdef ISO_SOLVE_ASAN
+    const std::size_t len = (bytes + g - 1) / g * g + g;
+#else
+    const std::size_t len = (bytes + g - 1) / g * g;
+#endif
+    return len <= kHugePage / 2 ? len : 0;
+  }
 
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }

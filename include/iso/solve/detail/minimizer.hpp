@@ -85,6 +85,7 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
         ") is not determined by its observations (singular normal-equation block, e.g. a point seen by a single ray)");
   }
   if (st.nf_dim == 0) return {};
+  if (!rs.has_s()) return core::Status::numerical_failure("internal: datum analysis after the reduced system was factorised in place");
   Eigen::MatrixXd S = rs.dense_s();
   Vec d = S.diagonal();
   for (Idx i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
@@ -236,6 +237,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     lg.linear_iterations = lin_it;
     if (!fs.ok() || !dx.allFinite()) {
       if (kind == Kind::kGaussNewton) {
+        if (!fs.ok() && !rs.has_s()) rs.build(lin, D, threads);  // the failed factorisation overwrote S
         sum.status = fs.ok() ? core::Status::numerical_failure("non-finite Gauss-Newton step")
                              : datum_status(problem, st, rs);
         if (sum.status.ok()) sum.status = fs;

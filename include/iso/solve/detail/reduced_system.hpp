@@ -56,9 +56,15 @@ class ReducedSystemT {
     const int ne = st_.num_vars - st_.num_f;
     const int nt = std::max(1, threads);
     threads_ = nt;  // the dense factorisation, solves and selected inversion use as many
+    s_factored_ = false;
     bufs_.resize(static_cast<std::size_t>(nt - 1));
-    for (auto& b : bufs_) b.assign(s_.size(), 0.0);
-    std::fill(s_.begin(), s_.end(), 0.0);
+    for (auto& b : bufs_)
+      if (b.size() != s_.size()) b.assign(s_.size(), 0.0);
+    // S and the per-thread accumulators zeroed where S is stored (dense: the upper blocks only)
+    for_stored(nt, [&](Idx b, Idx e) {
+      std::fill(s_.begin() + b, s_.begin() + e, 0.0);
+      for (auto& bb : bufs_) std::fill(bb.begin() + b, bb.begin() + e, 0.0);
+    });
     std::vector<Vec> gf(static_cast<std::size_t>(nt), Vec::Zero(st_.nf_dim));
     std::vector<Vec> gred(static_cast<std::size_t>(nt), Vec::Zero(st_.nf_dim));
     auto buf = [&](int t) { return t == 0 ? s_.data() : bufs_[static_cast<std::size_t>(t - 1)].data(); };
@@ -102,10 +108,11 @@ class ReducedSystemT {
           add_ff<Eigen::Dynamic, Eigen::Dynamic>(lin, st_.free_res[static_cast<std::size_t>(k)], buf(t), gf[static_cast<std::size_t>(t)]);
       });
     }
-    for (auto& bb : bufs_) {
-      const std::size_t n = s_.size();
-      for (std::size_t i = 0; i < n; ++i) s_[i] += bb[i];
-    }
+    if (!bufs_.empty())
+      for_stored(nt, [&](Idx b, Idx e) {
+        for (const auto& bb : bufs_)  // in thread order, as every element: the same sums for any split
+          for (Idx i = b; i < e; ++i) s_[static_cast<std::size_t>(i)] += bb[static_cast<std::size_t>(i)];
+      });
     g_f_ = Vec::Zero(st_.nf_dim);
     rhs_ = Vec::Zero(st_.nf_dim);
     for (int t = 0; t < nt; ++t) {
@@ -141,12 +148,11 @@ class ReducedSystemT {
   core::Status factorize() {
     if (st_.nf_dim == 0 || solver_ == linear::ReducedSolver::kPcg) return {};
     if (solver_ == linear::ReducedSolver::kDense) {
-      // in place on a copy of S in huge-page memory (a fresh factor matrix per run costs ~400 page
-      // faults); reads the lower triangle (= the stored upper blocks, transposed)
-      const std::size_t nn = static_cast<std::size_t>(st_.nf_dim) * static_cast<std::size_t>(st_.nf_dim);
-      if (l_.size() != nn) l_.resize(nn);
-      std::copy(s_.begin(), s_.begin() + static_cast<std::ptrdiff_t>(nn), l_.begin());
-      if (!dense_cholesky(l_.data(), st_.nf_dim, threads_))  // blocked, parallel (dense_factor.hpp)
+      // in place: S is not needed after its factorisation (the next step builds it again), so the
+      // factor needs no second n² buffer (64 MB for FW1) nor a copy per iteration; reads the lower
+      // triangle (= the stored upper blocks, transposed). dense_s() is unavailable from here on.
+      s_factored_ = true;
+      if (!dense_cholesky(s_.data(), st_.nf_dim, threads_))  // blocked, parallel (dense_factor.hpp)
         return core::Status::rank_deficient("reduced normal equations are not positive definite");
       return {};
     }
@@ -193,7 +199,7 @@ class ReducedSystemT {
     if (st_.nf_dim == 0) return Eigen::MatrixXd(0, B.cols());
     if (solver_ == linear::ReducedSolver::kDense) {
       Eigen::MatrixXd X = B;
-      dense_cholesky_solve_in_place(l_.data(), st_.nf_dim, X, threads_);
+      dense_cholesky_solve_in_place(s_.data(), st_.nf_dim, X, threads_);
       return X;
     }
     if (solver_ == linear::ReducedSolver::kSparse) return ldlt_.solve(B);
@@ -222,7 +228,7 @@ class ReducedSystemT {
       if (solver_ == linear::ReducedSolver::kDense) {
         auto head = dx.head(st_.nf_dim);
         head = -rhs_;
-        dense_cholesky_solve_in_place(l_.data(), st_.nf_dim, head, threads_);
+        dense_cholesky_solve_in_place(s_.data(), st_.nf_dim, head, threads_);
       } else {
         Eigen::MatrixXd b = -rhs_;
         dx.head(st_.nf_dim) = solve_reduced(b, &linear_iterations, max_it, tol).col(0);
@@ -283,11 +289,11 @@ class ReducedSystemT {
       // the same recurrence on the dense factor S = L Lᵀ, by column blocks (dense_factor.hpp; the
       // full inverse), straight into `out` when S is stored dense
       if (st_.dense) {
-        dense_inverse_from_cholesky(l_.data(), n, out.data(), threads_);
+        dense_inverse_from_cholesky(s_.data(), n, out.data(), threads_);
         return out;
       }
       Eigen::MatrixXd X(n, n);
-      dense_inverse_from_cholesky(l_.data(), n, X.data(), threads_);
+      dense_inverse_from_cholesky(s_.data(), n, X.data(), threads_);
       scatter_on_pattern(X, out);
       return out;
     }
@@ -426,7 +432,9 @@ class ReducedSystemT {
   }
   const Vec& gradient_f() const noexcept { return g_f_; }
   Eigen::Map<const Vec> gradient_e() const { return {ge_.data(), static_cast<Idx>(ge_.size())}; }
-  /// S as a dense symmetric matrix (for rank analysis; copies).
+  /// False after a dense factorize(), which overwrites S with its factor, until the next build.
+  bool has_s() const noexcept { return !s_factored_; }
+  /// S as a dense symmetric matrix (for rank analysis; copies). Precondition: has_s().
   Eigen::MatrixXd dense_s() const {
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(st_.nf_dim, st_.nf_dim);
     if (st_.dense) {
@@ -444,6 +452,28 @@ class ReducedSystemT {
   }
 
  private:
+
+  // fn(b, e) on disjoint index ranges [b, e) of s_ that cover the stored part of S, in parallel
+  // when S is large: for a dense S the upper blocks of its row-major rows (columns from the row
+  // block's offset on: half the n² entries), else the whole block storage.
+  template <class Fn>
+  void for_stored(int threads, Fn&& fn) const {
+    const Idx len = static_cast<Idx>(s_.size());
+    const int nt = len >= (Idx{1} << 18) ? threads : 1;  // below 2 MB one thread (no hand-over)
+    if (st_.dense) {
+      const Idx n = st_.nf_dim;
+      parallel_chunks(nt, st_.num_f, 8, [&](int, int a0, int a1) {
+        for (int a = a0; a < a1; ++a) {
+          const Idx o = st_.offset[static_cast<std::size_t>(a)], t = st_.tsize[static_cast<std::size_t>(a)];
+          for (Idx r = o; r < o + t; ++r) fn(r * n + o, r * n + n);
+        }
+      });
+      return;
+    }
+    constexpr Idx kGrain = Idx{1} << 16;
+    parallel_chunks(nt, static_cast<int>((len + kGrain - 1) / kGrain), 1,
+                    [&](int c, int, int) { fn(c * kGrain, std::min(len, (c + 1) * kGrain)); });
+  }
 
   int rows_of(int i) const {
     return (i + 1 < static_cast<int>(st_.row.size()) ? st_.row[static_cast<std::size_t>(i) + 1] : st_.num_rows) -
@@ -896,7 +926,7 @@ class ReducedSystemT {
   std::vector<Idx> vinv_off_;
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
-  BigVector<double> l_;  // dense: the Cholesky factor (in place of a copy of S)
+  bool s_factored_ = false;  // dense: s_ holds the Cholesky factor of S (factorize)
   int threads_ = 1;  // of the last build
 
   Eigen::SparseMatrix<double> sp_;
