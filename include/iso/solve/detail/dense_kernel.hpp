@@ -127,6 +127,18 @@ __attribute__((target("avx2,fma"))) inline void gemm_tile_avx2(Eigen::Index kc, 
     for (Eigen::Index i = 0; i < mr; ++i) c[i + j * ldc] = std::fma(alpha, t[i + j * 8], c[i + j * ldc]);
 }
 
+// dst[p W + l] = src[l lane_step + p p_step] for p < kc and l < lanes, zeros in the lanes from
+// `lanes` to W: the general case of the packs below, one element at a time.
+template <Eigen::Index W>
+inline void gemm_pack_lanes(double* dst, const double* src, Eigen::Index lanes, Eigen::Index lane_step,
+                            Eigen::Index p_step, Eigen::Index kc) {
+  for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
+    Eigen::Index l = 0;
+    for (; l < lanes; ++l) dst[l] = src[l * lane_step];
+    for (; l < W; ++l) dst[l] = 0.0;
+  }
+}
+
 // Packs `lanes` (<= W) rows of a k-major panel: dst[p W + l] = src[l lane_step + p p_step] for
 // p < kc, zeros in the lanes from `lanes` to W.
 template <Eigen::Index W>
@@ -141,11 +153,7 @@ __attribute__((target("avx2,fma"))) inline void gemm_pack_avx2(double* dst, cons
     }
     return;
   }
-  for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
-    Eigen::Index l = 0;
-    for (; l < lanes; ++l) dst[l] = src[l * lane_step];
-    for (; l < W; ++l) dst[l] = 0.0;
-  }
+  gemm_pack_lanes<W>(dst, src, lanes, lane_step, p_step, kc);
 }
 
 // c (mr x nr valid of a 16 x 12 tile) += alpha * Σ_p a_p b_pᵀ over kc packed steps: 24 named
@@ -232,11 +240,7 @@ __attribute__((target("avx512f"))) inline void gemm_pack_avx512(double* dst, con
     }
     return;
   }
-  for (Eigen::Index p = 0; p < kc; ++p, dst += W, src += p_step) {
-    Eigen::Index l = 0;
-    for (; l < lanes; ++l) dst[l] = src[l * lane_step];
-    for (; l < W; ++l) dst[l] = 0.0;
-  }
+  gemm_pack_lanes<W>(dst, src, lanes, lane_step, p_step, kc);
 }
 
 /// The two packed kernels: register tile kMr x kNr, k slices of kKc, A slices of kMc rows (in
