@@ -61,7 +61,7 @@ BENCHMARK(BM_DenseCholesky)->ArgNames({"n", "kernel"})->ArgsProduct({{441, 2830}
 
 void BM_DenseInverse(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
-  Eigen::MatrixXd l = spd(n), x(n, n);
+  Eigen::MatrixXd l = spd(n), x = Eigen::MatrixXd::Zero(n, n);  // touched before the timing (fresh pages fault)
   kernel_from(state);
   const bool ok = iso::solve::detail::dense_cholesky(l.data(), n, 1);
   for (auto _ : state) {

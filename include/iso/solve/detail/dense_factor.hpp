@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 
+#include "iso/solve/detail/buffer.hpp"
 #include "iso/solve/detail/dense_kernel.hpp"
 #include "iso/solve/detail/parallel.hpp"
 
@@ -63,15 +64,18 @@ void dense_inverse_from_cholesky(const Scalar* l, Eigen::Index n, Scalar* x, int
   using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   Eigen::Map<const Mat> L(l, n, n);
   Eigen::Map<Mat> X(x, n, n);
-  Mat Wi, U;
+  Mat Wi;
   if (n == 0) return;
+  // U (nr x nc, nr growing from panel to panel) in one buffer on huge pages: a fresh matrix per
+  // panel had touched 4 n² bytes of new 4 KiB pages (about 110 ms for n = 2830 on the 2-core VM)
+  BigVector<Scalar> ubuf(static_cast<std::size_t>(n) * static_cast<std::size_t>(std::min(panel, n)));
   for (Eigen::Index j0 = ((n - 1) / panel) * panel; j0 >= 0; j0 -= panel) {
     const Eigen::Index nc = std::min(panel, n - j0), r0 = j0 + nc, nr = n - r0;
     Wi = L.block(j0, j0, nc, nc).template triangularView<Eigen::Lower>().solve(Mat::Identity(nc, nc));
     X.block(j0, j0, nc, nc).noalias() = Wi.transpose() * Wi;
     if (nr == 0) continue;
-    U.resize(nr, nc);
-    U.setZero(nr, nc);
+    Eigen::Map<Mat> U(ubuf.data(), nr, nc);
+    U.setZero();
     parallel_chunks(threads, static_cast<int>(nr), static_cast<int>(panel), [&](int, int b, int e) {
       gemm<Scalar>(e - b, nc, nc, Scalar(1), l + (r0 + b) + j0 * n, n, GemmOp::kN, Wi.data(), nc, GemmOp::kN,
                    U.data() + b, nr);
