@@ -243,35 +243,21 @@ __attribute__((target("avx512f"))) inline void gemm_pack_avx512(double* dst, con
   gemm_pack_lanes<W>(dst, src, lanes, lane_step, p_step, kc);
 }
 
-/// The two packed kernels: register tile kMr x kNr, k slices of kKc, A slices of kMc rows (in
-/// L2), B slices of kNc columns; the B micro-panel (kKc x kNr) stays in L1 while the A
-/// micro-panels of a slice stream past it.
-struct GemmAvx2 {
-  static constexpr Eigen::Index kMr = 8, kNr = 6, kKc = 256, kMc = 128, kNc = 512;
-  static void tile(Eigen::Index kc, const double* a, const double* b, double* c, Eigen::Index ldc, double alpha,
-                   Eigen::Index mr, Eigen::Index nr) {
-    gemm_tile_avx2(kc, a, b, c, ldc, alpha, mr, nr);
-  }
-  static void pack_a(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
-    gemm_pack_avx2<kMr>(d, s, l, ls, ps, kc);
-  }
-  static void pack_b(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
-    gemm_pack_avx2<kNr>(d, s, l, ls, ps, kc);
-  }
+/// A packed kernel: register tile kMr x kNr, k slices of kKc, A slices of kMc rows (in L2), B
+/// slices of kNc columns (the B micro-panel, kKc x kNr, stays in L1 while the A micro-panels of a
+/// slice stream past it); its tile and the packs of A and B panels.
+using GemmTileFn = void (*)(Eigen::Index, const double*, const double*, double*, Eigen::Index, double, Eigen::Index,
+                            Eigen::Index);
+using GemmPackFn = void (*)(double*, const double*, Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index);
+template <Eigen::Index Mr, Eigen::Index Nr, Eigen::Index Kc, Eigen::Index Mc, Eigen::Index Nc, GemmTileFn Tile,
+          GemmPackFn PackA, GemmPackFn PackB>
+struct GemmKernel {
+  static constexpr Eigen::Index kMr = Mr, kNr = Nr, kKc = Kc, kMc = Mc, kNc = Nc;
+  static constexpr GemmTileFn tile = Tile;
+  static constexpr GemmPackFn pack_a = PackA, pack_b = PackB;
 };
-struct GemmAvx512 {
-  static constexpr Eigen::Index kMr = 16, kNr = 12, kKc = 192, kMc = 144, kNc = 528;
-  static void tile(Eigen::Index kc, const double* a, const double* b, double* c, Eigen::Index ldc, double alpha,
-                   Eigen::Index mr, Eigen::Index nr) {
-    gemm_tile_avx512(kc, a, b, c, ldc, alpha, mr, nr);
-  }
-  static void pack_a(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
-    gemm_pack_avx512<kMr>(d, s, l, ls, ps, kc);
-  }
-  static void pack_b(double* d, const double* s, Eigen::Index l, Eigen::Index ls, Eigen::Index ps, Eigen::Index kc) {
-    gemm_pack_avx512<kNr>(d, s, l, ls, ps, kc);
-  }
-};
+using GemmAvx2 = GemmKernel<8, 6, 256, 128, 512, gemm_tile_avx2, gemm_pack_avx2<8>, gemm_pack_avx2<6>>;
+using GemmAvx512 = GemmKernel<16, 12, 192, 144, 528, gemm_tile_avx512, gemm_pack_avx512<16>, gemm_pack_avx512<12>>;
 
 // The packed product with kernel K: slices of B (kc x nb, column panels of kNr, k-major) and of A
 // (mb x kc, row panels of kMr, k-major), then every register tile of C. Compiled for the baseline
