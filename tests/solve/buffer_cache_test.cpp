@@ -181,9 +181,17 @@ TEST_CASE("buffers of up to 1 MiB are cut from shared 2 MiB slabs, a freed slab 
   CHECK(cache.slab_bytes() <= slab0);
   CHECK(!mapped(a0, kMiB));
   {
+    // 960 KiB each (with the redzone granule of an ASan build 1 MiB): two per slab, the third in a
+    // second slab
+    const std::size_t n = doubles(1) - doubles(1) / 16;
+    const std::size_t len = detail::HugePageAllocator<double>::small_len(n * sizeof(double));
+    REQUIRE(len != 0);
     std::vector<Buf> bufs;
-    for (int i = 0; i < 3; ++i) bufs.emplace_back(doubles(1), 1.0 * i);  // 1 MiB each: two slabs
-    CHECK(bufs[0].data() + doubles(1) == bufs[1].data());
+    for (int i = 0; i < 3; ++i) bufs.emplace_back(n, 1.0 * i);
+    CHECK(reinterpret_cast<const char*>(bufs[0].data()) + len == reinterpret_cast<const char*>(bufs[1].data()));
+    const auto slab_of = [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) >> 21; };  // 2 MiB
+    CHECK(slab_of(bufs[1].data()) == slab_of(bufs[0].data()));
+    CHECK(slab_of(bufs[2].data()) != slab_of(bufs[0].data()));
     const double* first = bufs[0].data();
     bufs.erase(bufs.begin(), bufs.begin() + 2);  // the first slab holds no buffer now
     CHECK(buffer_cache_bytes() == 2 * kMiB);
