@@ -81,7 +81,7 @@ struct NormalSystemT {
       return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
     rs = std::make_unique<ReducedSystemT<Lazy>>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
     rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
-    rs->release_accumulators();  // one build only: their memory serves the factor and the inverse
+    rs->release_accumulators();  // one build only: their memory serves the inverse
     if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
     if (st.nf_dim <= dense_limit) {  // before the factorisation, which overwrites a dense S
       core::Status d = datum_status(problem, st, *rs);

@@ -10,18 +10,18 @@
 //
 // Freed mappings are kept for reuse in a bounded process-wide cache (HugePageCache) instead of
 // being unmapped: even on huge pages the kernel zeroes every fresh page at its first touch, and a
-// whole FW1 adjustment with sigmas allocates the 64 MB dense reduced system, its per-thread
-// accumulators and the factor again in every solve and covariance call (~15 % of its
+// whole FW1 adjustment with sigmas allocates the 64 MB dense reduced system (factorised in place),
+// its per-thread accumulators and the inverse again in every solve and covariance call (~15 % of its
 // samples were page faults, clear_page). A cached mapping is reused by an allocation whose
 // rounded length it covers with at most 50 % to spare (the spare tail is unmapped): a small
 // request never consumes a large mapping that the next large one would have reused. The cache
 // holds at most buffer_cache_limit() bytes, beyond it the oldest cached mappings are unmapped
-// first. Default 512 MiB: S, one per-thread accumulator and the dense factor of the largest
-// reduced system the covariance path stores dense by default (n = 4000, twice dense_limit) are
-// 3 x 128 MB, plus room for the Jacobian; the whole working set of FW1 (n = 2830, 2 threads, about
-// 340 MiB) is then reused by the covariance after the solve and by every later adjustment of the
-// same size (measured: 454 fresh huge-page faults per adjustment with sigmas, 171 for the first
-// and none for the next ones with the cache). Control it with
+// first. Default 512 MiB: S, one per-thread accumulator and the inverse of the largest reduced
+// system the covariance path stores dense by default (n = 4000, twice dense_limit) are 3 x 128 MB,
+// plus room for the Jacobian; the whole working set of FW1 (n = 2830, 2 threads) is then reused by
+// the covariance after the solve and by every later adjustment of the same size (measured before
+// the in-place factorisation: 454 fresh huge-page faults per adjustment with sigmas, 171 for the
+// first and none for the next ones with the cache). Control it with
 // iso::solve::set_buffer_cache_limit (0 disables it and releases everything) and
 // iso::solve::release_buffer_cache (iso/solve/memory.hpp). Thread-safe (one mutex; taken only for
 // buffers of at least kHugeThreshold bytes). Cached memory stays mapped (and resident); under
