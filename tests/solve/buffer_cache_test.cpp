@@ -202,6 +202,31 @@ TEST_CASE("buffers of up to 1 MiB are cut from shared 2 MiB slabs, a freed slab 
   }
 }
 
+TEST_CASE("buffers from 64 KiB on come from the slabs, smaller ones from operator new") {
+  if (!kCached) return;
+  const Fresh fresh;
+  // glibc's malloc maps every block of 128 KiB or more on its own, in 4 KiB pages (one fault of
+  // ~10 µs each on the benchmark VM): the per-residual arrays of a BAL problem are of this size
+  static_assert(detail::HugePageAllocator<double>::kHugeThreshold == 64 * 1024);
+  auto& cache = detail::HugePageCache::instance();
+  const std::size_t slab0 = cache.slab_bytes();
+  {
+    Buf a(8192, 1.0);    // 64 KiB: one granule of a slab
+    Buf b(20000, 2.0);   // 156 KiB: three granules
+    CHECK(reinterpret_cast<std::uintptr_t>(a.data()) % (64 * 1024) == 0);
+    CHECK(reinterpret_cast<std::uintptr_t>(b.data()) % (64 * 1024) == 0);
+    CHECK(cache.slab_bytes() >= 2 * kMiB);
+    CHECK(a.back() == 1.0);
+    CHECK(b.back() == 2.0);
+    const std::size_t slabs = cache.slab_bytes();
+    Buf c(8191, 3.0);  // below 64 KiB: operator new, no slab
+    CHECK(cache.slab_bytes() == slabs);
+    CHECK(c.back() == 3.0);
+  }
+  release_buffer_cache();
+  CHECK(cache.slab_bytes() <= slab0);
+}
+
 TEST_CASE("4 threads allocating and freeing cached buffers see only their own values") {
   const Fresh fresh;
   set_buffer_cache_limit(24 * kMiB);  // smaller than the 4 threads' peak: reuse and eviction

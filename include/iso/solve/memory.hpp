@@ -8,7 +8,7 @@
 /// resident) memory; the oldest cached mappings are unmapped first to stay under it. Thread-safe.
 /// Only on Linux (elsewhere the buffers come from operator new and these functions do nothing).
 ///
-/// `LargeVector<T>` is a std::vector on the same memory: buffers of 256 KiB to 1 MiB are cut from
+/// `LargeVector<T>` is a std::vector on the same memory: buffers of 64 KiB to 1 MiB are cut from
 /// shared 2 MiB slabs, larger ones are mappings of their own (from the cache when it holds one of
 /// the size), smaller ones come from operator new (aligned for over-aligned T). The Problem's
 /// residual storage uses it. Why: on the 2-core VM

@@ -3,10 +3,13 @@
 // accumulators) on 2 MiB-aligned anonymous memory advised for transparent huge pages (Linux).
 // Reason, measured on the 2-core VM: the first touch of a fresh 6 MB buffer costs ~1500 page
 // faults, 20-35 ms (more than a whole BAL iteration); with MADV_HUGEPAGE it costs < 1 ms.
-// Buffers below kHugeThreshold bytes and other systems use ::operator new. Buffers of up to 1 MiB
-// are cut from shared 2 MiB slabs (in 64 KiB granules) instead of a huge page each: measured on
-// the same VM, a fresh huge page costs ~3.5 ms at its first touch (the host backs it), and the 30
-// index and n-vector arrays of a BAL problem of 300-900 KB each had taken 60 MB of huge pages.
+// Buffers below kHugeThreshold (64 KiB) and other systems use ::operator new. Buffers of up to
+// 1 MiB are cut from shared 2 MiB slabs (in 64 KiB granules) instead of a huge page each: measured
+// on the same VM, a fresh huge page costs ~3.5 ms at its first touch (the host backs it), and the
+// 30 index and n-vector arrays of a BAL problem of 300-900 KB each had taken 60 MB of huge pages.
+// The threshold was 256 KiB: glibc's malloc maps every block of 128 KiB or more on its own, in
+// 4 KiB pages, and the 124-248 KB per-residual arrays of BAL ladybug-49 cost ~900 of those faults
+// (~10 µs each) in every solver set-up; on slabs the set-up took 9-11 ms instead of 17-33 ms.
 //
 // Freed mappings are kept for reuse in a bounded process-wide cache (HugePageCache) instead of
 // being unmapped: even on huge pages the kernel zeroes every fresh page at its first touch, and a
@@ -266,7 +269,7 @@ template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr std::size_t kHugePage = HugePageCache::kHugePage;
-  static constexpr std::size_t kHugeThreshold = std::size_t{256} << 10;
+  static constexpr std::size_t kHugeThreshold = std::size_t{64} << 10;
 
   HugePageAllocator() noexcept = default;
   template <class U>

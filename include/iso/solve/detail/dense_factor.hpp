@@ -93,16 +93,23 @@ void dense_inverse_from_cholesky(const Scalar* l, Eigen::Index n, Scalar* x, int
   }
 }
 
-/// B := S⁻¹ B with the factor of dense_cholesky (two triangular solves; column tiles of 32).
+/// B := S⁻¹ B with the factor of dense_cholesky (two triangular solves; column tiles of 32, a
+/// vector right-hand side in one piece).
 template <class Scalar, class Derived>
 void dense_cholesky_solve_in_place(const Scalar* l, Eigen::Index n, Eigen::MatrixBase<Derived>& B, int threads) {
   using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   Eigen::Map<const Mat> L(l, n, n);
-  parallel_chunks(threads, static_cast<int>(B.cols()), 32, [&](int, int b, int e) {
-    auto Bc = B.middleCols(b, e - b);
-    L.template triangularView<Eigen::Lower>().solveInPlace(Bc);
-    L.transpose().template triangularView<Eigen::Upper>().solveInPlace(Bc);
-  });
+  if constexpr (Derived::ColsAtCompileTime == 1) {  // one right-hand side: Eigen's vector solves
+    static_cast<void>(threads);                     // (no blocking workspace on the heap)
+    L.template triangularView<Eigen::Lower>().solveInPlace(B);
+    L.transpose().template triangularView<Eigen::Upper>().solveInPlace(B);
+  } else {
+    parallel_chunks(threads, static_cast<int>(B.cols()), 32, [&](int, int b, int e) {
+      auto Bc = B.middleCols(b, e - b);
+      L.template triangularView<Eigen::Lower>().solveInPlace(Bc);
+      L.transpose().template triangularView<Eigen::Upper>().solveInPlace(Bc);
+    });
+  }
 }
 
 }  // namespace iso::solve::detail

@@ -199,6 +199,11 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   }
   double radius = o.initial_trust_region_radius, decrease = 2.0;
   bool relinearized = true;
+  // LM evaluates a candidate with its Jacobians while the steps are accepted (one pass instead of
+  // a cost pass plus a Jacobian pass per accepted step); after a rejection, until the next
+  // accepted step, the cost alone (a rejection then re-evaluates the Jacobians at the kept state,
+  // which gives them bit for bit, as before)
+  bool last_accepted = true;
   // per-iteration vectors, allocated once (a fresh n-vector per iteration costs page faults)
   BigVec d_buf(st.n_dim, 0.0), step_buf(st.n_dim, 0.0);
   Eigen::Map<Vec> D = d_buf.map(), step = step_buf.map();
@@ -278,11 +283,12 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     double factor = 1.0, new_cost = 0.0;
     bool ok = false;
     const int halvings = kind == Kind::kGaussNewton ? o.max_step_halvings : 0;
+    const bool with_jacobians = kind == Kind::kLevenbergMarquardt && last_accepted;
     for (int h = 0; h <= halvings; ++h) {
       if (h > 0) step *= 0.5;  // step = factor * (the full step), factor = 0.5^h
       state.plus_from_saved(step);
       tl = Clock::now();
-      ok = lin.evaluate(false, threads, new_cost);
+      ok = lin.evaluate(with_jacobians, threads, new_cost);
       sum.seconds_linearize += seconds_since(tl);
       if (kind == Kind::kLevenbergMarquardt || (ok && new_cost <= cost)) break;
       factor *= 0.5;
@@ -299,17 +305,23 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       accept = ok && rho > o.min_relative_decrease;
     }
     ++sum.iterations;
+    last_accepted = accept;
     if (accept) {
       ++sum.successful_iterations;
       const double old = cost;
-      tl = Clock::now();
-      if (!lin.evaluate(true, threads, cost)) {
-        state.restore();
-        sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
-        sum.termination = Termination::kFailure;
-        break;
+      if (with_jacobians) {
+        cost = new_cost;
+      } else {
+        tl = Clock::now();
+        if (!lin.evaluate(true, threads, cost)) {
+          state.restore();
+          sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
+          sum.termination = Termination::kFailure;
+          sum.message = sum.status.message();
+          break;
+        }
+        sum.seconds_linearize += seconds_since(tl);
       }
-      sum.seconds_linearize += seconds_since(tl);
       relinearized = true;
       if (kind == Kind::kLevenbergMarquardt) {
         const double f = 1.0 - std::pow(2.0 * rho - 1.0, 3);
@@ -330,6 +342,18 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       }
     } else {
       state.restore();
+      if (with_jacobians) {  // the candidate's Jacobians replaced those of the kept state
+        tl = Clock::now();
+        double kept = 0.0;
+        if (!lin.evaluate(true, threads, kept)) {
+          sum.status = core::Status::numerical_failure("the residuals are not evaluable at the kept parameter values");
+          sum.termination = Termination::kFailure;
+          sum.message = sum.status.message();
+          break;
+        }
+        sum.seconds_linearize += seconds_since(tl);
+        relinearized = true;
+      }
       record(lg, ti, cost, false);
       if (kind == Kind::kGaussNewton) {
         sum.termination = Termination::kConvergence;

@@ -87,7 +87,8 @@ class IntLists {
     const int* end() const noexcept { return e; }
     std::size_t size() const noexcept { return static_cast<std::size_t>(e - b); }
   };
-  void reset(const std::vector<int>& counts) {
+  template <class Counts>
+  void reset(const Counts& counts) {
     begin_.assign(counts.size() + 1, 0);
     for (std::size_t k = 0; k < counts.size(); ++k) begin_[k + 1] = begin_[k] + counts[k];
     items_.assign(static_cast<std::size_t>(begin_.back()), 0);
@@ -99,7 +100,7 @@ class IntLists {
   }
 
  private:
-  std::vector<int> begin_, items_, fill_;
+  BigVector<int> begin_, items_, fill_;  // per-residual sizes: on huge-page slabs (buffer.hpp)
 };
 
 /// Static structure of a problem: variable blocks (f first, then eliminated e blocks), active
@@ -279,7 +280,7 @@ core::Status build_structure(const Problem& problem, bool schur, const DenseChoi
       const auto& rb = res[static_cast<std::size_t>(r)];
       for (int k = 0; k < rb.num_blocks; ++k) res_of.push(ids[static_cast<std::size_t>(rb.first_block + k)], r);
     }
-    std::vector<char> res_has_e(res.size(), 0);
+    BigVector<char> res_has_e(res.size(), 0);
     for (int b : order) {
       bool ok = true;
       for (int r : res_of[b]) ok = ok && !res_has_e[static_cast<std::size_t>(r)];
@@ -320,7 +321,7 @@ core::Status build_structure(const Problem& problem, bool schur, const DenseChoi
   // residual slots and Jacobian storage
   const int nr = static_cast<int>(st.res_id.size());
   st.slot_begin.reserve(static_cast<std::size_t>(nr) + 1);
-  std::vector<int> e_of_res;  // per active residual: its e block or -1 (lists per e block below)
+  BigVector<int> e_of_res;  // per active residual: its e block or -1 (lists per e block below)
   e_of_res.reserve(static_cast<std::size_t>(nr));
   for (int i = 0; i < nr; ++i) {
     const auto& rb = res[static_cast<std::size_t>(st.res_id[static_cast<std::size_t>(i)])];
@@ -487,8 +488,12 @@ class LinearizationT {
     col_norm2_.assign(st.n_dim, 0.0);
   }
 
-  /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians.
-  /// Returns false when a residual is not evaluable or not finite.
+  /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians
+  /// with, in the same pass, the squared column norms |J_c|² and the gradient g = Jᵀ r. Once the
+  /// Jacobi scaling is set (apply_jacobi_scaling), the Jacobians are written scaled by it. Returns
+  /// false when a residual is not evaluable or not finite. Deterministic for a fixed thread count:
+  /// the cost is summed per fixed chunk in chunk order; with Jacobians every thread takes a fixed
+  /// run of chunks and its column-norm and gradient partials are reduced in thread order.
   bool evaluate(bool jacobians, int threads, double& cost) {
     if (jacobians) {
       for (int v = 0; v < st_.num_vars; ++v) {
@@ -500,9 +505,15 @@ class LinearizationT {
       }
     }
     const int nr = static_cast<int>(st_.res_id.size());
-    std::vector<double> part(static_cast<std::size_t>(num_chunks(nr, kGrain)), 0.0);
+    const int nc = num_chunks(nr, kGrain);
+    std::vector<double> part(static_cast<std::size_t>(nc), 0.0);
     std::vector<char> okv(part.size(), 1);
-    parallel_chunks(threads, nr, kGrain, [&](int t, int b, int e) {
+    const int nt = jacobians ? std::max(1, std::min(threads, nc)) : 1;
+    if (jacobians) prepare_partials(nt);
+    const double* sc = scale_.data();
+    const bool scaled = jacobi_applied_;
+    // chunk t of [b, e); pn, pg: the column-norm and gradient partials of the calling thread
+    auto chunk = [&](int t, int b, int e, double* pn, double* pg) {
       std::vector<double> tmp, rr;
       // parameter / Jacobian pointers of one residual: on the stack up to kStackBlocks blocks
       constexpr int kStackBlocks = 16;
@@ -607,9 +618,37 @@ class LinearizationT {
           }
           for (int row = 0; row < m; ++row) r[row] *= rscale;
         }
+        // Jacobi scaling, column norms and gradient while the block is in cache
+        for (int k = 0; k < rb.num_blocks; ++k) {
+          const int v = st_.slot_var[static_cast<std::size_t>(s0 + k)];
+          if (v < 0) continue;
+          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
+          double* J = jac_.data() + st_.slot_jac[static_cast<std::size_t>(s0 + k)];
+          for (int col = 0; col < ts; ++col) {  // local sums: J, r and the partials may alias
+            const double f = scaled ? sc[off + col] : 1.0;
+            double nn = 0.0, gg = 0.0;
+            for (int row = 0; row < m; ++row) {
+              const double x = J[row * ts + col] * f;
+              J[row * ts + col] = x;
+              nn += x * x;
+              gg += x * r[row];
+            }
+            pn[off + col] += nn;
+            pg[off + col] += gg;
+          }
+        }
       }
       part[static_cast<std::size_t>(t)] = c;
-    });
+    };
+    if (jacobians) {
+      parallel_for(nt, nc, [&](int t, int c0, int c1) {
+        double* pn = t == 0 ? col_norm2_.data() : parts_[2 * static_cast<std::size_t>(t)].data();
+        double* pg = t == 0 ? g_.data() : parts_[2 * static_cast<std::size_t>(t) + 1].data();
+        for (int c = c0; c < c1; ++c) chunk(c, c * kGrain, std::min(nr, (c + 1) * kGrain), pn, pg);
+      });
+    } else {
+      parallel_chunks(threads, nr, kGrain, [&](int c, int b, int e) { chunk(c, b, e, nullptr, nullptr); });
+    }
     cost = 0;
     for (std::size_t t = 0; t < part.size(); ++t) {
       if (!okv[t]) {
@@ -619,15 +658,20 @@ class LinearizationT {
       cost += part[t];
     }
     if (!std::isfinite(cost)) return false;
-    if (jacobians) {
-      jacobi_applied_ = false;
-      compute_column_norms_and_gradient(threads);
-    }
+    if (jacobians)
+      for (int t = 1; t < nt; ++t) {  // in thread order
+        col_norm2_.map() += parts_[2 * static_cast<std::size_t>(t)].map();
+        g_.map() += parts_[2 * static_cast<std::size_t>(t) + 1].map();
+      }
     return true;
   }
 
-  /// Scale every Jacobian column c by 1/(1 + |J_c|) (Ceres' Jacobi scaling).
+  /// Jacobi scaling (as Ceres' trust-region minimizer): at the first call, the scale of column c is
+  /// set to 1/(1 + |J_c|) from the current Jacobian, which is scaled in place with its column norms
+  /// and gradient; the scale is then kept, and every later evaluate() writes the Jacobians scaled
+  /// by it (no pass over J here). Idempotent.
   void apply_jacobi_scaling(int threads) {
+    if (jacobi_applied_) return;
     for (Idx c = 0; c < st_.n_dim; ++c) scale_[c] = 1.0 / (1.0 + std::sqrt(col_norm2_[c]));
     const double* sc = scale_.data();
     const int nr = static_cast<int>(st_.res_id.size());
@@ -698,47 +742,14 @@ class LinearizationT {
   const Structure& structure() const noexcept { return st_; }
 
  private:
-  // |J_c|² and g = Jᵀ r in one pass over the Jacobian (residual order, per-thread partials reduced in
-  // thread order: deterministic for a fixed thread count).
-  void compute_column_norms_and_gradient(int threads) {
-    const int nr = static_cast<int>(st_.res_id.size());
-    const int nt = std::max(1, std::min(threads, std::max(nr, 1)));
+  // zeroed column-norm and gradient partials for `nt` threads (thread 0 writes col_norm2_ and g_;
+  // the others' vectors are kept across calls)
+  void prepare_partials(int nt) {
     if (parts_.size() < 2 * static_cast<std::size_t>(nt)) parts_.resize(2 * static_cast<std::size_t>(nt));
     for (int t = 1; t < nt; ++t)
-      for (int k = 0; k < 2; ++k)
-        if (parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].size() != st_.n_dim)
-          parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].assign(st_.n_dim, 0.0);
-    const double* jac = jac_.data();
-    const double* res = r_.data();
-    parallel_for(nt, nr, [&](int t, int b, int e) {
-      Eigen::Map<Vec> n2 = t == 0 ? col_norm2_.map() : parts_[2 * static_cast<std::size_t>(t)].map();
-      Eigen::Map<Vec> g = t == 0 ? g_.map() : parts_[2 * static_cast<std::size_t>(t) + 1].map();
-      n2.setZero();
-      g.setZero();
-      for (int i = b; i < e; ++i) {
-        const int m = p_.residual_block(st_.res_id[static_cast<std::size_t>(i)]).num_residuals;
-        const double* r = res + st_.row[static_cast<std::size_t>(i)];
-        for (int s = st_.slot_begin[static_cast<std::size_t>(i)]; s < st_.slot_begin[static_cast<std::size_t>(i) + 1]; ++s) {
-          const int v = st_.slot_var[static_cast<std::size_t>(s)];
-          if (v < 0) continue;
-          const int ts = st_.tsize[static_cast<std::size_t>(v)], off = st_.offset[static_cast<std::size_t>(v)];
-          const double* J = jac + st_.slot_jac[static_cast<std::size_t>(s)];
-          double* pn = n2.data() + off;
-          double* pg = g.data() + off;
-          for (int row = 0; row < m; ++row)
-            for (int c = 0; c < ts; ++c) {
-              const double x = J[row * ts + c];
-              pn[c] += x * x;
-              pg[c] += x * r[row];
-            }
-        }
-      }
-    });
-    for (int t = 1; t < nt; ++t) {
-      col_norm2_.map() += parts_[2 * static_cast<std::size_t>(t)].map();
-      g_.map() += parts_[2 * static_cast<std::size_t>(t) + 1].map();
-    }
-    scale_.map().setOnes();
+      for (int k = 0; k < 2; ++k) parts_[2 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)].assign(st_.n_dim, 0.0);
+    col_norm2_.map().setZero();
+    g_.map().setZero();
   }
 
   static constexpr int kGrain = 1024;       // residual blocks per chunk
