@@ -91,12 +91,13 @@ TEST_CASE("single-slot and general Schur kernels give the same LM step") {
   CHECK(max_rel_diff(start.points, iso_examples::simulate_bal(6, 40, 11).points) > 1e-6);  // the points moved
 }
 
-TEST_CASE("the single-slot Schur kernel gives the same LM step with the AVX2 pair kernel and with Eigen's products") {
-  // (the AVX2+FMA camera-pair kernel of dense_kernel.hpp runs where the CPU has it; elsewhere both
-  // runs take Eigen's path and agree trivially)
+TEST_CASE("the single-slot Schur kernel gives the same LM step with the AVX-512, AVX2 pair kernels and Eigen's products") {
+  // (the AVX-512F and AVX2+FMA camera-pair kernels of dense_kernel.hpp run where the CPU has them;
+  // elsewhere the runs take the narrower or Eigen's path and agree trivially)
   std::vector<std::vector<double>> cams, pts;
   std::vector<double> cost;
-  for (auto kern : {iso::solve::detail::DenseKernel::kAuto, iso::solve::detail::DenseKernel::kEigen}) {
+  for (auto kern : {iso::solve::detail::DenseKernel::kEigen, iso::solve::detail::DenseKernel::kAuto,
+                    iso::solve::detail::DenseKernel::kAvx2}) {
     iso::solve::detail::set_dense_kernel(kern);
     auto d = iso_examples::simulate_bal(7, 50, 23);
     Problem p;
@@ -109,9 +110,12 @@ TEST_CASE("the single-slot Schur kernel gives the same LM step with the AVX2 pai
     pts.push_back(d.points);
     cost.push_back(s.final_cost);
   }
-  CHECK(cost[0] == doctest::Approx(cost[1]).epsilon(1e-12));
-  CHECK(max_rel_diff(cams[0], cams[1]) < 1e-11);
-  CHECK(max_rel_diff(pts[0], pts[1]) < 1e-11);
+  for (std::size_t k = 1; k < cost.size(); ++k) {
+    CAPTURE(k);
+    CHECK(cost[k] == doctest::Approx(cost[0]).epsilon(1e-12));
+    CHECK(max_rel_diff(cams[k], cams[0]) < 1e-11);
+    CHECK(max_rel_diff(pts[k], pts[0]) < 1e-11);
+  }
   CHECK(max_rel_diff(pts[0], iso_examples::simulate_bal(7, 50, 23).points) > 1e-6);  // the points moved
 }
 

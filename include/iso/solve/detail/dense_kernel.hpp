@@ -319,6 +319,22 @@ __attribute__((target("avx2,fma"))) inline void schur_pair_2x9_avx2(const double
     br[8] = std::fma(fa[9 + r], x18, std::fma(fa[r], x08, br[8]));
   }
 }
+// The same pair update with 8-wide vectors (AVX-512F): one vector and one scalar per row of 9.
+__attribute__((target("avx512f"))) inline void schur_pair_2x9_avx512(const double* P, const double* fa, const double* fb,
+                                                                     double* B, Eigen::Index stride) {
+  const __m512d p00 = _mm512_set1_pd(P[0]), p01 = _mm512_set1_pd(P[1]), p10 = _mm512_set1_pd(P[2]),
+                p11 = _mm512_set1_pd(P[3]);
+  const __m512d f0 = _mm512_loadu_pd(fb), f1 = _mm512_loadu_pd(fb + 9);
+  const __m512d x0 = _mm512_fmadd_pd(p01, f1, _mm512_mul_pd(p00, f0));
+  const __m512d x1 = _mm512_fmadd_pd(p11, f1, _mm512_mul_pd(p10, f0));
+  const double x08 = std::fma(P[1], fb[17], P[0] * fb[8]), x18 = std::fma(P[3], fb[17], P[2] * fb[8]);
+  for (int r = 0; r < 9; ++r) {
+    double* br = B + r * stride;
+    const __m512d a0 = _mm512_set1_pd(fa[r]), a1 = _mm512_set1_pd(fa[9 + r]);
+    _mm512_storeu_pd(br, _mm512_fmadd_pd(a1, x1, _mm512_fmadd_pd(a0, x0, _mm512_loadu_pd(br))));
+    br[8] = std::fma(fa[9 + r], x18, std::fma(fa[r], x08, br[8]));
+  }
+}
 #endif
 
 /// C (m x n at `c`, leading dimension ldc) += alpha op(A) op(B), op(A) m x k and op(B) k x n, all

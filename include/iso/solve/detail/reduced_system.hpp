@@ -645,6 +645,104 @@ class ReducedSystemT {
     }
   }
 
+  // Prefetch of the Jacobian blocks and residuals of e block j (single-slot), one e block ahead of
+  // the elimination: the Jacobian (6 MB for ladybug-49) was written by the evaluation and is read
+  // here once, and the first load of every point's blocks had waited for memory (18 % of the
+  // per-point kernel's samples on one load).
+  void prefetch_e_block(const double* jac, const double* res, int j) const {
+#if defined(__GNUC__) || defined(__clang__)
+    const auto lines = [](const double* p, int doubles) {
+      for (int k = 0; k < doubles; k += 8) __builtin_prefetch(p + k);
+      __builtin_prefetch(p + doubles - 1);
+    };
+    const int te = st_.tsize[static_cast<std::size_t>(st_.num_f + j)];
+    for (int q = st_.e_res_begin[static_cast<std::size_t>(j)]; q < st_.e_res_begin[static_cast<std::size_t>(j) + 1]; ++q) {
+      const int i = st_.e_res[static_cast<std::size_t>(q)], m = rows_of(i), sf = f_slot_[static_cast<std::size_t>(i)];
+      lines(jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])], m * te);
+      lines(jac + st_.slot_jac[static_cast<std::size_t>(sf)], m * st_.tsize[static_cast<std::size_t>(st_.slot_var[static_cast<std::size_t>(sf)])]);
+      __builtin_prefetch(res + st_.row[static_cast<std::size_t>(i)]);
+    }
+#else
+    static_cast<void>(jac);
+    static_cast<void>(res);
+    static_cast<void>(j);
+#endif
+  }
+
+  // The per-point part of eliminate_single for 2-row residuals on 3-blocks (BAL, image points), in
+  // scalars: V = Σ E_kᵀ E_k + diag(D) and g = Σ E_kᵀ r_k, the 3 x 3 Cholesky factor V = L Lᵀ and
+  // V⁻¹ = L⁻ᵀ L⁻¹, then per residual Q_k = E_k V⁻¹ (into Q), gf += F_kᵀ r_k, gred -= F_kᵀ Q_k g and
+  // its slot. True when V is singular (e_bad_ set, V⁻¹ = 0: no pair updates), with the test of the
+  // general path: a pivot not above 1e-12 sqrt(max diag V).
+  template <int kF, class QVec, class SlotVec>
+  bool eliminate_point_2x3(const Linearization& lin, const Eigen::Ref<const Vec>& D, int j, int offe, int nb0, int n,
+                           QVec& Q, SlotVec& slots, Vec& gf, Vec& gred) {
+    using MatF = Eigen::Matrix<double, 2, kF, Eigen::RowMajor>;
+    const double* jac = lin.jacobian_values().data();
+    const double* res = lin.residuals().data();
+    double v00 = D[offe], v11 = D[offe + 1], v22 = D[offe + 2], v01 = 0, v02 = 0, v12 = 0, g0 = 0, g1 = 0, g2 = 0;
+    for (int p = 0; p < n; ++p) {
+      const int i = nb_res_[static_cast<std::size_t>(nb0 + p)];
+      const double* e = jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])];
+      const double* r = res + st_.row[static_cast<std::size_t>(i)];
+      v00 += e[0] * e[0] + e[3] * e[3];
+      v01 += e[0] * e[1] + e[3] * e[4];
+      v02 += e[0] * e[2] + e[3] * e[5];
+      v11 += e[1] * e[1] + e[4] * e[4];
+      v12 += e[1] * e[2] + e[4] * e[5];
+      v22 += e[2] * e[2] + e[5] * e[5];
+      g0 += e[0] * r[0] + e[3] * r[1];
+      g1 += e[1] * r[0] + e[4] * r[1];
+      g2 += e[2] * r[0] + e[5] * r[1];
+    }
+    double* ge = ge_.data() + (offe - st_.nf_dim);
+    ge[0] = g0;
+    ge[1] = g1;
+    ge[2] = g2;
+    double* vi = vinv_.data() + vinv_off_[static_cast<std::size_t>(j)];
+    const double thr = 1e-12 * std::sqrt(std::max({v00, v11, v22}) + 1e-300);
+    const double l00 = std::sqrt(v00), l10 = v01 / l00, l20 = v02 / l00;
+    const double l11 = std::sqrt(v11 - l10 * l10), l21 = (v12 - l20 * l10) / l11;
+    const double l22 = std::sqrt(v22 - l20 * l20 - l21 * l21);
+    // NaN (a negative pivot under the root) fails the comparisons too
+    const bool bad = !(l00 > thr && l11 > thr && l22 > thr);
+    double w[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // V⁻¹, row-major
+    if (bad) {
+      e_bad_[static_cast<std::size_t>(j)] = 1;
+    } else {
+      // M = L⁻¹ (lower), V⁻¹ = Mᵀ M
+      const double m00 = 1.0 / l00, m11 = 1.0 / l11, m22 = 1.0 / l22;
+      const double m10 = -l10 * m00 * m11, m21 = -l21 * m11 * m22, m20 = -(l20 * m00 + l21 * m10) * m22;
+      w[0] = m00 * m00 + m10 * m10 + m20 * m20;
+      w[1] = w[3] = m11 * m10 + m21 * m20;
+      w[2] = w[6] = m22 * m20;
+      w[4] = m11 * m11 + m21 * m21;
+      w[5] = w[7] = m22 * m21;
+      w[8] = m22 * m22;
+    }
+    std::copy(w, w + 9, vi);
+    Q.resize(static_cast<std::size_t>(n));
+    slots.resize(static_cast<std::size_t>(n));
+    for (int p = 0; p < n; ++p) {
+      const int i = nb_res_[static_cast<std::size_t>(nb0 + p)];
+      const int sf = f_slot_[static_cast<std::size_t>(i)], a = st_.slot_var[static_cast<std::size_t>(sf)];
+      const int oa = st_.offset[static_cast<std::size_t>(a)];
+      const double* e = jac + st_.slot_jac[static_cast<std::size_t>(st_.res_e_slot[static_cast<std::size_t>(i)])];
+      const double* f = jac + st_.slot_jac[static_cast<std::size_t>(sf)];
+      const double* r = res + st_.row[static_cast<std::size_t>(i)];
+      slots[static_cast<std::size_t>(p)] = {e, f, 2, kF, st_.stride(a)};
+      double* q = Q[static_cast<std::size_t>(p)].data();  // E V⁻¹ (2 x 3, row-major)
+      for (int row = 0; row < 2; ++row)
+        for (int c = 0; c < 3; ++c) q[3 * row + c] = e[3 * row] * w[c] + e[3 * row + 1] * w[3 + c] + e[3 * row + 2] * w[6 + c];
+      // gf += Fᵀ r, gred -= Fᵀ (Q g)
+      const double z0 = q[0] * g0 + q[1] * g1 + q[2] * g2, z1 = q[3] * g0 + q[4] * g1 + q[5] * g2;
+      const Eigen::Map<const MatF> F(f);
+      gf.segment(oa, kF).noalias() += F.transpose() * Eigen::Vector2d(r[0], r[1]);
+      gred.segment(oa, kF).noalias() -= F.transpose() * Eigen::Vector2d(z0, z1);
+    }
+    return bad;
+  }
+
   template <int kR, int kE, int kF>
   void eliminate_single(const Linearization& lin, const Eigen::Ref<const Vec>& D, int jb, int je, double* S, Vec& gf, Vec& gred) {
     using MatE = Eigen::Matrix<double, kR, kE, Eigen::RowMajor>;
@@ -662,10 +760,52 @@ class ReducedSystemT {
       Idx stride;
     };
     std::vector<Slot> slots;
-    [[maybe_unused]] const bool simd = dense_kernel_simd();  // the AVX2+FMA pair kernel (dense_kernel.hpp)
+    // the camera-pair kernels of dense_kernel.hpp (2-row residuals, 3-blocks, 9-blocks): 1 AVX2+FMA, 2 AVX-512F
+    [[maybe_unused]] const int simd_level = dense_kernel_level();
     for (int j = jb; j < je; ++j) {
       const int v = st_.num_f + j, te = st_.tsize[static_cast<std::size_t>(v)], offe = st_.offset[static_cast<std::size_t>(v)];
       const int nb0 = st_.e_nb_begin[static_cast<std::size_t>(j)], n = st_.e_nb_begin[static_cast<std::size_t>(j) + 1] - nb0;
+      if (j + 1 < je) prefetch_e_block(jac, res, j + 1);
+      if constexpr (kR == 2 && kE == 3 && kF != Eigen::Dynamic) {
+        if (eliminate_point_2x3<kF>(lin, D, j, offe, nb0, n, Q, slots, gf, gred)) continue;
+        Idx pp = st_.e_pair_begin[static_cast<std::size_t>(j)];
+        for (int p = 0; p < n; ++p) {
+          const Slot& sa = slots[static_cast<std::size_t>(p)];
+          const double* qa = Q[static_cast<std::size_t>(p)].data();
+          for (int q = p; q < n; ++q) {
+            const Slot& sb = slots[static_cast<std::size_t>(q)];
+            const double* eb = sb.e;
+            // P = δ_pq I - Q_p E_qᵀ (2 x 2, row-major)
+            double P[4] = {-(qa[0] * eb[0] + qa[1] * eb[1] + qa[2] * eb[2]), -(qa[0] * eb[3] + qa[1] * eb[4] + qa[2] * eb[5]),
+                           -(qa[3] * eb[0] + qa[4] * eb[1] + qa[5] * eb[2]), -(qa[3] * eb[3] + qa[4] * eb[4] + qa[5] * eb[5])};
+            if (q == p) {
+              P[0] += 1.0;
+              P[3] += 1.0;
+            }
+            double* const Bp = S + st_.e_pair_off[static_cast<std::size_t>(pp)];
+            ++pp;
+#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
+            if constexpr (kF == 9) {
+              if (simd_level == 2) {
+                schur_pair_2x9_avx512(P, sa.f, sb.f, Bp, sb.stride);
+                continue;
+              }
+              if (simd_level == 1) {
+                schur_pair_2x9_avx2(P, sa.f, sb.f, Bp, sb.stride);
+                continue;
+              }
+            }
+#endif
+            const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Pm(P);
+            Eigen::Map<const MatF> Fa(sa.f, 2, kF), Fb(sb.f, 2, kF);
+            MatF X;
+            p_times_f<kR, kF>(Pm, Fb, X);
+            FBlock<kF> B(Bp, kF, kF, Eigen::OuterStride<>(sb.stride));
+            add_at_x<kR, kF>(Fa, X, B);
+          }
+        }
+        continue;
+      }
       MatV V = MatV::Zero(te, te);
       VecE g = VecE::Zero(te);
       V.diagonal() += D.segment(offe, te);
@@ -718,14 +858,6 @@ class ReducedSystemT {
           if (q == p) P.diagonal().array() += 1.0;
           double* const Bp = S + st_.e_pair_off[static_cast<std::size_t>(pp)];
           ++pp;
-#ifdef ISO_SOLVE_HAVE_AVX2_KERNEL
-          if constexpr (kR == 2 && kF == 9) {
-            if (simd) {
-              schur_pair_2x9_avx2(P.data(), sa.f, sb.f, Bp, sb.stride);
-              continue;
-            }
-          }
-#endif
           MatF X(sa.m, sb.tf);
           p_times_f<kR, kF>(P, Fb, X);
           FBlock<kF> B(Bp, sa.tf, sb.tf, Eigen::OuterStride<>(sb.stride));
