@@ -25,8 +25,9 @@ using iso::solve::detail::Idx;
 namespace {
 
 // A simulated BAL block with a Huber loss on every third observation (the robust correction runs
-// before the column norms) and the focal length of camera 0 fixed (a zeroed column).
-void build(iso_examples::BalData& d, Problem& p) {
+// before the column norms) and the focal length of camera 0 fixed (a zeroed column), and its
+// structure (points eliminated, S dense).
+void build(iso_examples::BalData& d, Problem& p, detail::Structure& st) {
   for (std::size_t i = 0; i < d.camera_index.size(); ++i) {
     const iso_examples::BalReprojection o{d.observations[2 * i], d.observations[2 * i + 1]};
     const Loss loss = i % 3 == 0 ? Loss::huber(1.0) : Loss::none();
@@ -34,6 +35,7 @@ void build(iso_examples::BalData& d, Problem& p) {
                 .ok());
   }
   REQUIRE(p.set_fixed_subset(d.cameras.data(), {6}).ok());
+  REQUIRE(detail::build_structure(p, true, true, st).ok());
 }
 
 // |J_c|² and Jᵀ r summed from the stored Jacobian blocks (row-major, m x tangent size per slot)
@@ -74,9 +76,8 @@ TEST_CASE("one evaluation pass gives the column norms and the gradient of its Ja
   // 3000 observations: several chunks of 1024 residuals, so the threads split them
   auto d = iso_examples::simulate_bal(10, 300, 5);
   Problem p;
-  build(d, p);
   detail::Structure st;
-  REQUIRE(detail::build_structure(p, true, true, st).ok());
+  build(d, p, st);
   REQUIRE(st.res_id.size() == 3000);
   for (int threads : {1, 2, 3}) {
     CAPTURE(threads);
@@ -95,9 +96,8 @@ TEST_CASE("one evaluation pass gives the column norms and the gradient of its Ja
 TEST_CASE("the Jacobi scale is fixed at its first application and later evaluations write scaled Jacobians") {
   auto d = iso_examples::simulate_bal(6, 200, 9);
   Problem p;
-  build(d, p);
   detail::Structure st;
-  REQUIRE(detail::build_structure(p, true, true, st).ok());
+  build(d, p, st);
   detail::Linearization lin(p, st);
   double cost = 0;
   REQUIRE(lin.evaluate(true, 2, cost));
