@@ -26,6 +26,10 @@
 #endif
 
 // This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
+#ifdef ISO_SOLVE_ASAN
+extern "C" int __asan_address_is_poisoned(void const volatile* addr);
+#endif
+
 namespace iso_tests_solve_buffer_cache_test {
 
 using namespace iso::solve;
@@ -226,6 +230,19 @@ TEST_CASE("buffers from 64 KiB on come from the slabs, smaller ones from operato
   release_buffer_cache();
   CHECK(cache.slab_bytes() <= slab0);
 }
+
+#ifdef ISO_SOLVE_ASAN
+TEST_CASE("under AddressSanitizer only the cut part of a slab is addressable") {
+  if (!kCached) return;
+  const Fresh fresh;
+  Buf a(8192, 1.0);  // 64 KiB of usable memory, then its redzone granule, then the uncut slab
+  const char* end = reinterpret_cast<const char*>(a.data() + a.size());
+  CHECK(__asan_address_is_poisoned(end - 1) == 0);
+  CHECK(__asan_address_is_poisoned(end) != 0);                          // the redzone granule
+  const std::uintptr_t slab = reinterpret_cast<std::uintptr_t>(a.data()) & ~static_cast<std::uintptr_t>(2 * kMiB - 1);
+  CHECK(__asan_address_is_poisoned(reinterpret_cast<const void*>(slab + 2 * kMiB - 1)) != 0);  // not yet cut
+}
+#endif
 
 TEST_CASE("4 threads allocating and freeing cached buffers see only their own values") {
   const Fresh fresh;

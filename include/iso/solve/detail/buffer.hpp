@@ -136,6 +136,7 @@ class HugePageCache {
       void* base = take_locked(kHugePage);
       if (base == nullptr) base = map_fresh(kHugePage);
       if (base == nullptr) return nullptr;
+      poison(base, kHugePage);  // under AddressSanitizer only the cut buffers become addressable
       try {
         slabs_.push_back({reinterpret_cast<std::uintptr_t>(base), 0, 0});
       } catch (...) {
