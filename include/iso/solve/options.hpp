@@ -40,7 +40,8 @@ struct SolverOptions {
   double gradient_tolerance = 1e-10;  ///< max-norm of the gradient
   double parameter_tolerance = 1e-8;  ///< relative maximal correction
   int num_threads = 1;                ///< threads over residual blocks / eliminated blocks (>= 1)
-  bool jacobi_scaling = true;         ///< LM: scale columns by 1/(1 + |J_col|), the scale set at the first linearisation and kept (as Ceres)
+  /// LM: scale columns by 1/(1 + |J_col|), the scale set at the first linearisation and kept (as Ceres)
+  bool jacobi_scaling = true;
   // Levenberg-Marquardt (trust region, Ceres' strategy): (JᵀJ + diag(JᵀJ)/radius) δx = -g
   double initial_trust_region_radius = 1e4;
   double max_trust_region_radius = 1e16;
