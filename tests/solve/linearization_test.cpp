@@ -70,6 +70,23 @@ double max_rel(const Eigen::Ref<const Eigen::VectorXd>& a, const std::vector<dou
   return m;
 }
 
+// max |a_k - b_k s_c| over the stored Jacobian entries of 2-row residuals, c the column of entry k
+template <class A, class B>
+double max_scaled_diff(const detail::Structure& st, const A& a, const B& b, const Eigen::VectorXd& s) {
+  double worst = 0;
+  const int nr = static_cast<int>(st.res_id.size());
+  for (int i = 0; i < nr; ++i)
+    for (int q = st.slot_begin[static_cast<std::size_t>(i)]; q < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++q) {
+      const int v = st.slot_var[static_cast<std::size_t>(q)];
+      if (v < 0) continue;
+      const int ts = st.tsize[static_cast<std::size_t>(v)], off = st.offset[static_cast<std::size_t>(v)];
+      const Idx o = st.slot_jac[static_cast<std::size_t>(q)];
+      for (int k = 0; k < 2 * ts; ++k)
+        worst = std::max(worst, std::abs(a[static_cast<std::size_t>(o + k)] - b[static_cast<std::size_t>(o + k)] * s[off + k % ts]));
+    }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("one evaluation pass gives the column norms and the gradient of its Jacobian, for 1 to 3 threads") {
@@ -114,6 +131,8 @@ TEST_CASE("the Jacobi scale is fixed at its first application and later evaluati
     CHECK(lin.gradient()[c] == doctest::Approx(g_unscaled[c] * s[c]).epsilon(1e-13));
   }
   const std::vector<double> j_scaled(lin.jacobian_values().begin(), lin.jacobian_values().end());
+  // scaled in place: every stored entry times the scale of its column, exactly
+  CHECK(max_scaled_diff(st, j_scaled, j_unscaled, s) == 0.0);
   lin.apply_jacobi_scaling(2);  // idempotent: the Jacobian is not scaled twice
   CHECK(std::equal(j_scaled.begin(), j_scaled.end(), lin.jacobian_values().begin()));
 
@@ -129,25 +148,11 @@ TEST_CASE("the Jacobi scale is fixed at its first application and later evaluati
   double cost_fresh = 0;
   REQUIRE(fresh.evaluate(true, 1, cost_fresh));
   CHECK(cost == cost_fresh);
-  const auto& js = lin.jacobian_values();
-  const auto& ju = fresh.jacobian_values();
-  const int nr = static_cast<int>(st.res_id.size());
-  double worst = 0;
-  for (int i = 0; i < nr; ++i)
-    for (int q = st.slot_begin[static_cast<std::size_t>(i)]; q < st.slot_begin[static_cast<std::size_t>(i) + 1]; ++q) {
-      const int v = st.slot_var[static_cast<std::size_t>(q)];
-      if (v < 0) continue;
-      const int ts = st.tsize[static_cast<std::size_t>(v)], off = st.offset[static_cast<std::size_t>(v)];
-      const Idx o = st.slot_jac[static_cast<std::size_t>(q)];
-      for (int k = 0; k < 2 * ts; ++k)
-        worst = std::max(worst, std::abs(js[static_cast<std::size_t>(o + k)] - ju[static_cast<std::size_t>(o + k)] * s[off + k % ts]));
-    }
-  CHECK(worst == 0.0);
+  CHECK(max_scaled_diff(st, lin.jacobian_values(), fresh.jacobian_values(), s) == 0.0);
   std::vector<double> n2, g;
   direct_norms(st, lin, n2, g);
   CHECK(max_rel(lin.column_norms2(), n2) < 1e-12);
   CHECK(max_rel(lin.gradient(), g) < 1e-12);
-  CHECK(j_unscaled.size() == js.size());
 }
 
 TEST_CASE("LM with rejected steps reaches the minimum of a run without them, bit-identical when repeated") {

@@ -174,6 +174,18 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     if (o.iteration_callback) o.iteration_callback(sum.log.back());
   };
   record(IterationLog{}, Clock::now(), cost, true);  // iteration 0: the initial values
+  // Residuals and Jacobians at the current parameters (timed); on failure the summary says `what`.
+  auto relinearize = [&](double& c, const char* what) {
+    const auto t = Clock::now();
+    const bool good = lin.evaluate(true, threads, c);
+    sum.seconds_linearize += seconds_since(t);
+    if (!good) {
+      sum.status = core::Status::numerical_failure(what);
+      sum.termination = Termination::kFailure;
+      sum.message = sum.status.message();
+    }
+    return good;
+  };
   // n-vectors on huge-page memory (BigVec): fixed-coordinate diagonal, damping, scaled step
   BigVec dfix_buf(st.n_dim, 0.0);
   for (Idx i = 0; i < st.n_dim; ++i)
@@ -311,16 +323,9 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       const double old = cost;
       if (with_jacobians) {
         cost = new_cost;
-      } else {
-        tl = Clock::now();
-        if (!lin.evaluate(true, threads, cost)) {
-          state.restore();
-          sum.status = core::Status::numerical_failure("Jacobian evaluation failed after an accepted step");
-          sum.termination = Termination::kFailure;
-          sum.message = sum.status.message();
-          break;
-        }
-        sum.seconds_linearize += seconds_since(tl);
+      } else if (!relinearize(cost, "Jacobian evaluation failed after an accepted step")) {
+        state.restore();
+        break;
       }
       relinearized = true;
       if (kind == Kind::kLevenbergMarquardt) {
@@ -343,15 +348,8 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     } else {
       state.restore();
       if (with_jacobians) {  // the candidate's Jacobians replaced those of the kept state
-        tl = Clock::now();
         double kept = 0.0;
-        if (!lin.evaluate(true, threads, kept)) {
-          sum.status = core::Status::numerical_failure("the residuals are not evaluable at the kept parameter values");
-          sum.termination = Termination::kFailure;
-          sum.message = sum.status.message();
-          break;
-        }
-        sum.seconds_linearize += seconds_since(tl);
+        if (!relinearize(kept, "the residuals are not evaluable at the kept parameter values")) break;
         relinearized = true;
       }
       record(lg, ti, cost, false);

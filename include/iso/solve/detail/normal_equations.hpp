@@ -87,8 +87,7 @@ class IntLists {
     const int* end() const noexcept { return e; }
     std::size_t size() const noexcept { return static_cast<std::size_t>(e - b); }
   };
-  template <class Counts>
-  void reset(const Counts& counts) {
+  void reset(const std::vector<int>& counts) {
     begin_.assign(counts.size() + 1, 0);
     for (std::size_t k = 0; k < counts.size(); ++k) begin_[k + 1] = begin_[k] + counts[k];
     items_.assign(static_cast<std::size_t>(begin_.back()), 0);
