@@ -30,14 +30,36 @@
 
 namespace {
 
+iso::simulation::ScenarioOptions fw1_options() {
+  auto o = *iso::simulation::preset("fw1");
+  o.area_length_m = 802;  // 470 images (Tab. 6.1: 467)
+  o.area_width_m = 430;
+  o.tie_spacing_m = 6.15;        // 12180 tie points (Tab. 6.1: 12k)
+  o.tie_measurement_rate = 0.67;  // 188.7k image observations, 15.5 per point (Tab. 6.1: 188k)
+  o.seed = 2017;
+  return o;
+}
 const iso::method::ImageBlock& fw1_block() {
   static const iso::method::ImageBlock block = [] {
-    auto o = *iso::simulation::preset("fw1");
-    o.area_length_m = 802;  // 470 images (Tab. 6.1: 467)
-    o.area_width_m = 430;
-    o.tie_spacing_m = 6.15;        // 12180 tie points (Tab. 6.1: 12k)
-    o.tie_measurement_rate = 0.67;  // 188.7k image observations, 15.5 per point (Tab. 6.1: 188k)
-    o.seed = 2017;
+    auto s = iso::simulation::simulate(fw1_options());
+    return s.ok() ? s->block : iso::method::ImageBlock{};
+  }();
+  return block;
+}
+// The same FW1 block measured in pixels by an OpenCV camera of the same geometry (fx = fy = c /
+// pixel, principal point at the sensor centre, k1 k2 p1 p2 of a 16 mm lens), adjusted through
+// observation::ImagePoint<OpenCvCamera> with its analytic Jacobians.
+const iso::method::ImageBlock& fw1_block_opencv() {
+  static const iso::method::ImageBlock block = [] {
+    auto o = fw1_options();
+    auto cam = iso::method::CameraIo::of_model(iso::method::CameraModel::kOpenCv, "opencv");
+    cam.width_px = 4912;
+    cam.height_px = 3264;
+    const double f = o.io[0] / o.pixel_mm;
+    const double v[] = {f, f, 2455.5, 1631.5, -0.072, 0.081, 3.1e-4, -2.4e-4};
+    const char* n[] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2"};
+    for (int k = 0; k < 8; ++k) cam.io[static_cast<std::size_t>(*cam.index_of(n[k]))] = v[k];
+    o.camera = cam;
     auto s = iso::simulation::simulate(o);
     return s.ok() ? s->block : iso::method::ImageBlock{};
   }();
@@ -76,8 +98,7 @@ void block_counters(benchmark::State& state, const iso::method::ImageBlock& bloc
 
 // whole = false: time the solver only; true: the whole orient() call (with the sigmas when configured).
 template <class Orient>
-void run(benchmark::State& state, bool whole, Orient&& orient) {
-  const auto& block = fw1_block();
+void run(benchmark::State& state, bool whole, Orient&& orient, const iso::method::ImageBlock& block = fw1_block()) {
   if (block.images.empty()) {
     state.SkipWithError("simulation of the FW1 block failed");
     return;
@@ -129,6 +150,15 @@ void BM_Fw1IsoWhole(benchmark::State& state, const char* backend) {
 }
 BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_dense, "lm-schur-dense")->Apply(fw1_args);
 BENCHMARK_CAPTURE(BM_Fw1IsoWhole, lm_schur_sparse, "lm-schur-sparse")->Apply(fw1_args);
+
+// The FW1 block with an OpenCV camera in px (compare with BM_Fw1Iso/lm_schur_dense in the same run).
+void BM_Fw1IsoOpenCv(benchmark::State& state, const char* backend) {
+  run(
+      state, false,
+      [&](const iso::method::ImageBlock& b) { return iso_examples::orient(backend, b, config(false), options(threads(state))); },
+      fw1_block_opencv());
+}
+BENCHMARK_CAPTURE(BM_Fw1IsoOpenCv, lm_schur_dense, "lm-schur-dense")->Apply(fw1_args);
 #endif
 
 #ifdef ISO_BENCH_HAVE_CERES

@@ -66,6 +66,11 @@ function(iso_add_module_tests m)
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${m}")
 endfunction()
 
+# Two translation units on purpose (same-named observation types in anonymous namespaces): never
+# in one unity batch.
+set_source_files_properties(solve/type_key_a_test.cpp solve/type_key_b_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 foreach(m core lie camera geodesy solve trajectory frames observation method imu simulation planning io report ceres)
   iso_add_module_tests(${m})
 endforeach()

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   for (std::size_t k = 100; k < p.block.measurements.size(); ++k) {
     auto& m = p.block.measurements[k];
     if (p.block.points[static_cast<std::size_t>(m.point)].role != iso::method::PointRole::kTie) continue;
-    m.xy_mm.x() += 18.0 * m.sigma_mm;
+    m.xy.x() += 18.0 * m.sigma;
     break;
   }
   p.config = iso::method::OrientationConfig::iso_full_aerial_control();

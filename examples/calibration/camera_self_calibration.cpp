@@ -68,8 +68,8 @@ int main() {
       iso::method::ImageMeasurement mm;
       mm.image = k;
       mm.point = static_cast<int>(p);
-      mm.xy_mm = xy + sigma_mm * Eigen::Vector2d(g(rng), g(rng));
-      mm.sigma_mm = sigma_mm;
+      mm.xy = xy + sigma_mm * Eigen::Vector2d(g(rng), g(rng));
+      mm.sigma = sigma_mm;
       b.measurements.push_back(mm);
     }
   }
@@ -98,7 +98,7 @@ int main() {
     double sigma = 0;
     for (const auto& p : rep->result.parameters)
       if (p.name == iso::method::CameraIo::kNames[i]) sigma = p.sigma;
-    std::printf("%-6s %12.6g %12.6g %10.3g%s\n", iso::method::CameraIo::kNames[i], truth[i], rep->camera.io[i], sigma,
+    std::printf("%-6s %12.6g %12.6g %10.3g%s\n", std::string(iso::method::CameraIo::kNames[i]).c_str(), truth[i], rep->camera.io[i], sigma,
                 rep->camera.free[i] ? "" : "  (dropped / fixed)");
   }
   for (const auto& c : rep->result.correlations) std::printf("correlation %s-%s %+.2f\n", c.a.c_str(), c.b.c_str(), c.rho);

@@ -7,3 +7,5 @@ foreach(name indirect_so iso_absolute_position iso_relative_position iso_full_ae
   iso_add_example(${name} ${name}.cpp LIBS iso_example_orientation_runner)
 endforeach()
 iso_add_example(direct_georeferencing direct_georeferencing.cpp LIBS iso::method iso::simulation)
+iso_add_example(opencv_camera_px opencv_camera_px.cpp LIBS iso_example_orient iso::method iso::simulation)
+iso_add_example(user_group_distance user_group_distance.cpp LIBS iso_example_orient iso::method iso::simulation)

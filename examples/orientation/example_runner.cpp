@@ -21,6 +21,7 @@ int run(const OrientationExample& example) {
     return 1;
   }
   if (example.calibrated_lever_arm) sim->block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;
+  if (example.calibrated_boresight) sim->block.system.boresight_delta = sim->truth.system.boresight_delta;
   auto result = orient("lm-schur-dense", sim->block, example.config);
   if (!result.ok()) {
     std::fprintf(stderr, "%s\n", result.status().to_string().c_str());

@@ -16,6 +16,7 @@ struct OrientationExample {
   const char* preset = "cr1";                                              ///< simulation preset
   std::function<void(iso::simulation::ScenarioOptions&)> scenario;         ///< changes to the preset
   bool calibrated_lever_arm = true;  ///< give the adjustment the true lever-arm (calibrated, §7.3.2)
+  bool calibrated_boresight = false;  ///< give it the true boresight too (calibrated beforehand, Fast AT §7.4)
   iso::method::OrientationConfig config;
   std::function<void(const iso::simulation::SimulatedBlock&, const iso::method::OrientationResult&)> report;
 };

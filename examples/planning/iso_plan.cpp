@@ -91,7 +91,7 @@ Output plan(const json& cfg, const fs::path& config_dir) {
   cam.exposure_time = num(cj, "exposure_time_s", 1.0 / 1000);
   const std::string mount = text(cj, "mount", "standard");
   if (mount != "standard" && mount != "sideways") fail("camera.mount = '" + mount + "' (expected standard or sideways)");
-  cam.mount = mount == "sideways" ? pl::CameraMount::kSideways : pl::CameraMount::kStandard;
+  cam.mount = mount == "sideways" ? pl::CameraMount::kNadirImageXForward : pl::CameraMount::kNadirImageXRight;
   if (auto s = cam.check(); !s.ok()) fail(s.message());
   // Platform.
   const json pj = cfg.value("platform", json::object());

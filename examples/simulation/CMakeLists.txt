@@ -11,6 +11,15 @@ if(ISO_BUILD_TESTS)
             -DSCENARIO=fw1 -DDELAY_MS=10 -DLOW=0.009 -DHIGH=0.011 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw1_delay
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.cmake)
   set_tests_properties("example: iso_adjust recovers the 10 ms delay of iso_simulate fw1" PROPERTIES TIMEOUT 300 COST 3000)
+  # The main job with an OpenCV camera in pixels: iso_simulate writes a px project (camera file
+  # "model": "opencv"), iso_adjust adjusts it through ImagePoint<OpenCvCamera>; the JSON report must
+  # give the image-point group in px with sigma0 near 1 and the check points at the cm level.
+  add_test(NAME "example: iso_adjust runs an iso_simulate cr1 project with an OpenCV camera in px"
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:iso_simulate> -DADJUST=$<TARGET_FILE:iso_adjust>
+            -DCAMERA=opencv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cr1_opencv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_camera.cmake)
+  set_tests_properties("example: iso_adjust runs an iso_simulate cr1 project with an OpenCV camera in px" PROPERTIES TIMEOUT 300)
+
   # Each bad argument: exit code 1 and the message, both checked by cmake/expect_exit.cmake.
   function(iso_simulate_bad name regex)
     string(JOIN "|" _cmd "$<TARGET_FILE:iso_simulate>" ${ARGN})
@@ -59,4 +68,6 @@ if(ISO_BUILD_TESTS)
   iso_simulate_dem("rejects a --dem-centre-m that puts the block off the DEM" 1
     "iso_simulate: option --dem-centre-m: value '288800 9117000': the block does not fit on the DEM: [^\n]*outside the grid"
     --scenario cr1 --out ${_bad} --dem ${_olinda} --dem-centre-m 288800 9117000)
+  iso_simulate_bad("rejects an unknown --camera"
+    "iso_simulate: option --camera: value 'fisheye624' is not a camera model" --scenario cr1 --out ${_bad} --camera fisheye624)
 endif()

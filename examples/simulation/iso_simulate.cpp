@@ -2,6 +2,7 @@
 //
 //   iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]
 //                [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]
+//                [--camera brown|opencv|pinhole|kannala_brandt]
 //
 // What the written project estimates: the EO of every image, the tie points, the boresight
 // misalignment (free) with absolute GNSS position and IMU attitude control and the GCPs
@@ -23,6 +24,10 @@
 // of an ESRI ASCII grid in a metric (projected) CRS (io::read_esri_ascii_grid, Terrain::kGrid), with
 // the block centre at the grid point --dem-centre-m E N (grid coordinates, m; default the grid's
 // centre); the written points stay in the local frame (E - E0, N - N0, h - h(E0, N0)).
+// --camera -> the camera model (ScenarioOptions::camera): the same 4912 x 3264 px sensor with a
+// 16 mm lens as the thesis camera, as an OpenCV (fx = fy = 3313 px, k1 k2 p1 p2), pinhole or
+// Kannala-Brandt (k1..k4) calibration in pixels: the image table of the project is then in px and
+// the camera file names the model (default brown: the thesis camera in mm).
 // Every bad argument prints one line naming the option and the value and exits with code 1.
 
 #include <algorithm>
@@ -42,6 +47,7 @@
 #include "iso/core/text.hpp"
 #include "iso/io/elevation_grid.hpp"
 #include "iso/io/project.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/simulation/block_simulator.hpp"
 
 namespace {
@@ -57,6 +63,7 @@ void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]\n"
                "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]\n"
+               "                    [--camera brown|opencv|pinhole|kannala_brandt]\n"
                "scenarios: cr1, fw1, fw2, fw1-corridor\n");
 }
 
@@ -85,7 +92,7 @@ unsigned parse_seed(const std::string& option, const char* text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::optional<std::string> scenario, out, dem;
+  std::optional<std::string> scenario, out, dem, camera_model;
   std::optional<Eigen::Vector2d> dem_centre_m;
   std::string dem_centre_text;
   std::optional<unsigned> seed;
@@ -100,7 +107,7 @@ int main(int argc, char** argv) {
     }
     int values = 0;
     if (opt == "--scenario" || opt == "--out" || opt == "--seed" || opt == "--delay-ms" || opt == "--gnss-bias-m" ||
-        opt == "--dem")
+        opt == "--dem" || opt == "--camera")
       values = 1;
     else if (opt == "--dem-centre-m")
       values = 2;
@@ -122,6 +129,11 @@ int main(int argc, char** argv) {
     } else if (opt == "--out") {
       if (*v == '\0') fail("option --out: empty value");
       out = v;
+    } else if (opt == "--camera") {
+      const std::string c = v;
+      if (c != "brown" && c != "opencv" && c != "pinhole" && c != "kannala_brandt")
+        fail("option --camera: value '" + c + "' is not a camera model (brown, opencv, pinhole, kannala_brandt)");
+      camera_model = c;
     } else if (opt == "--dem") {
       if (*v == '\0') fail("option --dem: empty value");
       dem = v;
@@ -158,6 +170,19 @@ int main(int argc, char** argv) {
     o.gnss_bias_strips.clear();  // all strips
   }
   if (boresight_deg) o.boresight_delta_rad = *boresight_deg * kDegToRad;
+  if (camera_model && *camera_model != "brown") {
+    // the thesis camera's sensor and lens in the model's own terms (pixels)
+    namespace m = iso::method;
+    const m::CameraModel model = *m::camera_model_from_name(*camera_model);
+    m::CameraIo cam = m::CameraIo::of_model(model, "cam0");
+    cam.width_px = 4912;
+    cam.height_px = 3264;
+    auto set = [&](const char* n, double x) { cam.io[static_cast<std::size_t>(*cam.index_of(n))] = x; };
+    set("fx", 3313.0), set("fy", 3313.0), set("cx", 2469.5), set("cy", 1619.4);
+    if (model == m::CameraModel::kOpenCv) set("k1", -0.072), set("k2", 0.081), set("p1", 3.1e-4), set("p2", -2.4e-4);
+    if (model == m::CameraModel::kKannalaBrandt) set("k1", 0.021), set("k2", -0.013), set("k3", 0.004), set("k4", -0.0011);
+    o.camera = cam;
+  }
   if (lever_arm_m) o.lever_arm_in_c = *lever_arm_m;
   if (dem) {
     auto grid = iso::io::read_esri_ascii_grid(*dem);

@@ -2,12 +2,20 @@
 /// \file
 /// Module `method`: the photogrammetric block and the orientation methods of the thesis.
 ///
-/// - `ImageBlock` (`image_block.hpp`): cameras, images, points, measurements, GNSS/IMU observations,
-///   system calibration; frames and units documented there.
+/// - `ImageBlock` (`image_block.hpp`): cameras of any model, images, points, measurements, GNSS/IMU
+///   observations (control chosen per event), system calibration; frames and units documented there.
+/// - `CameraModel` (`camera_model.hpp`): the closed set of camera models a block camera may have
+///   (thesis Brown in mm; OpenCV, pinhole, Kannala-Brandt, BAL in px), each with its image-point
+///   observation, parameter names and units; `ideal_ray_in_c` and `image_residual` make
+///   intersection, resection and start values model-generic. One camera frame c for every model
+///   (x right, y up, looking along -z); the computer-vision models' frame is c rotated 180 deg about x.
 /// - `intersect_point` (`intersection.hpp`): forward intersection from known EO/IO.
 /// - `orient(block, config, backend)` (`orientation.hpp`): indirect SO, ISO with absolute/relative
-///   position and attitude control, Fast AT and spatio-temporal ISO as `OrientationConfig` presets,
-///   with any `solve` backend chosen at compile time; check-point statistics as in the thesis tables.
+///   position and attitude control, Fast AT (§7.4) and spatio-temporal ISO as `OrientationConfig`
+///   presets, with any `solve` backend chosen at compile time; user-defined observation groups
+///   (`UserGroup`, reported by name) and the problem before solving (`before_solve`); the datum
+///   from the normal equations; settings that would be ignored are errors; check-point statistics
+///   as in the thesis tables.
 /// - `direct_georeferencing` (`direct.hpp`): DiSO, EO from GNSS/IMU and the system calibration.
 /// - System calibration (ch. 6, §7.3.2, §7.5), each taking the adjustment as a callable
 ///   `orient(block, config) -> Result<OrientationResult>` (never instantiating `orient` itself):
@@ -33,6 +41,7 @@
 
 #include "iso/method/boresight_calibration.hpp"
 #include "iso/method/calibration_comparison.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/delay_calibration.hpp"
 #include "iso/method/direct.hpp"
 #include "iso/method/image_block.hpp"

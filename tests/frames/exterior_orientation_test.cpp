@@ -44,7 +44,7 @@ void check_nav_equal(const fr::NavEpoch& a, const fr::NavEpoch& b, const geo::El
 }
 }  // namespace
 
-TEST_CASE("nav to EO: level nadir camera at the local origin has omega = phi = 0 and kappa = -yaw") {
+TEST_CASE("nav to EO: level nadir camera (image x forward) at the local origin has omega = phi = 0, kappa = 90 deg - yaw") {
   const auto origin = geo::geodetic_from_deg(46.52, 6.57, 400.0);
   const auto mapping = fr::LocalCartesianMapping::create(geo::kWgs84, origin);
   REQUIRE(mapping.ok());
@@ -59,7 +59,16 @@ TEST_CASE("nav to EO: level nadir camera at the local origin has omega = phi = 0
     REQUIRE(opk.ok());
     CHECK(std::abs(opk->omega) < 1e-12);
     CHECK(std::abs(opk->phi) < 1e-12);
-    CHECK(angle_diff(opk->kappa, -yaw_deg * kDeg) < 1e-12);
+    // the default mounting: image x = body forward = (sin yaw, cos yaw, 0) in ENU = (cos kappa, sin kappa, 0)
+    CHECK(angle_diff(opk->kappa, 0.5 * 3.141592653589793 - yaw_deg * kDeg) < 1e-12);
+    // the camera turned 90 deg (image x right): kappa = -yaw
+    fr::SensorCalibration right;
+    right.camera_from_body = fr::nominal_mounting(fr::Mounting::kNadirImageXRight);
+    const auto eo_r = fr::eo_from_nav(nav, right, *mapping);
+    REQUIRE(eo_r.ok());
+    const auto opk_r = fr::omega_phi_kappa(*eo_r);
+    REQUIRE(opk_r.ok());
+    CHECK(angle_diff(opk_r->kappa, -yaw_deg * kDeg) < 1e-12);
   }
 }
 
@@ -106,7 +115,8 @@ TEST_CASE("nav to EO in UTM: kappa contains the meridian convergence and the rou
   const auto utm = geo::Utm::create(32, true);
   REQUIRE(utm.ok());
   const fr::ProjectedMapping<geo::Utm> mapping(*utm, geo::kWgs84);
-  fr::SensorCalibration cal;  // nadir, zero lever-arm: camera y axis = heading
+  fr::SensorCalibration cal;  // nadir with image x right, zero lever-arm: camera y axis = heading
+  cal.camera_from_body = fr::nominal_mounting(fr::Mounting::kNadirImageXRight);
   const double yaw = 30.0 * kDeg;
   // 2.5 deg east of lon0 = 9 deg, on the ellipsoid (h = 0): there grid directions are exactly the
   // conformal image of ENU directions (at height h they deviate by O(h/R), see projected_mapping.hpp)

@@ -15,6 +15,12 @@ namespace geo = iso::geodesy;
 
 namespace {
 constexpr double kDeg = 3.141592653589793 / 180.0;
+// nadir mounting with the image x axis across track (camera y = heading), zero lever-arm
+fr::SensorCalibration image_x_right() {
+  fr::SensorCalibration cal;
+  cal.camera_from_body = fr::nominal_mounting(fr::Mounting::kNadirImageXRight);
+  return cal;
+}
 double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * 3.141592653589793)); }
 }  // namespace
 
@@ -23,7 +29,7 @@ TEST_CASE("Lambert-93 mapping: kappa follows the grid azimuth and nav-EO-nav is 
   const fr::ProjectedMapping<geo::LambertConformalConic> mapping(geo::LambertConformalConic::lambert93(), geo::kGrs80);
   const double yaw = 150.0 * kDeg;
   const fr::NavEpoch nav{geo::geodetic_from_deg(48.85, 7.2, 0.0), {0.0, 0.0, yaw}};  // Alsace, far from lon0 = 3 deg
-  const auto eo = fr::eo_from_nav(nav, fr::SensorCalibration{}, mapping);
+  const auto eo = fr::eo_from_nav(nav, image_x_right(), mapping);
   REQUIRE(eo.ok());
   const double llh[3] = {nav.position.lat, nav.position.lon, nav.position.h};
   double x[3];

@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include "iso/lie/so3.hpp"
+#include "iso/method/image_block.hpp"
+
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -69,17 +72,29 @@ TEST_CASE("lever-arm: boresight and lever-arm composed both ways give the identi
   CHECK(((c_from_b.inverse() * fr::Point<Camera>()).xyz - ab.xyz).norm() < 1e-16);
 }
 
-TEST_CASE("lever-arm: nadir mounting looks down with the image top forward, boresight angles act in c") {
+TEST_CASE("lever-arm: the one nominal mounting convention looks down, image x forward by default") {
   const auto m = fr::nadir_mounting();
   const fr::Vector<Body> down(0, 0, 1), forward(1, 0, 0), right(0, 1, 0);
   CHECK(((m * down).xyz - Eigen::Vector3d(0, 0, -1)).norm() == 0.0);     // viewing direction -z_c = down
-  CHECK(((m * forward).xyz - Eigen::Vector3d(0, 1, 0)).norm() == 0.0);   // image y = forward
-  CHECK(((m * right).xyz - Eigen::Vector3d(1, 0, 0)).norm() == 0.0);     // image x = right
+  CHECK(((m * forward).xyz - Eigen::Vector3d(1, 0, 0)).norm() == 0.0);   // image x = forward
+  CHECK(((m * right).xyz - Eigen::Vector3d(0, -1, 0)).norm() == 0.0);    // image y = left
   CHECK(std::abs(m.matrix().determinant() - 1.0) < 1e-15);
-  // a pure kappa misalignment rotates the camera about its own axis: R_c^c0 = Rz(ez)
+  // the block's default mounting is this one (one definition for frames, method, simulation)
+  CHECK(m.matrix() == iso::method::SystemCalibration{}.nominal_c_from_b);
+  // turned 90 deg about the optical axis: image x right, image top forward
+  const auto r = fr::nominal_mounting(fr::Mounting::kNadirImageXRight);
+  CHECK(((r * forward).xyz - Eigen::Vector3d(0, 1, 0)).norm() == 0.0);
+  CHECK(((r * right).xyz - Eigen::Vector3d(1, 0, 0)).norm() == 0.0);
+  CHECK(((r * down).xyz - Eigen::Vector3d(0, 0, -1)).norm() == 0.0);
+  // the boresight R_b^c = exp([delta]x) M, as method's: a small delta_z turns image x towards y
   const auto b = fr::camera_from_body(m, 0.0, 0.0, 0.01);
-  const Eigen::Matrix3d r_c_c0 = m.matrix() * b.matrix().transpose();
+  const Eigen::Matrix3d r_c_c0 = b.matrix() * m.matrix().transpose();  // exp([delta]x)
   CHECK(std::abs(r_c_c0(1, 0) - std::sin(0.01)) < 1e-16);
   CHECK(std::abs(r_c_c0(2, 2) - 1.0) < 1e-16);
+  const Eigen::Vector3d delta(-0.021 * kDeg, 0.635 * kDeg, 0.942 * kDeg);
+  iso::method::SystemCalibration sys;
+  sys.boresight_delta = delta;
+  const Eigen::Matrix3d method_c_from_b = iso::lie::rotation_from_angle_axis<double>(sys.boresight_delta) * sys.nominal_c_from_b;
+  CHECK((fr::camera_from_body(m, Eigen::Vector3d(delta)).matrix() - method_c_from_b).norm() < 1e-16);
 }
 }  // namespace iso_tests_frames_lever_arm_test

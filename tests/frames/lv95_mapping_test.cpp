@@ -17,6 +17,12 @@ using fr::Mapping;
 
 namespace {
 constexpr double kDeg = 3.141592653589793 / 180.0;
+// nadir mounting with the image x axis across track (camera y = heading), zero lever-arm
+fr::SensorCalibration image_x_right() {
+  fr::SensorCalibration cal;
+  cal.camera_from_body = fr::nominal_mounting(fr::Mounting::kNadirImageXRight);
+  return cal;
+}
 double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * 3.141592653589793)); }
 
 // ECEF (WGS 84 datum) of a CH1903+ geodetic point, by the published 3-parameter shift.
@@ -49,7 +55,7 @@ TEST_CASE("lv95 mapping: the projection origin (Bern) maps to E = 2600000, N = 1
 
 TEST_CASE("lv95 mapping: kappa follows the grid azimuth of the heading, round trip exact") {
   const auto mapping = fr::lv95_mapping();
-  fr::SensorCalibration cal;  // nadir, zero lever-arm
+  fr::SensorCalibration cal = image_x_right();  // nadir, image x right (camera y = heading), zero lever-arm
   const double yaw = -70.0 * kDeg;
   // Near Lausanne, at CH1903+ height ~0 (WGS 84 h ~ 50 m) so that grid directions are conformal.
   const fr::NavEpoch nav{geo::geodetic_from_deg(46.52, 6.57, 50.0), {0.0, 0.0, yaw}};
@@ -91,7 +97,7 @@ TEST_CASE("lv95 mapping: kappa follows the grid azimuth of the heading, round tr
 TEST_CASE("lv95 mapping: points far from Switzerland are rejected") {
   const auto mapping = fr::lv95_mapping();
   const fr::NavEpoch paris{geo::geodetic_from_deg(48.85, 2.35, 100.0), {0, 0, 0}};
-  const auto eo = fr::eo_from_nav(paris, fr::SensorCalibration{}, mapping);
+  const auto eo = fr::eo_from_nav(paris, image_x_right(), mapping);
   CHECK(eo.status().code() == iso::core::StatusCode::kOutOfDomain);
   CHECK(eo.status().message().find("LV95") != std::string::npos);
 }

@@ -73,11 +73,11 @@ TEST_CASE("COLMAP round trip of a simulated block through the text files is iden
   for (std::size_t p = 0; p < b.points.size(); ++p)
     max_pt = std::max(max_pt, (back->points[p].x_in_m - b.points[p].x_in_m).cwiseAbs().maxCoeff());
   std::map<std::pair<int, int>, Eigen::Vector2d> xy;
-  for (const auto& mm : b.measurements) xy[{mm.image, mm.point}] = mm.xy_mm;
+  for (const auto& mm : b.measurements) xy[{mm.image, mm.point}] = mm.xy;
   for (const auto& mm : back->measurements) {
     auto it = xy.find({mm.image, mm.point});
     REQUIRE(it != xy.end());
-    max_xy = std::max(max_xy, (mm.xy_mm - it->second).cwiseAbs().maxCoeff());
+    max_xy = std::max(max_xy, (mm.xy - it->second).cwiseAbs().maxCoeff());
   }
   CHECK(max_x0 < 1e-12);
   CHECK(max_w < 1e-12);
@@ -107,7 +107,7 @@ TEST_CASE("COLMAP pose convention: qvec/tvec = cam_from_world, camera y down, z 
   p.has_estimate = true;
   b.points.push_back(p);
   iso::method::ImageMeasurement mm;
-  mm.xy_mm = {1.0, 0.0};
+  mm.xy = {1.0, 0.0};
   b.measurements.push_back(mm);
   auto m = to_colmap(b, {0.01, 0.5});
   REQUIRE(m.ok());

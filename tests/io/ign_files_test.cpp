@@ -136,9 +136,9 @@ TEST_CASE("IGN block conversion: 20 images, mm about the sensor centre, aerial o
   // First tie measurement: MES_950865 in 00619 at (21638.32, 11922.15) px.
   const auto& m0 = b->measurements[0];
   CHECK(b->images[static_cast<std::size_t>(m0.image)].id == "21FD244720x00015_00619");
-  CHECK(m0.xy_mm.x() == doctest::Approx((21638.32 - 13230) * 0.004).epsilon(1e-12));
-  CHECK(m0.xy_mm.y() == doctest::Approx(-(11922.15 - 8502) * 0.004).epsilon(1e-12));
-  CHECK(m0.sigma_mm == doctest::Approx(0.002));
+  CHECK(m0.xy.x() == doctest::Approx((21638.32 - 13230) * 0.004).epsilon(1e-12));
+  CHECK(m0.xy.y() == doctest::Approx(-(11922.15 - 8502) * 0.004).epsilon(1e-12));
+  CHECK(m0.sigma == doctest::Approx(0.002));
   // EO and aerial attitude: R_b^m M^T = R_c^m = from_opk(O, P, K).
   const auto& r = traj->records[static_cast<std::size_t>(traj->find("21FD244720x00016_00810"))];
   const auto& im = b->images[10];

@@ -116,7 +116,7 @@ TEST_CASE("IGN block: ISO with GNSS/IMU absolute control in Lambert-93 converges
     const Eigen::Vector3d q =
         iso::lie::rotation_from_angle_axis<double>(im.w_m_from_c).transpose() * (p.x_in_m - im.x0_in_m);
     const Eigen::Vector2d pred(x0 - c * q.x() / q.z(), y0 - c * q.y() / q.z());
-    const Eigen::Vector2d v = pred - m.xy_mm;
+    const Eigen::Vector2d v = pred - m.xy;
     img.add(Eigen::Vector3d(v.x(), v.y(), 0.0));
   }
   img.finish();

@@ -58,7 +58,7 @@ TEST_CASE("project: the fixture project loads into a block that validates") {
   CHECK(control == 4);
   CHECK(check == 2);
   CHECK(B.points[0].sigma_m == Eigen::Vector3d(0.01, 0.01, 0.02));
-  CHECK(B.cameras[0].free == std::array<bool, 8>{true, true, true, false, false, false, false, false});
+  CHECK(B.cameras[0].free == std::vector<bool>{true, true, true, false, false, false, false, false});
   CHECK(B.cameras[0].io[0] == 15.8352);
   CHECK(B.cameras[0].width_mm == doctest::Approx(4912 * 0.00478));
   CHECK(p->config.name == "iso_full_aerial_control");
@@ -93,9 +93,9 @@ TEST_CASE("project: pixel coordinates and sigmas to mm against a hand computatio
   const auto& m = p->block.measurements[0];
   CHECK(p->block.images[static_cast<std::size_t>(m.image)].id == "img0");
   CHECK(p->block.points[static_cast<std::size_t>(m.point)].id == "t0");
-  CHECK(m.xy_mm.x() == doctest::Approx(-2.25696304).epsilon(1e-13));
-  CHECK(m.xy_mm.y() == doctest::Approx(-0.88876452).epsilon(1e-13));
-  CHECK(m.sigma_mm == doctest::Approx(0.00478).epsilon(1e-15));
+  CHECK(m.xy.x() == doctest::Approx(-2.25696304).epsilon(1e-13));
+  CHECK(m.xy.y() == doctest::Approx(-0.88876452).epsilon(1e-13));
+  CHECK(m.sigma == doctest::Approx(0.00478).epsilon(1e-15));
   // Half-integer centres move the centre by half a pixel: col_c = 2456, row_c = 1632.
   const fs::path d = temp_dir("half_integer");
   for (const char* f : {"cameras.json", "image_observations.txt", "control_points.csv", "exterior_orientations.txt"})
@@ -107,8 +107,8 @@ TEST_CASE("project: pixel coordinates and sigmas to mm against a hand computatio
   put(d / "project.json", text);
   auto q = io::load_project(d / "project.json");
   REQUIRE_MESSAGE(q.ok(), q.status().to_string());
-  CHECK(q->block.measurements[0].xy_mm.x() == doctest::Approx((1983.332 - 2456.0) * 0.00478).epsilon(1e-13));
-  CHECK(q->block.measurements[0].xy_mm.y() == doctest::Approx(-(1817.434 - 1632.0) * 0.00478).epsilon(1e-13));
+  CHECK(q->block.measurements[0].xy.x() == doctest::Approx((1983.332 - 2456.0) * 0.00478).epsilon(1e-13));
+  CHECK(q->block.measurements[0].xy.y() == doctest::Approx(-(1817.434 - 1632.0) * 0.00478).epsilon(1e-13));
 }
 
 TEST_CASE("project: WGS 84 control points into UTM and local Cartesian frames, checked with GeographicLib") {
@@ -262,8 +262,8 @@ TEST_CASE("project: write_project of a simulated block loads back identical") {
     const auto& b = B.measurements[k];
     CHECK(B.images[static_cast<std::size_t>(b.image)].id == A.images[static_cast<std::size_t>(a.image)].id);
     CHECK(B.points[static_cast<std::size_t>(b.point)].id == A.points[static_cast<std::size_t>(a.point)].id);
-    CHECK(b.xy_mm == a.xy_mm);
-    CHECK(b.sigma_mm == a.sigma_mm);
+    CHECK(b.xy == a.xy);
+    CHECK(b.sigma == a.sigma);
   }
   REQUIRE(B.aerial.size() == A.aerial.size());
   for (std::size_t k = 0; k < A.aerial.size(); ++k) {
@@ -364,13 +364,12 @@ TEST_CASE("project: errors name the project file and the key path") {
   CHECK(load("{\n  \"frame\": \"none\",\n  \"cameras\": [}\n") .rfind(pj + ":3:15: invalid JSON: syntax error", 0) == 0);
   put(d / "cam2.json", R"({"cameras": [{"id": "cam0", "model": "brown", "parameters": {"c_mm": 15.0}}]})");
   CHECK(load(R"({"frame": "none", "cameras": "cam2.json", "units": {"image": "px"}, )" + obs + "}") ==
-        (d / "obs.txt").string() + ":2: pixel values need the sensor of camera 'cam0' (sensor.width_px, height_px and a "
-                                   "pixel size in " + (d / "cam2.json").string() + ")");
+        (d / "obs.txt").string() + ":2: image coordinates in px for camera 'cam0' (model photogrammetric_brown, measured "
+                                   "in mm) need its sensor to convert (sensor.width_px, height_px and a pixel size in " +
+            (d / "cam2.json").string() + "); nothing is converted without it");
   put(d / "cam3.json", R"({"cameras": [{"id": "k", "model": "kannala_brandt", "parameters": {"fx": 100}}]})");
   CHECK(load(R"({"frame": "none", "cameras": "cam3.json", )" + obs + "}") ==
-        (d / "cam3.json").string() + ": camera 'k': model 'kannala_brandt' cannot be adjusted by orient(), which uses the "
-                                     "thesis Brown model (model 'brown' = 'photogrammetric_brown', parameters c_mm, x0_mm, "
-                                     "y0_mm, K1, K2, K3, P1, P2); convert the calibration first");
+        (d / "cam3.json").string() + ": camera 'k' (model kannala_brandt): parameter fy is required");
 }
 
 TEST_CASE("project: backend names") {

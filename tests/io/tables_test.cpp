@@ -255,10 +255,8 @@ TEST_CASE("tables: camera file errors name the key path") {
   REQUIRE(cv.ok());
   auto io2 = io::to_camera_io((*cv)[0], "c.json");
   REQUIRE_FALSE(io2.ok());
-  CHECK(io2.status().code() == iso::core::StatusCode::kUnsupported);
-  CHECK(io2.status().message() ==
-        "c.json: camera 'a': model 'opencv' cannot be adjusted by orient(), which uses the thesis Brown model (model "
-        "'brown' = 'photogrammetric_brown', parameters c_mm, x0_mm, y0_mm, K1, K2, K3, P1, P2); convert the calibration first");
+  CHECK(io2.status().code() == iso::core::StatusCode::kInvalidArgument);
+  CHECK(io2.status().message() == "c.json: camera 'a' (model opencv): parameter fy is required");
   auto noc = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "brown"}]})", "c.json");
   REQUIRE(noc.ok());
   CHECK(io::to_camera_io((*noc)[0]).status().message() == "camera 'a': parameter c_mm (principal distance) is required");

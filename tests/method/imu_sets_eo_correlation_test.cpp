@@ -75,16 +75,16 @@ TEST_CASE("orientation: two IMU sets get one boresight each in one adjustment, a
   REQUIRE_MESSAGE(shared.ok(), shared.status().to_string());
 
   // names: one boresight per set, prefixed; one lever-arm (common to the sets, not per set)
-  CHECK(param(*joint, "boresight_omega_rad") == nullptr);
+  CHECK(param(*joint, "boresight_dx_rad") == nullptr);
   CHECK(param(*joint, "imu1/lever_arm_x_m") == nullptr);
   REQUIRE(param(*joint, "lever_arm_x_m") != nullptr);
-  CHECK(param(*shared, "boresight_omega_rad") != nullptr);
-  CHECK(param(*shared, "imu1/boresight_omega_rad") == nullptr);
+  CHECK(param(*shared, "boresight_dx_rad") != nullptr);
+  CHECK(param(*shared, "imu1/boresight_dx_rad") == nullptr);
   const Eigen::Vector3d est0 = joint->adjusted.system.boresight_delta_of(0);
   const Eigen::Vector3d est1 = joint->adjusted.system.boresight_delta_of(1);
   CHECK(joint->adjusted.system.boresight_delta_per_set.size() == 1);
   CHECK((est0 - joint->adjusted.system.boresight_delta).norm() == 0.0);
-  const char* axes[3] = {"omega", "phi", "kappa"};
+  const char* axes[3] = {"dx", "dy", "dz"};
   Eigen::Vector3d sig0, sig1;
   for (int k = 0; k < 3; ++k) {
     const auto* p0 = param(*joint, std::string("imu0/boresight_") + axes[k] + "_rad");
@@ -229,8 +229,8 @@ Eigen::VectorXd whitened(const m::ImageBlock& b, const Eigen::VectorXd& theta) {
   for (const auto& mm : b.measurements) {
     const auto i = static_cast<std::size_t>(mm.image);
     const Eigen::Vector3d n = R(i).transpose() * (X(static_cast<std::size_t>(mm.point)) - x0(i));
-    v.push_back((io[1] - c * n.x() / n.z() - mm.xy_mm.x()) / mm.sigma_mm);
-    v.push_back((io[2] - c * n.y() / n.z() - mm.xy_mm.y()) / mm.sigma_mm);
+    v.push_back((io[1] - c * n.x() / n.z() - mm.xy.x()) / mm.sigma);
+    v.push_back((io[2] - c * n.y() / n.z() - mm.xy.y()) / mm.sigma);
   }
   for (std::size_t p = 0; p < b.points.size(); ++p)
     if (b.points[p].role == m::PointRole::kControl)

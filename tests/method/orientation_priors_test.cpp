@@ -115,7 +115,7 @@ TEST_CASE("orientation: two IMU observation sets per image (Tab. 7.14) shrink th
   auto two = iso::test::orient_lm(s.block, cfg);
   REQUIRE_MESSAGE(two.ok(), two.status().to_string());
   CHECK(group_count(*two, m::ObservationType::kAbsoluteAttitude) == 2 * group_count(*one, m::ObservationType::kAbsoluteAttitude));
-  const double ratio = param(*two, "boresight_kappa_rad").sigma / param(*one, "boresight_kappa_rad").sigma;
+  const double ratio = param(*two, "boresight_dz_rad").sigma / param(*one, "boresight_dz_rad").sigma;
   MESSAGE("boresight kappa sigma ratio two sets / one set: " << ratio);
   CHECK(ratio > 0.6);
   CHECK(ratio < 0.85);

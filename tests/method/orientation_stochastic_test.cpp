@@ -54,25 +54,25 @@ TEST_CASE("orientation output: residual groups, redundancy numbers and precision
   CHECK(group(*r, m::ObservationType::kRelativePosition) == nullptr);
   // image residuals: recomputed from the observation model at the adjusted block
   const auto& b = r->adjusted;
-  REQUIRE(r->image_residuals_mm.size() == b.measurements.size());
+  REQUIRE(r->image_residuals.size() == b.measurements.size());
   double ss = 0;
   int n = 0, checked = 0;
   for (std::size_t k = 0; k < b.measurements.size(); ++k) {
     const auto& meas = b.measurements[k];
     const auto& pt = b.points[static_cast<std::size_t>(meas.point)];
     if (pt.role == m::PointRole::kCheck) {
-      CHECK(std::isnan(r->image_residuals_mm[k].x()));
+      CHECK(std::isnan(r->image_residuals[k].x()));
       continue;
     }
-    if (std::isnan(r->image_residuals_mm[k].x())) continue;
+    if (std::isnan(r->image_residuals[k].x())) continue;
     const auto& im = b.images[static_cast<std::size_t>(meas.image)];
     iso::observation::ImagePointBrown o;
-    o.measured_mm = {meas.xy_mm.x(), meas.xy_mm.y()};
+    o.measured_mm = {meas.xy.x(), meas.xy.y()};
     double v[2];
     REQUIRE(o(im.x0_in_m.data(), im.w_m_from_c.data(), pt.x_in_m.data(), b.cameras[0].io.data(), v));
     if (checked < 50) {
-      CHECK(v[0] == doctest::Approx(r->image_residuals_mm[k].x()).epsilon(1e-9).scale(1e-6));
-      CHECK(v[1] == doctest::Approx(r->image_residuals_mm[k].y()).epsilon(1e-9).scale(1e-6));
+      CHECK(v[0] == doctest::Approx(r->image_residuals[k].x()).epsilon(1e-9).scale(1e-6));
+      CHECK(v[1] == doctest::Approx(r->image_residuals[k].y()).epsilon(1e-9).scale(1e-6));
       ++checked;
     }
     ss += v[0] * v[0];
@@ -87,7 +87,7 @@ TEST_CASE("orientation output: residual groups, redundancy numbers and precision
   CHECK(rsum == doctest::Approx(static_cast<double>(r->redundancy)).epsilon(1e-6));
   CHECK(r->num_observations - r->num_unknowns == r->redundancy);
   // named parameters: boresight free with a sigma, c fixed
-  const auto* bo = param(*r, "boresight_omega_rad");
+  const auto* bo = param(*r, "boresight_dx_rad");
   const auto* c = param(*r, "c_mm");
   REQUIRE(bo != nullptr);
   REQUIRE(c != nullptr);
@@ -123,7 +123,7 @@ TEST_CASE("orientation output: boresight sigma agrees with the Monte-Carlo scatt
     cfg.redundancy_numbers = false;
     auto r = iso::test::orient_lm(s.block, cfg);
     REQUIRE_MESSAGE(r.ok(), r.status().to_string());
-    const auto* bk = param(*r, "boresight_kappa_rad");
+    const auto* bk = param(*r, "boresight_dz_rad");
     REQUIRE(bk != nullptr);
     est.push_back(bk->value - s.truth.system.boresight_delta.z());
     predicted += bk->sigma / runs;
@@ -143,7 +143,7 @@ TEST_CASE("orientation output: data snooping rejects an injected 30 sigma image 
   for (; k < s.block.measurements.size(); ++k)
     if (s.block.points[static_cast<std::size_t>(s.block.measurements[k].point)].role == m::PointRole::kTie) break;
   REQUIRE(k < s.block.measurements.size());
-  s.block.measurements[k].xy_mm.x() += 30 * s.block.measurements[k].sigma_mm;
+  s.block.measurements[k].xy.x() += 30 * s.block.measurements[k].sigma;
   auto cfg = m::OrientationConfig::iso_full_aerial_control();
   cfg.data_snooping = true;
   auto r = iso::test::orient_lm(s.block, cfg);
@@ -155,7 +155,7 @@ TEST_CASE("orientation output: data snooping rejects an injected 30 sigma image 
   CHECK(rj.image == s.block.images[static_cast<std::size_t>(s.block.measurements[k].image)].id);
   CHECK(rj.point == s.block.points[static_cast<std::size_t>(s.block.measurements[k].point)].id);
   CHECK(std::abs(rj.w) > 3.29);
-  CHECK(std::isnan(r->image_residuals_mm[k].x()));  // rejected: not in the final adjustment
+  CHECK(std::isnan(r->image_residuals[k].x()));  // rejected: not in the final adjustment
   CHECK(r->rejected.size() <= 3);                     // and (almost) nothing else
 }
 }  // namespace iso_tests_method_orientation_stochastic_test

@@ -51,7 +51,7 @@ TEST_CASE("resection: noise-free cr1 images recover the true EO without approxim
     REQUIRE_MESSAGE(r.ok(), r.status().to_string());
     CHECK((r->x0_in_m - s.truth.images[i].x0_in_m).norm() < 1e-6);
     CHECK(rotation_error(r->w_m_from_c, s.truth.images[i].w_m_from_c).norm() < 1e-8);
-    CHECK(r->rms_mm < 1e-7);
+    CHECK(r->rms < 1e-7);
     (r->used_dlt ? dlt : planar)++;
   }
   CHECK(b.images.size() > 20);
@@ -146,7 +146,7 @@ TEST_CASE("resection: too few and collinear points give errors naming the image"
       p.has_estimate = true;
       p.x_in_m = im.x0_in_m + Eigen::Vector3d(-20.0 + 3.0 * k++, 5.0, -60.0);
       const Eigen::Vector3d nn = R.transpose() * (p.x_in_m - im.x0_in_m);
-      mm.xy_mm = Eigen::Vector2d(-c * nn.x() / nn.z(), -c * nn.y() / nn.z());
+      mm.xy = Eigen::Vector2d(-c * nn.x() / nn.z(), -c * nn.y() / nn.z());
     }
     REQUIRE(k >= 4);
     auto r = m::resect_image(b, 2);

@@ -87,8 +87,8 @@ m::ImageBlock target_field(unsigned seed) {
         m::ImageMeasurement mm;
         mm.image = k;
         mm.point = static_cast<int>(p);
-        mm.xy_mm = xy + sigma_mm * Eigen::Vector2d(g(rng), g(rng));
-        mm.sigma_mm = sigma_mm;
+        mm.xy = xy + sigma_mm * Eigen::Vector2d(g(rng), g(rng));
+        mm.sigma = sigma_mm;
         b.measurements.push_back(mm);
       }
     }

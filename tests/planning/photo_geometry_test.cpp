@@ -26,7 +26,7 @@ TEST_CASE("photo scale, GSD and footprint follow eqs 2.8.1-2.8.2") {
   CHECK(fp.across == doctest::Approx(4912 * 4.78e-6 * 100 / 0.016).epsilon(1e-12));  // 146.747 m
   CHECK(fp.along == doctest::Approx(3264 * 4.78e-6 * 100 / 0.016).epsilon(1e-12));   // 97.512 m
   auto side = cam;
-  side.mount = pl::CameraMount::kSideways;
+  side.mount = pl::CameraMount::kNadirImageXForward;
   CHECK(pl::footprint(side, 100.0).across == doctest::Approx(fp.along));
   CHECK(pl::footprint(side, 100.0).along == doctest::Approx(fp.across));
 }

@@ -60,14 +60,14 @@ inline method::OrientationResult hand_result() {
     m::ImageMeasurement mm;
     mm.image = i;
     mm.point = p;
-    mm.xy_mm = Eigen::Vector2d(x, y);
+    mm.xy = Eigen::Vector2d(x, y);
     r.adjusted.measurements.push_back(mm);
   };
   meas(0, 0, 2.0, 1.0);
   meas(1, 0, -3.0, 4.0);
   meas(0, 2, 5.0, -2.0);  // check point: not in the adjustment
   meas(2, 4, 6.0, 8.0);
-  r.image_residuals_mm = {{0.003, -0.004}, {-0.001, 0.002}, {nan, nan}, {0.006, 0.008}};
+  r.image_residuals = {{0.003, -0.004}, {-0.001, 0.002}, {nan, nan}, {0.006, 0.008}};
 
   // GNSS residuals v = V dt with dt = -9.2 ms (exact), V = +-15 m/s along X.
   for (int i = 0; i < 3; ++i) {
@@ -87,6 +87,8 @@ inline method::OrientationResult hand_result() {
 
   m::ObservationGroup g;
   g.type = m::ObservationType::kImagePoint;
+  g.name = "image_point";
+  g.unit = "mm";
   g.count = 3;
   g.rms = Eigen::Vector2d(0.00478, 0.00239);  // 1 px and 0.5 px of 4.78 um
   g.rms_normalised = 0.98;
@@ -94,18 +96,21 @@ inline method::OrientationResult hand_result() {
   r.groups.push_back(g);
   m::ObservationGroup ga;
   ga.type = m::ObservationType::kAbsoluteAttitude;
+  ga.name = "absolute_attitude";
+  ga.unit = "rad";
   ga.count = 3;
   ga.rms = Eigen::Vector3d(3.14159265358979323846 / 180.0, 0.0, 0.0);  // 1 deg
   r.groups.push_back(ga);
 
-  r.parameters = {{"c_mm", 15.8352, 0.0003, true},
-                  {"K1", -2.62e-4, 6.81e-7, true},
-                  {"boresight_omega_rad", -0.021 * 3.14159265358979323846 / 180.0,
-                   0.001 * 3.14159265358979323846 / 180.0, true},
-                  {"delay_s", -0.0092, 0.0002, true},
-                  {"lever_arm_x_m", 0.12, 0.0, false}};
+  using U = m::ParameterUnit;
+  r.parameters = {{"c_mm", 15.8352, 0.0003, true, U::kMillimetre},
+                  {"K1", -2.62e-4, 6.81e-7, true, U::kPerMm2},
+                  {"boresight_dx_rad", -0.021 * 3.14159265358979323846 / 180.0,
+                   0.001 * 3.14159265358979323846 / 180.0, true, U::kRadian},
+                  {"delay_s", -0.0092, 0.0002, true, U::kSecond},
+                  {"lever_arm_x_m", 0.12, 0.0, false, U::kMetre}};
   r.correlations = {{"P2", "x0_mm", 0.91}, {"c_mm", "y0_mm", -0.75}};
-  r.rejected.push_back({m::ObservationType::kImagePoint, 5, "img1", "t7", 1, 4.2, 1});
+  r.rejected.push_back({m::ObservationType::kImagePoint, 5, "img1", "t7", 1, 4.2, 1, "image_point"});
 
   r.has_covariance = true;
   r.point_precision.resize(r.adjusted.points.size());

@@ -45,7 +45,9 @@ TEST_CASE("json report: the stable keys parse back with the values of the hand-b
   CHECK(p.at("c_mm").at("value").get<double>() == doctest::Approx(15.8352));
   CHECK(p.at("lever_arm_x_m").at("free") == false);
   // SI: the boresight stays in radians in JSON
-  CHECK(p.at("boresight_omega_rad").at("value").get<double>() == doctest::Approx(-0.021 * 3.14159265358979323846 / 180));
+  CHECK(p.at("boresight_dx_rad").at("value").get<double>() == doctest::Approx(-0.021 * 3.14159265358979323846 / 180));
+  CHECK(p.at("boresight_dx_rad").at("unit").get<std::string>() == "rad");  // SI, the unit said
+  CHECK(p.at("c_mm").at("unit").get<std::string>() == "mm");
   REQUIRE(j.at("rejected").size() == 1);
   CHECK(j.at("rejected")[0].at("w").get<double>() == doctest::Approx(4.2));
   CHECK(j.at("rejected")[0].at("image") == "img1");

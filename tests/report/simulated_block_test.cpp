@@ -78,8 +78,8 @@ TEST_CASE("simulated block: every report of a real adjustment is consistent and 
 
   // SVG: well-formed, one arrow per finite residual of image 0.
   int finite0 = 0;
-  for (std::size_t k = 0; k < r->adjusted.measurements.size() && k < r->image_residuals_mm.size(); ++k)
-    if (r->adjusted.measurements[k].image == 0 && r->image_residuals_mm[k].allFinite()) ++finite0;
+  for (std::size_t k = 0; k < r->adjusted.measurements.size() && k < r->image_residuals.size(); ++k)
+    if (r->adjusted.measurements[k].image == 0 && r->image_residuals[k].allFinite()) ++finite0;
   if (finite0 > 0) {
     rep::ImageResidualPlotOptions io;
     io.image = 0;

@@ -50,18 +50,18 @@ TEST_CASE("report statistics: radial and tangential components about the princip
   auto all = rep::placed_image_residuals(r);
   REQUIRE(all.size() == 3);  // the NaN residual of the check point is skipped
   CHECK(all[1].measurement == 1);
-  CHECK(all[1].radial_distance_mm == doctest::Approx(5.0));
-  CHECK(all[1].v_radial_mm == doctest::Approx(0.0022));
-  CHECK(all[1].v_tangential_mm == doctest::Approx(-0.0004));
-  CHECK(all[2].radial_distance_mm == doctest::Approx(10.0));
-  CHECK(all[2].v_radial_mm == doctest::Approx(0.010));
-  CHECK(std::abs(all[2].v_tangential_mm) < 1e-15);
+  CHECK(all[1].radial_distance == doctest::Approx(5.0));
+  CHECK(all[1].v_radial == doctest::Approx(0.0022));
+  CHECK(all[1].v_tangential == doctest::Approx(-0.0004));
+  CHECK(all[2].radial_distance == doctest::Approx(10.0));
+  CHECK(all[2].v_radial == doctest::Approx(0.010));
+  CHECK(std::abs(all[2].v_tangential) < 1e-15);
   // principal point shift moves the centre: (6, 8) - (3, 4) = (3, 4), r = 5
   r.adjusted.cameras[0].io[1] = 3.0;
   r.adjusted.cameras[0].io[2] = 4.0;
   all = rep::placed_image_residuals(r, 2);
   REQUIRE(all.size() == 1);
-  CHECK(all[0].radial_distance_mm == doctest::Approx(5.0));
+  CHECK(all[0].radial_distance == doctest::Approx(5.0));
   CHECK(rep::placed_image_residuals(r, 0).size() == 1);
   CHECK(rep::placed_image_residuals(r, -1, 1).empty());
 }

@@ -33,13 +33,13 @@ TEST_CASE("text report: Markdown tables carry the closed-form numbers of the han
   CHECK(has(md, "4.78 / 2.39 µm = 1.00 / 0.50 px"));
   CHECK(has(md, "absolute_attitude residuals RMS = 1.0000 / 0.0000 / 0.0000 deg"));
   // parameters in display units: delay in ms, boresight in deg, K1 in scientific notation
-  CHECK(has(md, "| delay_s             |      -9.20 |     0.20 |   ms |"));
-  CHECK(has(md, "| boresight_omega_rad |    -0.0210 |   0.0010 |  deg |"));
-  CHECK(has(md, "| K1                  | -2.620e-04 | 6.81e-07 |    - |"));
+  CHECK(has(md, "| delay_s          |      -9.20 |     0.20 |     ms |"));
+  CHECK(has(md, "| boresight_dx_rad |    -0.0210 |   0.0010 |    deg |"));
+  CHECK(has(md, "| K1               | -2.620e-04 | 6.81e-07 | 1/mm^2 |"));  // by its unit, not its name
   CHECK(has(md, "Fixed: lever_arm_x_m = 0.120000 m"));
   CHECK_FALSE(has(md, "| lever_arm_x_m"));
   o.show_fixed_parameters = true;
-  CHECK(has(rep::text_report(r, o), "| lever_arm_x_m       |   0.120000 |    fixed |    m |"));
+  CHECK(has(rep::text_report(r, o), "| lever_arm_x_m    |   0.120000 |    fixed |      m |"));
   // correlations in percent (Tab. 6.8 style), rejections, Tab. 7.10 rows, notes
   CHECK(has(md, "| P2 - x0_mm   |              91 |"));
   CHECK(has(md, "| c_mm - y0_mm |             -75 |"));
@@ -61,7 +61,7 @@ TEST_CASE("text report: plain text aligns the same numbers in columns and omits 
   const std::string txt = rep::text_report(r);
   CHECK(has(txt, "Orientation report: iso_full_aerial_control\n==="));
   CHECK(has(txt, "\nMean                  -10     -10      10\n"));
-  CHECK(has(txt, "\ndelay_s                   -9.20      0.20    ms\n"));
+  CHECK(has(txt, "\ndelay_s                -9.20      0.20      ms\n"));
   CHECK_FALSE(has(txt, "px"));  // no pixel size given
   CHECK_FALSE(has(txt, "| Mean"));
   // an empty result: no correlations/snooping/precision sections, a note on check points
@@ -81,20 +81,35 @@ TEST_CASE("text report: plain text aligns the same numbers in columns and omits 
   CHECK_FALSE(has(t3, "c_mm - y0_mm"));
 }
 
-TEST_CASE("text report: parameter display units follow the name suffix") {
-  auto d = rep::display_parameter({"lever_arm_z_m", -0.2345678, 0.0012, true});
+TEST_CASE("text report: parameter display units follow the parameter's unit, not its name") {
+  using U = iso::method::ParameterUnit;
+  auto d = rep::display_parameter({"lever_arm_z_m", -0.2345678, 0.0012, true, U::kMetre});
   CHECK(d.value == "-0.2346");
   CHECK(d.sigma == "0.0012");
   CHECK(d.unit == "m");
-  d = rep::display_parameter({"gnss_shift_strip3_z_m", 0.05, 0.0, true});
+  d = rep::display_parameter({"gnss_shift_strip3_z_m", 0.05, 0.0, true, U::kMetre});
   CHECK(d.sigma == "-");  // free but no covariance
-  d = rep::display_parameter({"boresight_kappa_rad", 3.14159265358979323846 / 180.0 * 0.942, 0.0, false});
+  d = rep::display_parameter({"boresight_dz_rad", 3.14159265358979323846 / 180.0 * 0.942, 0.0, false, U::kRadian});
   CHECK(d.unit == "deg");
   CHECK(d.value == "0.942000");
   CHECK(d.sigma == "fixed");
-  d = rep::display_parameter({"x0_mm", -0.0645, 0.0004, true});
+  d = rep::display_parameter({"x0_mm", -0.0645, 0.0004, true, U::kMillimetre});
   CHECK(d.value == "-0.06450");
   CHECK(d.unit == "mm");
+  // a drift in m/s is shown in mm/s (before: its "_s" suffix made it "ms", x1000 as milliseconds)
+  d = rep::display_parameter({"gnss_drift_strip0_x_m_per_s", 0.0021, 0.0001, true, U::kMetrePerSecond});
+  CHECK(d.unit == "mm/s");
+  CHECK(d.value == "2.10");
+  // pixels and dimensionless coefficients of a computer-vision camera
+  d = rep::display_parameter({"fx", 3313.25, 0.5, true, U::kPixel});
+  CHECK(d.unit == "px");
+  CHECK(d.value == "3313.25");
+  d = rep::display_parameter({"k1", -0.072, 0.001, true, U::kNone});
+  CHECK(d.unit == "-");
+  // a name with a misleading suffix is not converted: only the unit counts
+  d = rep::display_parameter({"weird_rad", 1.0, 0.1, true, U::kNone});
+  CHECK(d.unit == "-");
+  CHECK(d.value == "1.00");
 }
 
 TEST_CASE("text report: writing to an impossible path returns an io error naming path and cause") {

@@ -35,7 +35,7 @@ TEST_CASE("simulation: the truth is self-consistent (collinearity, lever-arm, bo
   double max_r = 0;
   for (const auto& m : t.measurements) {
     iso::observation::ImagePointBrown ob;
-    ob.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
+    ob.measured_mm = {m.xy.x(), m.xy.y()};
     const auto& im = t.images[static_cast<std::size_t>(m.image)];
     double r[2] = {0, 0};
     REQUIRE(ob(im.x0_in_m.data(), im.w_m_from_c.data(), t.points[static_cast<std::size_t>(m.point)].x_in_m.data(),

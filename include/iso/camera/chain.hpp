@@ -67,14 +67,21 @@ constexpr Direction chain_direction() {
   }
   return corr ? Direction::kCorrectsMeasurement : dist ? Direction::kDistortsPrediction : Direction::kExact;
 }
+template <class S, bool = kHasAxes<S>>
+struct FirstAxes {};
+template <class S>
+struct FirstAxes<S, true> {
+  static constexpr CameraAxes kAxes = S::kAxes;
+};
 inline core::Status stage_context(core::Status s, std::size_t index, std::string_view name) {
   s.with_context("stage " + core::to_text(index) + " (" + std::string(name) + ")");
   return s;
 }
 }  // namespace detail
 
+/// A chain whose first stage is a projection declares that stage's `kAxes` (see stage.hpp).
 template <class... S>
-class Chain {
+class Chain : public detail::FirstAxes<std::tuple_element_t<0, std::tuple<S...>>> {
   static_assert(sizeof...(S) >= 1, "a chain needs at least one stage");
   static_assert((kIsStage<S> && ...), "every element of a Chain must be a stage (see iso/camera/stage.hpp)");
   static_assert(detail::sizes_match<S...>(), "Chain: kOut of each stage must equal kIn of the next");

@@ -57,6 +57,22 @@ constexpr std::string_view to_string(Direction d) noexcept {
   return "?";
 }
 
+/// Axes of the camera frame a projection (3 -> 2 stage) works in. Module camera knows no poses: this
+/// only says which way the projection looks, so that an observation can relate it to the one camera
+/// frame of the block (module observation, `ImagePoint`).
+/// - kPhotogrammetric: the thesis camera frame c, x right, y up, looking along -z (eq 4.2.1).
+/// - kComputerVision: x right, y down, looking along +z (OpenCV, COLMAP); c rotated 180 deg about x.
+/// A projection stage declares `static constexpr CameraAxes kAxes`; a Chain takes its first stage's.
+enum class CameraAxes { kPhotogrammetric, kComputerVision };
+
+template <class S, class = void>
+struct HasAxes : std::false_type {};
+template <class S>
+struct HasAxes<S, std::void_t<decltype(S::kAxes)>> : std::true_type {};
+/// True when S declares the axes of its camera frame (`S::kAxes`).
+template <class S>
+inline constexpr bool kHasAxes = HasAxes<S>::value;
+
 /// Controls of the iterative inverses (Newton on the 2D map, Jacobian from the closed form).
 /// Convergence: the Newton step falls below `tolerance * (1 + |x|)` (units of the stage input).
 struct InverseOptions {

@@ -5,8 +5,9 @@
 /// - a_CAM-IMU^c `camera_to_imu_in_camera`: projection centre -> IMU navigation centre, in c;
 /// - a_IMU-ARP^b `imu_to_antenna_in_body`: IMU centre -> antenna reference point, in b;
 /// - a_CAM-ARP^c `camera_to_antenna_in_camera`: projection centre -> ARP, in c (eq 4.5.1's A^c).
-/// The boresight is R_b^c (`Rotation<Camera, Body>`); a nominal mounting (e.g. `nadir_mounting`)
-/// times a small misalignment gives it (`camera_from_body`).
+/// The boresight is R_b^c (`Rotation<Camera, Body>`) = exp([delta]x) M: the nominal mounting M
+/// (`nominal_mounting`, default `nadir_mounting`: image x forward) and the small angle-axis
+/// misalignment delta in c (`camera_from_body`), the same definition as module method's.
 ///
 ///   (6.2.1) a_CAM-ARP^c = R_b^c a_IMU-ARP^b + a_CAM-IMU^c
 ///   (6.2.4) a_IMU-ARP^b = R_c^b (a_CAM-ARP^c - a_CAM-IMU^c)
@@ -20,6 +21,7 @@
 #include "iso/frames/transform.hpp"
 #include "iso/frames/vector.hpp"
 #include "iso/lie/opk.hpp"
+#include "iso/lie/so3.hpp"
 
 namespace iso::frames {
 
@@ -62,24 +64,49 @@ Transform<Camera, Body, T> camera_from_body_transform(const Rotation<Camera, Bod
   return Transform<Camera, Body, T>(camera_from_body, Point<Camera, T>(camera_to_imu_in_camera.xyz));
 }
 
-/// Nominal mounting of a nadir-looking camera: camera x = body right (y_b), camera y = body forward
-/// (x_b), camera z = body up (-z_b), so the camera looks down and the top of the image points along
-/// the flight direction. R_b^c = [0 1 0; 1 0 0; 0 0 -1] (symmetric, its own inverse).
+/// The nominal mounting of a camera on the body b (x forward, y right, z down): R_b^c of the ideal
+/// installation, to which the small boresight misalignment is added (`camera_from_body`). One
+/// convention for the whole library (frames, method, planning, simulation, project files):
+/// - kNadirImageXForward, the default (`nadir_mounting()`, `method::SystemCalibration`, the
+///   simulator): camera x = body forward, camera y = body left, camera z = up (the camera looks
+///   down): M = diag(1, -1, -1). The image x axis (sensor width) points along the flight.
+/// - kNadirImageXRight: the camera turned 90 deg about its axis: camera x = body right, camera y =
+///   body forward, z = up: M = [0 1 0; 1 0 0; 0 0 -1]. Image x across track, the image top forward
+///   (planning's default, `planning::FrameCamera::mount`, for the widest strips).
+enum class Mounting { kNadirImageXForward, kNadirImageXRight };
+
+/// R_b^c of a nominal mounting (both are their own inverse).
 template <class T = double>
-Rotation<Camera, Body, T> nadir_mounting() {
+Rotation<Camera, Body, T> nominal_mounting(Mounting mounting) {
   Eigen::Matrix<T, 3, 3> m;
-  m << T(0), T(1), T(0), T(1), T(0), T(0), T(0), T(0), T(-1);
+  if (mounting == Mounting::kNadirImageXRight)
+    m << T(0), T(1), T(0), T(1), T(0), T(0), T(0), T(0), T(-1);
+  else
+    m << T(1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(-1);
   return Rotation<Camera, Body, T>(m);
 }
 
-/// Boresight R_b^c from a nominal mounting R_b^c0 and small misalignment angles (rad) about the
-/// nominal camera axes: R_c^b = (R_b^c0)ᵀ from_opk(ex, ey, ez), i.e. the actual camera frame is the
-/// nominal one rotated by Rx(ex) Ry(ey) Rz(ez).
+/// The default nominal mounting of iso: `nominal_mounting(Mounting::kNadirImageXForward)`.
+template <class T = double>
+Rotation<Camera, Body, T> nadir_mounting() {
+  return nominal_mounting<T>(Mounting::kNadirImageXForward);
+}
+
+/// Boresight from the nominal mounting M and the small misalignment delta (angle-axis, rad, in the
+/// camera frame c): R_b^c = exp([delta]x) M, the one definition of iso (`method::SystemCalibration`,
+/// the adjustment's boresight block, the boresight calibration): a small positive delta_z turns
+/// the camera counter-clockwise about its own z axis (x towards y) relative to the nominal one.
 template <class T>
-Rotation<Camera, Body, T> camera_from_body(const Rotation<Camera, Body, T>& nominal_mounting, const T& ex, const T& ey,
-                                           const T& ez) {
-  const Eigen::Matrix<T, 3, 3> d = lie::from_opk(ex, ey, ez);  // R_c^c0
-  return Rotation<Camera, Body, T>(d.transpose() * nominal_mounting.matrix());
+Rotation<Camera, Body, T> camera_from_body(const Rotation<Camera, Body, T>& nominal_mounting,
+                                           const Eigen::Matrix<T, 3, 1>& delta_in_c) {
+  const Eigen::Matrix<T, 3, 3> d = lie::rotation_from_angle_axis<T>(delta_in_c);  // R_c0^c
+  return Rotation<Camera, Body, T>(d * nominal_mounting.matrix());
+}
+/// The same with the three components of delta (rad).
+template <class T>
+Rotation<Camera, Body, T> camera_from_body(const Rotation<Camera, Body, T>& nominal_mounting, const T& dx, const T& dy,
+                                           const T& dz) {
+  return camera_from_body(nominal_mounting, Eigen::Matrix<T, 3, 1>(dx, dy, dz));
 }
 
 }  // namespace iso::frames

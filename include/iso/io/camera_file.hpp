@@ -15,10 +15,11 @@
 ///     }
 ///
 /// Models: every registered name is accepted and validated (its parameter names are those of the
-/// registry); `to_camera_io` maps "brown" / "photogrammetric_brown" to `method::CameraIo`
-/// (c_mm, x0_mm, y0_mm [mm], K1 [mm^-2], K2 [mm^-4], K3 [mm^-6], P1, P2 [mm^-1]; the short names
-/// c, x0, y0 are accepted too; absent parameters are 0, c_mm is required) and names the
-/// models orient() cannot use. Sensor keys: width_mm, height_mm, width_px, height_px,
+/// registry); `to_camera_io` makes the block camera (`method::CameraIo`) of the models a block can
+/// adjust: "brown" / "photogrammetric_brown" (c_mm, x0_mm, y0_mm [mm], K1 [mm^-2], K2 [mm^-4],
+/// K3 [mm^-6], P1, P2 [mm^-1]; the short names c, x0, y0 are accepted too; absent parameters are
+/// 0, c_mm is required), "photogrammetric_pinhole", and in pixels "opencv", "pinhole",
+/// "kannala_brandt", "bal" (the model's parameter names); it names the models it cannot use. Sensor keys: width_mm, height_mm, width_px, height_px,
 /// pixel_size_mm (square) or pixel_width_mm / pixel_height_mm; the pixel size is derived from
 /// width_mm / width_px when not given, and contradictions (> 1e-6 relative) are errors.
 
@@ -35,6 +36,7 @@
 #include "iso/core/text.hpp"
 #include "iso/io/detail/json.hpp"
 #include "iso/io/detail/text.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/image_block.hpp"
 
 namespace iso::io {
@@ -62,7 +64,7 @@ bool is_brown(const std::string& m) { return m == "brown" || m == "photogrammetr
 template <class Lazy = void>
 int brown_index(const std::string& n) {
   for (std::size_t k = 0; k < method::CameraIo::kNames.size(); ++k) {
-    const std::string full = method::CameraIo::kNames[k];
+    const std::string full(method::CameraIo::kNames[k]);
     if (n == full) return static_cast<int>(k);
     if (full.size() > 3 && full.compare(full.size() - 3, 3, "_mm") == 0 && n == full.substr(0, full.size() - 3))
       return static_cast<int>(k);
@@ -72,7 +74,7 @@ int brown_index(const std::string& n) {
 template <class Lazy = void>
 std::string brown_names() {
   std::string s;
-  for (const char* n : method::CameraIo::kNames) s += (s.empty() ? "" : ", ") + std::string(n);
+  for (const auto& n : method::CameraIo::kNames) s += (s.empty() ? "" : ", ") + std::string(n);
   return s;
 }
 template <class Lazy = void>
@@ -226,50 +228,94 @@ core::Result<std::vector<CameraRecord>> read_cameras(const std::filesystem::path
   return parse_cameras(*text, file.string());
 }
 
-/// The thesis Brown camera orient() uses. unsupported for other models, invalid_argument for c <= 0.
-/// `where` names the camera in messages (file and key path).
+/// The block camera of a record (`method::CameraIo`, any model of `method/camera_model.hpp`):
+/// - "brown" / "photogrammetric_brown": the thesis model, c_mm x0_mm y0_mm [mm], K1 [mm^-2],
+///   K2 [mm^-4], K3 [mm^-6], P1, P2 [mm^-1] (short names c, x0, y0 accepted; absent ones 0; c_mm
+///   required and > 0); "photogrammetric_pinhole" (c, x0, y0) is the thesis model without distortion;
+/// - "opencv", "pinhole", "kannala_brandt": pixels, the model's names (fx fy cx cy required, fx, fy
+///   > 0; distortion coefficients absent = 0); "bal": f (required, > 0), k1, k2;
+///   the image size comes from sensor.width_px / height_px when given;
+/// - other registry models: unsupported, naming the block models.
+/// `where` names the camera in messages (file and key path). The free mask and the priors are
+/// set by name.
 template <class Lazy = void>
 core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const std::string& where = "") {
   const std::string w = (where.empty() ? std::string() : where + ": ") + "camera '" + r.id + "'";
-  if (!detail::is_brown(r.model))
-    return core::Status::unsupported(w + ": model '" + r.model +
-                                     "' cannot be adjusted by orient(), which uses the thesis Brown model (model "
-                                     "'brown' = 'photogrammetric_brown', parameters " + detail::brown_names() +
-                                     "); convert the calibration first");
-  method::CameraIo io;
-  io.id = r.id;
-  bool has_c = false;
-  for (const auto& [n, v] : r.parameters) {
-    const int k = detail::brown_index(n);
-    if (k < 0) return core::Status::not_found(w + ": unknown parameter '" + n + "' (valid: " + detail::brown_names() + ")");
-    io.io[static_cast<std::size_t>(k)] = v;
-    has_c = has_c || k == 0;
+  const bool thesis = detail::is_brown(r.model) || r.model == "photogrammetric_pinhole";
+  if (thesis) {
+    method::CameraIo io;
+    io.id = r.id;
+    bool has_c = false;
+    for (const auto& [n, v] : r.parameters) {
+      const int k = detail::brown_index(n);
+      if (k < 0) return core::Status::not_found(w + ": unknown parameter '" + n + "' (valid: " + detail::brown_names() + ")");
+      io.io[static_cast<std::size_t>(k)] = v;
+      has_c = has_c || k == 0;
+    }
+    if (!has_c) return core::Status::invalid_argument(w + ": parameter c_mm (principal distance) is required");
+    if (!(io.io[0] > 0))
+      return core::Status::invalid_argument(w + ": principal distance c_mm = " + detail::format_double(io.io[0]) +
+                                            " must be > 0");
+    for (const auto& n : r.free) io.free[static_cast<std::size_t>(detail::brown_index(n))] = true;
+    for (const auto& [n, v] : r.prior_sigma) io.prior_sigma[static_cast<std::size_t>(detail::brown_index(n))] = v;
+    io.width_mm = r.sensor.width_mm;
+    io.height_mm = r.sensor.height_mm;
+    io.width_px = r.sensor.width_px;
+    io.height_px = r.sensor.height_px;
+    return io;
   }
-  if (!has_c) return core::Status::invalid_argument(w + ": parameter c_mm (principal distance) is required");
-  if (!(io.io[0] > 0))
-    return core::Status::invalid_argument(w + ": principal distance c_mm = " + detail::format_double(io.io[0]) +
-                                          " must be > 0");
-  for (const auto& n : r.free) io.free[static_cast<std::size_t>(detail::brown_index(n))] = true;
-  for (const auto& [n, v] : r.prior_sigma) io.prior_sigma[static_cast<std::size_t>(detail::brown_index(n))] = v;
+  auto model = method::camera_model_from_name(r.model);
+  if (!model.ok()) return core::Status::unsupported(w + ": " + model.status().message());
+  method::CameraIo io = method::CameraIo::of_model(*model, r.id);
+  std::vector<bool> given(io.io.size(), false);
+  for (const auto& [n, v] : r.parameters) {
+    auto k = io.index_of(n);
+    if (!k.ok()) return k.status().with_context(w);
+    io.io[static_cast<std::size_t>(*k)] = v;
+    given[static_cast<std::size_t>(*k)] = true;
+  }
+  const std::vector<std::string> required =
+      *model == method::CameraModel::kBal ? std::vector<std::string>{"f"} : std::vector<std::string>{"fx", "fy", "cx", "cy"};
+  for (const auto& n : required)
+    if (!given[static_cast<std::size_t>(*io.index_of(n))])
+      return core::Status::invalid_argument(w + " (model " + r.model + "): parameter " + n + " is required");
+  for (const auto& n : r.free) {
+    auto k = io.index_of(n);
+    if (!k.ok()) return k.status().with_context(w);
+    io.free[static_cast<std::size_t>(*k)] = true;
+  }
+  for (const auto& [n, v] : r.prior_sigma) {
+    auto k = io.index_of(n);
+    if (!k.ok()) return k.status().with_context(w);
+    io.prior_sigma[static_cast<std::size_t>(*k)] = v;
+  }
   io.width_mm = r.sensor.width_mm;
   io.height_mm = r.sensor.height_mm;
+  io.width_px = r.sensor.width_px;
+  io.height_px = r.sensor.height_px;
+  method::ImageBlock probe;
+  probe.cameras.push_back(io);
+  if (core::Status s = probe.validate(); !s.ok()) return core::Status::invalid_argument(w + ": " + s.message());
   return io;
 }
 
-/// The record of a block camera (model "brown", every parameter written).
+/// The record of a block camera (its model's file name, every parameter written).
 template <class Lazy = void>
 CameraRecord camera_record_from_io(const method::CameraIo& io, const SensorGeometry& sensor = {}) {
   CameraRecord r;
   r.id = io.id;
-  r.model = "brown";
+  r.model = io.model == method::CameraModel::kThesisBrown ? "brown" : std::string(io.info().name);
   for (std::size_t k = 0; k < io.io.size(); ++k) {
-    r.parameters.emplace_back(method::CameraIo::kNames[k], io.io[k]);
-    if (io.free[k]) r.free.emplace_back(method::CameraIo::kNames[k]);
-    if (io.prior_sigma[k] > 0) r.prior_sigma.emplace_back(method::CameraIo::kNames[k], io.prior_sigma[k]);
+    const std::string name(io.param_name(static_cast<int>(k)));
+    r.parameters.emplace_back(name, io.io[k]);
+    if (io.free[k]) r.free.emplace_back(name);
+    if (io.prior_sigma[k] > 0) r.prior_sigma.emplace_back(name, io.prior_sigma[k]);
   }
   r.sensor = sensor;
   if (r.sensor.width_mm == 0) r.sensor.width_mm = io.width_mm;
   if (r.sensor.height_mm == 0) r.sensor.height_mm = io.height_mm;
+  if (r.sensor.width_px == 0) r.sensor.width_px = io.width_px;
+  if (r.sensor.height_px == 0) r.sensor.height_px = io.height_px;
   return r;
 }
 

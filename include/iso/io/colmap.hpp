@@ -26,11 +26,20 @@
 ///   SIMPLE_RADIAL f cx cy k          -> "opencv" (k1 = k, fx = fy = f)
 ///   RADIAL f cx cy k1 k2             -> "opencv" (k1, k2)
 ///   OPENCV fx fy cx cy k1 k2 p1 p2   -> "opencv" (k1, k2, p1, p2)
+///   FULL_OPENCV fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 -> "opencv"
+///   OPENCV_FISHEYE fx fy cx cy k1 k2 k3 k4 -> "kannala_brandt"
 /// (COLMAP's radial and OpenCV distortions are the OpenCV formulas on the normalised plane; the
 /// other OpenCV coefficients are 0). Other COLMAP models are read and written unchanged but
 /// `to_iso_camera` reports them as unsupported.
 ///
-/// **ImageBlock conversion** (thesis image coordinates: mm, x right, y up about the sensor centre).
+/// **ImageBlock conversion, `ColmapUnits::kPixel`** (exact): every camera becomes the block camera of
+/// its `to_iso_camera` model in pixels (opencv, pinhole, kannala_brandt: distortion kept), image
+/// points stay COLMAP's pixels (sigma `sigma_px`), `pixel_size_mm` is optional (sensor format in mm
+/// when given). Export writes PINHOLE, OPENCV (k3..s4 = 0), FULL_OPENCV (s1..s4 = 0) or
+/// OPENCV_FISHEYE. The pose conversion is the same for both units.
+///
+/// **ImageBlock conversion, `ColmapUnits::kMillimetre`** (the default; thesis image coordinates:
+/// mm, x right, y up about the sensor centre, for distortion-free COLMAP cameras).
 /// With the pixel size s (mm) and the integer format W x H px (W = round(width_mm / s)):
 /// u = W/2 + x_mm / s, v = H/2 - y_mm / s; a camera c, x0, y0 becomes PINHOLE fx = fy = c / s,
 /// cx = W/2 + x0 / s, cy = H/2 - y0 / s. Lost on export: the thesis distortion (only cameras with
@@ -42,6 +51,7 @@
 /// with an estimate (id = the POINT3D_ID as text), every 2D point with a 3D point a measurement of
 /// sigma `sigma_px * s`.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -131,8 +141,9 @@ int colmap_num_params(std::string_view model) {
   return -1;
 }
 
-/// A COLMAP camera as an iso registry model: `model` is "pinhole" (fx fy cx cy) or "opencv"
-/// (k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 fx fy cx cy), parameters in that order.
+/// A COLMAP camera as an iso registry model: `model` is "pinhole" (fx fy cx cy), "opencv"
+/// (k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 fx fy cx cy) or "kannala_brandt" (k1 k2 k3 k4 fx fy cx cy),
+/// parameters in that order (the block models of the same names, `method/camera_model.hpp`).
 struct IsoCameraModel {
   std::string model;
   std::vector<double> params;
@@ -155,8 +166,15 @@ core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
   if (c.model == "SIMPLE_RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], 0, 0, 0);
   if (c.model == "RADIAL") return opencv(p[0], p[0], p[1], p[2], p[3], p[4], 0, 0);
   if (c.model == "OPENCV") return opencv(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+  if (c.model == "FULL_OPENCV") {
+    IsoCameraModel m = opencv(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    for (std::size_t k = 0; k < 4; ++k) m.params[4 + k] = p[8 + k];  // k3 k4 k5 k6
+    return m;
+  }
+  if (c.model == "OPENCV_FISHEYE") return IsoCameraModel{"kannala_brandt", {p[4], p[5], p[6], p[7], p[0], p[1], p[2], p[3]}};
   return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + core::to_text(c.id) +
-                                   " has no iso counterpart (supported: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV)");
+                                   " has no iso counterpart (supported: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, "
+                                   "OPENCV, FULL_OPENCV, OPENCV_FISHEYE)");
 }
 
 namespace colmap_detail {
@@ -431,24 +449,66 @@ core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
   return core::write_file(dir + "/points3D.txt", t.points3d, "COLMAP points file");
 }
 
+/// Image unit of the block cameras of a COLMAP conversion (see the file comment).
+enum class ColmapUnits { kMillimetre, kPixel };
+
 /// Options of the ImageBlock conversions.
 struct ColmapBlockOptions {
-  double pixel_size_mm = 0.0;  ///< > 0 (required): mm per pixel of every camera
+  double pixel_size_mm = 0.0;  ///< mm per pixel of every camera: > 0 required for kMillimetre
   double sigma_px = 0.5;       ///< import: image sigma in pixels
+  /// kMillimetre: the thesis camera (distortion-free COLMAP cameras only); kPixel: the COLMAP model
+  /// itself in pixels (distortion kept).
+  ColmapUnits units = ColmapUnits::kMillimetre;
 };
 
 /// ImageBlock -> COLMAP (see the file comment for what is lost).
 template <class Lazy = void>
 core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
-  if (!(s > 0)) return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0, got " + core::to_text(s));
+  const bool any_mm = std::any_of(b.cameras.begin(), b.cameras.end(), [](const method::CameraIo& c) { return !c.info().pixels(); });
+  if (any_mm && !(s > 0))
+    return core::Status::invalid_argument("to_colmap: pixel_size_mm must be > 0 for the mm cameras, got " + core::to_text(s));
   ColmapModel m;
   std::vector<double> half_w(b.cameras.size()), half_h(b.cameras.size());
+  std::vector<bool> cam_px(b.cameras.size(), false);
   for (std::size_t k = 0; k < b.cameras.size(); ++k) {
     const method::CameraIo& c = b.cameras[k];
+    if (c.info().pixels()) {  // the COLMAP model of a px camera, pixels unchanged
+      cam_px[k] = true;
+      if (c.width_px <= 0 || c.height_px <= 0)
+        return core::Status::invalid_argument("to_colmap: camera '" + c.id + "' needs its image size (width_px, height_px)");
+      ColmapCamera cc;
+      cc.id = static_cast<long long>(k) + 1;
+      cc.width = c.width_px;
+      cc.height = c.height_px;
+      const auto& q = c.io;
+      auto zero = [&](std::size_t a, std::size_t e) {
+        for (std::size_t j = a; j < e; ++j)
+          if (q[j] != 0) return false;
+        return true;
+      };
+      if (c.model == method::CameraModel::kPinhole) {
+        cc.model = "PINHOLE";
+        cc.params = {q[0], q[1], q[2], q[3]};
+      } else if (c.model == method::CameraModel::kOpenCv && zero(4, 12)) {
+        cc.model = "OPENCV";
+        cc.params = {q[12], q[13], q[14], q[15], q[0], q[1], q[2], q[3]};
+      } else if (c.model == method::CameraModel::kOpenCv && zero(8, 12)) {
+        cc.model = "FULL_OPENCV";
+        cc.params = {q[12], q[13], q[14], q[15], q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]};
+      } else if (c.model == method::CameraModel::kKannalaBrandt) {
+        cc.model = "OPENCV_FISHEYE";
+        cc.params = {q[4], q[5], q[6], q[7], q[0], q[1], q[2], q[3]};
+      } else {
+        return core::Status::unsupported("to_colmap: camera '" + c.id + "' (model " + std::string(c.info().name) +
+                                         ") has no COLMAP counterpart (thin-prism s1..s4 or the BAL model)");
+      }
+      m.cameras.push_back(cc);
+      continue;
+    }
     for (int j = 3; j < 8; ++j)
       if (c.io[static_cast<std::size_t>(j)] != 0)
-        return core::Status::unsupported("to_colmap: camera '" + c.id + "' has " + method::CameraIo::kNames[static_cast<std::size_t>(j)] +
+        return core::Status::unsupported("to_colmap: camera '" + c.id + "' has " + std::string(method::CameraIo::kNames[static_cast<std::size_t>(j)]) +
                                          " = " + core::to_text(c.io[static_cast<std::size_t>(j)]) +
                                          "; the thesis distortion has no COLMAP equivalent (only K1..P2 = 0 is exported)");
     if (!(c.width_mm > 0) || !(c.height_mm > 0))
@@ -498,8 +558,8 @@ core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlo
     for (int k : per_image[i]) {
       const method::ImageMeasurement& mm = b.measurements[static_cast<std::size_t>(k)];
       ColmapPoint2D p2;
-      p2.x = half_w[cam] + mm.xy_mm.x() / s;
-      p2.y = half_h[cam] - mm.xy_mm.y() / s;
+      p2.x = cam_px[cam] ? mm.xy.x() : half_w[cam] + mm.xy.x() / s;
+      p2.y = cam_px[cam] ? mm.xy.y() : half_h[cam] - mm.xy.y() / s;
       p2.point3d_id = point_id[static_cast<std::size_t>(mm.point)];
       if (p2.point3d_id > 0)
         m.points[static_cast<std::size_t>(point_row[static_cast<std::size_t>(mm.point)])].track.push_back(
@@ -516,7 +576,10 @@ core::Result<ColmapModel> to_colmap(const method::ImageBlock& b, const ColmapBlo
 template <class Lazy = void>
 core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapBlockOptions& o) {
   const double s = o.pixel_size_mm;
-  if (!(s > 0)) return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0, got " + core::to_text(s));
+  const bool px = o.units == ColmapUnits::kPixel;
+  if (!px && !(s > 0))
+    return core::Status::invalid_argument("from_colmap: pixel_size_mm must be > 0 (or units = ColmapUnits::kPixel), got " +
+                                          core::to_text(s));
   if (!(o.sigma_px > 0)) return core::Status::invalid_argument("from_colmap: sigma_px must be > 0, got " + core::to_text(o.sigma_px));
   method::ImageBlock b;
   std::map<long long, int> cam_index;
@@ -524,11 +587,27 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
     auto iso = to_iso_camera(c);
     if (!iso.ok()) return iso.status();
     const auto& p = iso->params;
-    const std::size_t off = iso->model == "opencv" ? 12 : 0;
+    if (px) {
+      auto model = method::camera_model_from_name(iso->model);
+      if (!model.ok()) return model.status();
+      method::CameraIo io = method::CameraIo::of_model(*model, "camera" + core::to_text(c.id));
+      io.io = p;
+      io.width_px = static_cast<int>(c.width);
+      io.height_px = static_cast<int>(c.height);
+      if (s > 0) {
+        io.width_mm = static_cast<double>(c.width) * s;
+        io.height_mm = static_cast<double>(c.height) * s;
+      }
+      cam_index[c.id] = static_cast<int>(b.cameras.size());
+      b.cameras.push_back(io);
+      continue;
+    }
+    const std::size_t off = iso->model == "opencv" ? 12 : iso->model == "kannala_brandt" ? 4 : 0;
     for (std::size_t k = 0; k < off; ++k)
       if (p[k] != 0)
         return core::Status::unsupported("from_colmap: camera " + core::to_text(c.id) + " (" + c.model +
-                                         ") has distortion; the thesis camera cannot represent it exactly");
+                                         ") has distortion, which the thesis camera (units kMillimetre) cannot "
+                                         "represent exactly; read it with units = ColmapUnits::kPixel");
     if (p[off] != p[off + 1])
       return core::Status::unsupported("from_colmap: camera " + core::to_text(c.id) + " has fx != fy (non-square pixels)");
     method::CameraIo io;
@@ -575,8 +654,13 @@ core::Result<method::ImageBlock> from_colmap(const ColmapModel& m, const ColmapB
       method::ImageMeasurement mm;
       mm.image = image;
       mm.point = pt->second;
-      mm.xy_mm = {(p2.x - 0.5 * static_cast<double>(cc.width)) * s, -(p2.y - 0.5 * static_cast<double>(cc.height)) * s};
-      mm.sigma_mm = o.sigma_px * s;
+      if (px) {
+        mm.xy = {p2.x, p2.y};
+        mm.sigma = o.sigma_px;
+      } else {
+        mm.xy = {(p2.x - 0.5 * static_cast<double>(cc.width)) * s, -(p2.y - 0.5 * static_cast<double>(cc.height)) * s};
+        mm.sigma = o.sigma_px * s;
+      }
       b.measurements.push_back(mm);
     }
   }

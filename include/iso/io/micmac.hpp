@@ -449,8 +449,8 @@ core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkL
     method::ImageMeasurement im_m;
     im_m.image = im->second;
     im_m.point = it->second;
-    im_m.xy_mm = to_mm(m);
-    im_m.sigma_mm = sigma_mm;
+    im_m.xy = to_mm(m);
+    im_m.sigma = sigma_mm;
     b.measurements.push_back(im_m);
     ++rays[it->second];
   }
@@ -478,8 +478,8 @@ core::Result<method::ImageBlock> to_image_block(const IgnCamera& cam, const OpkL
     method::ImageMeasurement im_m;
     im_m.image = im->second;
     im_m.point = gp->second;
-    im_m.xy_mm = to_mm(m);
-    im_m.sigma_mm = sigma_mm;
+    im_m.xy = to_mm(m);
+    im_m.sigma = sigma_mm;
     b.measurements.push_back(im_m);
   }
   if (report != nullptr) *report = rep;

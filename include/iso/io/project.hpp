@@ -6,13 +6,17 @@
 /// `method::OrientationConfig` (thesis §4.11, the TopoBun data flow of Fig. 4.5). docs/formats.md has
 /// the complete key reference and a commented example.
 ///
-/// Conversions done by `load_project` (the block is SI, radians, image mm in the thesis convention):
-/// - Image coordinates in px -> mm with the camera's `camera::Sensor` (pixel size and count from the
-///   camera file, `units.pixel_convention` integer_centres (default) or half_integer_centres):
-///   x_mm = (col - col_c) * pixel_width_mm, y_mm = -(row - row_c) * pixel_height_mm, with
-///   col_c = (W - 1) / 2, row_c = (H - 1) / 2 for integer centres (W / 2, H / 2 for half-integer).
-///   Sigmas in px are multiplied by the pixel size (the block holds one isotropic sigma per
-///   measurement: sigma_x and sigma_y must agree after conversion).
+/// Conversions done by `load_project` (the block is SI, radians, image coordinates in each camera
+/// model's image unit: mm in the thesis convention for brown, px for opencv, pinhole,
+/// kannala_brandt and bal):
+/// - Image coordinates in px for a mm camera -> mm with the camera's `camera::Sensor` (pixel size
+///   and count from the camera file, `units.pixel_convention` integer_centres (default) or
+///   half_integer_centres): x_mm = (col - col_c) * pixel_width_mm, y_mm = -(row - row_c) *
+///   pixel_height_mm, with col_c = (W - 1) / 2, row_c = (H - 1) / 2 for integer centres (W / 2,
+///   H / 2 for half-integer); mm for a px camera the inverse. Sigmas likewise (the block holds one
+///   isotropic sigma per measurement: sigma_x and sigma_y must agree after conversion). Without a
+///   sensor such a mismatch is an error naming the file and line: nothing is converted silently.
+///   Pixel values for a px camera are taken as they are (the calibration's own pixel convention).
 /// - Angles in `units.angles` (deg, gon, rad) -> rad.
 /// - Coordinates of a table with its own `crs` -> the mapping frame (`geodesy::convert`, through
 ///   WGS 84; heights are ellipsoidal). Omega-phi-kappa attitudes are mapping-frame quantities and
@@ -734,27 +738,41 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
         }
       }
       const bool sigma_in_px = r.has_sigma() ? px : (st.image_sigma_mm > 0 ? false : true);
-      if (px || sigma_in_px) {
+      const method::CameraIo& bc = B.cameras[static_cast<std::size_t>(cam)];
+      const bool cam_px = bc.info().pixels();  // the camera model measures in px (else mm)
+      if (px != cam_px || sigma_in_px != cam_px) {
         const auto& sensor = sensors[static_cast<std::size_t>(cam)];
         if (!sensor)
-          return at_line(f, r.line, "pixel values need the sensor of camera '" + B.cameras[static_cast<std::size_t>(cam)].id +
-                                        "' (sensor.width_px, height_px and a pixel size in " + cam_src + ")");
-        if (px) {
+          return at_line(f, r.line, std::string(px != cam_px ? "image coordinates" : "image sigmas") + " in " +
+                                        (cam_px ? "mm" : "px") + " for camera '" + bc.id + "' (model " +
+                                        std::string(bc.info().name) + ", measured in " + (cam_px ? "px" : "mm") +
+                                        ") need its sensor to convert (sensor.width_px, height_px and a pixel size in " +
+                                        cam_src + "); nothing is converted without it");
+        if (px && !cam_px) {  // px table -> mm camera
           const double in[2] = {r.x, r.y};
           double out[2];
           (void)sensor->unproject(in, static_cast<const double*>(nullptr), out);
-          m.xy_mm = Eigen::Vector2d(out[0], out[1]);
+          m.xy = Eigen::Vector2d(out[0], out[1]);
+        } else if (!px && cam_px) {  // mm table -> px camera
+          const double in[2] = {r.x, r.y};
+          double out[2];
+          (void)sensor->project(in, static_cast<const double*>(nullptr), out);
+          m.xy = Eigen::Vector2d(out[0], out[1]);
         }
-        if (sigma_in_px) {
+        if (sigma_in_px && !cam_px) {
           sx *= sensor->pixel_width_mm_;
           sy *= sensor->pixel_height_mm_;
+        } else if (!sigma_in_px && cam_px) {
+          sx /= sensor->pixel_width_mm_;
+          sy /= sensor->pixel_height_mm_;
         }
       }
-      if (!px) m.xy_mm = Eigen::Vector2d(r.x, r.y);
+      if (px == cam_px) m.xy = Eigen::Vector2d(r.x, r.y);
       if (std::abs(sx - sy) > 1e-9 * std::max(sx, sy))
-        return at_line(f, r.line, "sigma_x and sigma_y differ (" + format_double(sx) + " vs " + format_double(sy) +
-                                      " mm): the block holds one isotropic sigma per image point");
-      m.sigma_mm = sx;
+        return at_line(f, r.line, "sigma_x and sigma_y differ (" + format_double(sx) + " vs " + format_double(sy) + " " +
+                                      std::string(B.cameras[static_cast<std::size_t>(cam)].image_unit()) +
+                                      "): the block holds one isotropic sigma per image point");
+      m.sigma = sx;
       B.measurements.push_back(m);
     }
     // Notes: rays per point, observations per image.
@@ -822,11 +840,25 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
     if (pa.contains("interior")) {
       const Json& in = pa.at("interior");
       auto apply = [&](const Json& list, const std::string& path, method::CameraIo& cam) -> core::Status {
-        if (!list.is_array()) return jr.error(path, &list, "expected an array of parameter names (" + brown_names() + ")");
-        cam.free.fill(false);
+        std::string valid;
+        for (int k = 0; k < cam.num_params(); ++k) valid += (k ? ", " : "") + std::string(cam.param_name(k));
+        if (!list.is_array())
+          return jr.error(path, &list, "expected an array of parameter names (camera '" + cam.id + "': " + valid + ")");
+        cam.free.assign(cam.io.size(), false);
         for (std::size_t q = 0; q < list.size(); ++q) {
-          const int k = list[q].is_string() ? brown_index(list[q].get<std::string>()) : -1;
-          if (k < 0) return jr.error(path + "[" + core::to_text(q) + "]", &list[q], "unknown IO parameter (valid: " + brown_names() + ")");
+          int k = -1;
+          if (list[q].is_string()) {
+            const std::string n = list[q].get<std::string>();
+            if (cam.model == method::CameraModel::kThesisBrown) {
+              k = brown_index(n);
+            } else if (auto ki = cam.index_of(n); ki.ok()) {
+              k = *ki;
+            }
+          }
+          if (k < 0)
+            return jr.error(path + "[" + core::to_text(q) + "]", &list[q],
+                            "unknown parameter of camera '" + cam.id + "' (model " + std::string(cam.info().name) +
+                                "; valid: " + valid + ")");
           cam.free[static_cast<std::size_t>(k)] = true;
         }
         return {};
@@ -929,6 +961,13 @@ core::Status write_project(const std::filesystem::path& dir, const Project& p) {
     const core::AngleUnit unit = p.angle_unit;
     const double a = core::from_rad(1.0, unit);
 
+    // one image unit per project file: the cameras' (all mm or all px)
+    std::string image_unit = B.cameras.empty() ? "mm" : std::string(B.cameras[0].image_unit());
+    for (const auto& c : B.cameras)
+      if (c.image_unit() != image_unit)
+        return core::Status::unsupported("write_project: camera '" + c.id + "' measures in " + std::string(c.image_unit()) +
+                                         ", camera '" + B.cameras[0].id + "' in " + std::string(B.cameras[0].image_unit()) +
+                                         "; a project file has one image unit (units.image)");
     std::vector<CameraRecord> cams;
     for (const auto& c : B.cameras) cams.push_back(camera_record_from_io(c));
     if (auto s = write_cameras(dir / "cameras.json", cams); !s.ok()) return s;
@@ -938,12 +977,12 @@ core::Status write_project(const std::filesystem::path& dir, const Project& p) {
       ImageObservationRecord r;
       r.image = B.images[static_cast<std::size_t>(m.image)].id;
       r.point = B.points[static_cast<std::size_t>(m.point)].id;
-      r.x = m.xy_mm.x();
-      r.y = m.xy_mm.y();
-      r.sigma_x = r.sigma_y = m.sigma_mm;
+      r.x = m.xy.x();
+      r.y = m.xy.y();
+      r.sigma_x = r.sigma_y = m.sigma;
       obs.push_back(r);
     }
-    if (auto s = write_image_observations(dir / "image_observations.txt", obs, "mm"); !s.ok()) return s;
+    if (auto s = write_image_observations(dir / "image_observations.txt", obs, image_unit); !s.ok()) return s;
 
     std::vector<ControlPointRecord> gcp;
     for (const auto& pt : B.points) {
@@ -1023,7 +1062,7 @@ core::Status write_project(const std::filesystem::path& dir, const Project& p) {
     j["version"] = 1;
     if (!p.name.empty()) j["name"] = p.name;
     j["frame"] = p.frame.crs;
-    j["units"] = Json{{"angles", std::string(core::to_string(unit))}, {"image", "mm"}};
+    j["units"] = Json{{"angles", std::string(core::to_string(unit))}, {"image", image_unit}};
     j["cameras"] = "cameras.json";
     Json o = Json::object();
     o["image"] = Json{{"file", "image_observations.txt"}};

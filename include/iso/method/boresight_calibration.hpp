@@ -300,7 +300,7 @@ core::Result<BoresightCalibration> boresight_self_calibration(const ImageBlock& 
     core::Status st = r.status();
     return st.with_context(who);
   }
-  const char* axes[3] = {"omega", "phi", "kappa"};
+  const char* axes[3] = {"dx", "dy", "dz"};  // the delta's components (orientation.hpp names)
   for (std::size_t si = 0; si < sets.size(); ++si) {
     const int set = sets[si];
     BoresightEstimate e;

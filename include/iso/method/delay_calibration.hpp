@@ -454,7 +454,11 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
       warn("lever_arm_free", "the lever-arm is estimated: at constant speed it absorbs V dt (fix it from a static calibration, §6.2.2)");
     }
     bool pp = false;
-    for (const auto& c : block.cameras) pp = pp || c.free[1] || c.free[2];
+    for (const auto& c : block.cameras) {  // x0 y0 (thesis) or cx cy (the last two of the pixel models)
+      const std::size_t n = c.free.size();
+      if (c.model == CameraModel::kThesisBrown) pp = pp || c.free[1] || c.free[2];
+      else if (c.model != CameraModel::kBal && n >= 2) pp = pp || c.free[n - 2] || c.free[n - 1];
+    }
     if (pp) {
       free_correlated.push_back("principal point");
       warn("principal_point_free", "the principal point is estimated: it correlates with dt through the EO (§7.5; "

@@ -7,30 +7,89 @@
 /// module observation, the methods that configure the adjustment in `orientation.hpp`.
 ///
 /// Frames and units: mapping frame m (local Cartesian or projected with ellipsoidal heights, metres);
-/// image coordinates in c' (mm, x right, y up, thesis convention); EO = projection centre X0^m and
+/// image coordinates in the camera model's image unit (`CameraIo::image_unit()`): mm in c' (x right,
+/// y up, thesis convention) for the thesis model, pixels (column right, row down) for the
+/// computer-vision models; EO = projection centre X0^m and
 /// attitude w = angle-axis of R_c^m (m_from_c); lever-arm A^c (m), boresight R_b^c = exp(delta) M
 /// (`SystemCalibration`); IMU attitude R_b^m; delay dt = t_exposure - t_mark (s).
 
 #include <array>
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
+#include "iso/frames/lever_arm.hpp"
+#include "iso/method/camera_model.hpp"
 
 namespace iso::method {
 
-/// Thesis camera: c, x0, y0 [mm], K1 [mm^-2], K2 [mm^-4], K3 [mm^-6], P1, P2 [mm^-1] (eq 4.3.1).
+/// A camera of the block: any model of `camera_model.hpp` with its parameter values (`io`, in the
+/// model's order and units: `param_name(k)`, `param_unit(k)`), a self-calibration mask and weighted
+/// priors. Default: the thesis camera (kThesisBrown: c, x0, y0 [mm], K1 [mm^-2], K2 [mm^-4],
+/// K3 [mm^-6], P1, P2 [mm^-1], eq 4.3.1), all zero and fixed; `CameraIo::of_model(m)` sizes the
+/// vectors for another model. Image measurements of images of this camera are in the model's image
+/// unit (`image_unit()`: mm for the thesis model, px for the computer-vision models and BAL).
 struct CameraIo {
-  static constexpr std::array<const char*, 8> kNames{"c_mm", "x0_mm", "y0_mm", "K1", "K2", "K3", "P1", "P2"};
+  /// Parameter names of the thesis model (kThesisBrown).
+  static constexpr std::array<std::string_view, 8> kNames = detail::kThesisBrownNames;
   std::string id;
-  std::array<double, 8> io{};
-  std::array<bool, 8> free{};         ///< self-calibration mask (all fixed by default)
-  std::array<double, 8> prior_sigma{};  ///< > 0: weighted prior on that parameter; 0: none
-  double width_mm = 0.0, height_mm = 0.0;  ///< sensor format (0: unknown), for checks and plots
+  CameraModel model = CameraModel::kThesisBrown;
+  std::vector<double> io = std::vector<double>(8, 0.0);       ///< the model's parameters
+  std::vector<bool> free = std::vector<bool>(8, false);       ///< self-calibration mask (all fixed by default)
+  std::vector<double> prior_sigma = std::vector<double>(8, 0.0);  ///< > 0: weighted prior on that parameter; 0: none
+  double width_mm = 0.0, height_mm = 0.0;  ///< sensor format (0: unknown), for checks and plots (mm models)
+  int width_px = 0, height_px = 0;         ///< image size (0: unknown), for checks and plots (px models)
+
+  /// A camera of model m, every parameter 0 and fixed.
+  static CameraIo of_model(CameraModel m, std::string id = {}) {
+    CameraIo c;
+    c.id = std::move(id);
+    c.model = m;
+    const auto n = static_cast<std::size_t>(camera_model_info(m).num_params);
+    c.io.assign(n, 0.0);
+    c.free.assign(n, false);
+    c.prior_sigma.assign(n, 0.0);
+    return c;
+  }
+  const CameraModelInfo& info() const { return camera_model_info(model); }
+  int num_params() const { return info().num_params; }
+  std::string_view param_name(int k) const { return info().param_names[k]; }
+  ParameterUnit param_unit(int k) const { return info().param_units[k]; }
+  std::string_view image_unit() const { return info().image_unit; }
+  /// Index of a parameter name, or not_found naming the camera and listing the model's names.
+  core::Result<int> index_of(std::string_view name) const {
+    std::string valid;
+    for (int k = 0; k < num_params(); ++k) {
+      if (param_name(k) == name) return k;
+      valid += (k ? ", " : "") + std::string(param_name(k));
+    }
+    return core::Status::not_found("camera '" + id + "' (model " + std::string(info().name) + "): no parameter '" +
+                                   std::string(name) + "' (valid: " + valid + ")");
+  }
+  /// The principal point in the image unit: (x0, y0) mm of the thesis model, (cx, cy) px of the
+  /// computer-vision models, (0, 0) for BAL (pixels from the image centre).
+  Eigen::Vector2d principal_point() const {
+    if (model == CameraModel::kThesisBrown) return {io[1], io[2]};
+    if (model == CameraModel::kBal || io.size() < 4) return Eigen::Vector2d::Zero();
+    return {io[io.size() - 2], io[io.size() - 1]};
+  }
+  /// Frees exactly the named parameters (not_found on an unknown name; the mask is then unchanged).
+  core::Status free_only(const std::vector<std::string>& names) {
+    std::vector<bool> mask(io.size(), false);
+    for (const auto& n : names) {
+      auto k = index_of(n);
+      if (!k.ok()) return k.status();
+      mask[static_cast<std::size_t>(*k)] = true;
+    }
+    free = std::move(mask);
+    return {};
+  }
 };
 
 struct Image {
@@ -57,14 +116,21 @@ struct ObjectPoint {
 struct ImageMeasurement {
   int image = 0;
   int point = 0;
-  Eigen::Vector2d xy_mm = Eigen::Vector2d::Zero();
-  double sigma_mm = 0.003;  ///< thesis: 0.5-1.5 px
+  /// In the image unit of the image's camera model (mm for the thesis model, px for the others).
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  double sigma = 0.003;  ///< same unit (thesis: 0.5-1.5 px)
 };
+
+/// Per-event choice of aerial control (thesis CR1 B2/C2: absolute positions on some events,
+/// relative on the others, in one block). kFromConfig: `OrientationConfig::position` / `attitude`.
+enum class EventControl { kFromConfig, kNone, kAbsolute, kRelative };
 
 /// GNSS/IMU observations of one image event (one entry per navigation system for redundant IMUs).
 struct AerialObservation {
   int image = 0;
   int set = 0;  ///< navigation system index >= 0 (redundant IMUs, Tab. 7.14; own boresight per set)
+  EventControl position_control = EventControl::kFromConfig;  ///< how this event's position enters
+  EventControl attitude_control = EventControl::kFromConfig;  ///< how this event's attitude enters
   bool has_position = false;
   Eigen::Vector3d position_in_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d sigma_position_m = Eigen::Vector3d::Constant(0.02);
@@ -79,13 +145,15 @@ struct AerialObservation {
   Eigen::Vector3d sigma_angular_rate_radps = Eigen::Vector3d::Constant(1e-3);
 };
 
-/// System calibration. The boresight is split into the nominal mounting M (exact, e.g. a nadir
-/// camera with x forward: c = (forward, left, up), b = (forward, right, down), M = diag(1, -1, -1))
-/// and the small misalignment delta estimated by self-calibration (thesis Tab. 7.9 values are of this
-/// kind): R_b^c = exp([delta]x) M. Keeping delta small keeps the angle-axis block far from pi.
+/// System calibration. The boresight is split into the nominal mounting M (exact; default the
+/// library's one convention `frames::nadir_mounting()`: a nadir camera with image x forward,
+/// c = (forward, left, up), b = (forward, right, down), M = diag(1, -1, -1); the other is
+/// `frames::nominal_mounting(frames::Mounting::kNadirImageXRight)`) and the small misalignment delta
+/// estimated by self-calibration (thesis Tab. 7.9 values are of this kind): R_b^c = exp([delta]x) M,
+/// as `frames::camera_from_body`. Keeping delta small keeps the angle-axis block far from pi.
 struct SystemCalibration {
   Eigen::Vector3d lever_arm_in_c = Eigen::Vector3d::Zero();  ///< A^c: projection centre -> antenna (m)
-  Eigen::Matrix3d nominal_c_from_b = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
+  Eigen::Matrix3d nominal_c_from_b = frames::nadir_mounting().matrix();
   Eigen::Vector3d boresight_delta = Eigen::Vector3d::Zero();  ///< angle-axis delta (rad), in c; navigation set 0
   double delay_s = 0.0;                                        ///< dt = t_exposure - t_mark (s)
   /// Boresight deltas of the further navigation systems (redundant IMUs, Tab. 7.14; thesis §7.4.3:
@@ -125,17 +193,29 @@ struct ImageBlock {
   /// The message names the record (index and id) and the offending value.
   core::Status validate() const {
     auto bad = [](const std::string& what) { return core::Status::invalid_argument(what); };
-    for (std::size_t k = 0; k < cameras.size(); ++k)
-      if (!(cameras[k].io[0] > 0))
-        return bad("camera " + core::to_text(k) + " '" + cameras[k].id + "': principal distance c_mm = " +
-                   core::to_text(cameras[k].io[0]) + " must be > 0");
-    for (std::size_t k = 0; k < cameras.size(); ++k)
-      for (std::size_t j = 0; j < 8; ++j)
-        if (!(cameras[k].prior_sigma[j] >= 0) || !std::isfinite(cameras[k].prior_sigma[j]) ||
-            !std::isfinite(cameras[k].io[j]))
-          return bad("camera " + core::to_text(k) + " '" + cameras[k].id + "': " + CameraIo::kNames[j] +
-                     " value " + core::to_text(cameras[k].io[j]) + " / prior sigma " +
-                     core::to_text(cameras[k].prior_sigma[j]) + " must be finite, the sigma >= 0");
+    for (std::size_t k = 0; k < cameras.size(); ++k) {
+      const CameraIo& c = cameras[k];
+      const std::string where = "camera " + core::to_text(k) + " '" + c.id + "' (model " + std::string(c.info().name) + ")";
+      const auto n = static_cast<std::size_t>(c.num_params());
+      if (c.io.size() != n || c.free.size() != n || c.prior_sigma.size() != n)
+        return bad(where + ": " + core::to_text(c.io.size()) + " parameter values, " + core::to_text(c.free.size()) +
+                   " free flags and " + core::to_text(c.prior_sigma.size()) + " prior sigmas; the model has " +
+                   core::to_text(n) + " parameters (use CameraIo::of_model)");
+      if (c.model == CameraModel::kThesisBrown && !(c.io[0] > 0))
+        return bad(where + ": principal distance c_mm = " + core::to_text(c.io[0]) + " must be > 0");
+      for (std::size_t j = 0; j < n; ++j)
+        if (!(c.prior_sigma[j] >= 0) || !std::isfinite(c.prior_sigma[j]) || !std::isfinite(c.io[j]))
+          return bad(where + ": " + std::string(c.param_name(static_cast<int>(j))) + " value " + core::to_text(c.io[j]) +
+                     " / prior sigma " + core::to_text(c.prior_sigma[j]) + " must be finite, the sigma >= 0");
+      if (c.model != CameraModel::kThesisBrown && c.model != CameraModel::kBal) {
+        // fx, fy of the computer-vision models: the last four parameters are fx fy cx cy
+        const double fx = c.io[n - 4], fy = c.io[n - 3];
+        if (!(fx > 0) || !(fy > 0))
+          return bad(where + ": focal lengths fx = " + core::to_text(fx) + ", fy = " + core::to_text(fy) + " px must be > 0");
+      }
+      if (c.model == CameraModel::kBal && !(c.io[0] > 0))
+        return bad(where + ": focal length f = " + core::to_text(c.io[0]) + " px must be > 0");
+    }
     for (std::size_t k = 0; k < images.size(); ++k) {
       const Image& im = images[k];
       if (im.camera < 0 || im.camera >= static_cast<int>(cameras.size()))
@@ -156,9 +236,10 @@ struct ImageBlock {
           m.point >= static_cast<int>(points.size()))
         return bad("measurement " + core::to_text(k) + ": image " + core::to_text(m.image) + " / point " +
                    core::to_text(m.point) + " index out of range");
-      if (!m.xy_mm.allFinite() || !(m.sigma_mm > 0))
+      if (!m.xy.allFinite() || !(m.sigma > 0))
         return bad("measurement " + core::to_text(k) + " (image '" + images[m.image].id + "', point '" +
-                   points[m.point].id + "'): non-finite coordinates or sigma_mm = " + core::to_text(m.sigma_mm));
+                   points[m.point].id + "'): non-finite coordinates or sigma = " + core::to_text(m.sigma) + " " +
+                   std::string(cameras[static_cast<std::size_t>(images[m.image].camera)].image_unit()));
     }
     for (std::size_t k = 0; k < system.boresight_delta_per_set.size(); ++k)
       if (!system.boresight_delta_per_set[k].allFinite())

@@ -2,9 +2,11 @@
 /// \file
 /// Forward intersection of an object point from images with known exterior and interior orientation:
 /// a linear least-squares intersection of the rays (the point minimising the sum of squared
-/// distances to the rays, r^m = R_c^m (x - x0, y - y0, -c), eq 2.6.3 without distortion), then
-/// Gauss-Newton on the full image model (eq 4.2.1 + Brown 4.3.1, `observation::ImagePointBrown`)
-/// with the measurement sigmas as weights.
+/// distances to the rays r^m = R_c^m q, q the measurement's ray in c from `ideal_ray_in_c`: eq 2.6.3
+/// with the distortion removed for the thesis model, the unprojection for the others), then
+/// Gauss-Newton on the camera's full image model (`image_residual`: eq 4.2.1 + Brown 4.3.1 for the
+/// thesis camera, `observation::ImagePoint<Model>` for the others) with the measurement sigmas as
+/// weights. Works for every camera model of the block; the RMS is in the cameras' image unit.
 
 #include <cmath>
 #include <string>
@@ -17,14 +19,14 @@
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/image_block.hpp"
-#include "iso/observation/image_point.hpp"
 
 namespace iso::method {
 
 struct IntersectionResult {
   Eigen::Vector3d x_in_m = Eigen::Vector3d::Zero();
-  double rms_mm = 0.0;                 ///< RMS of the image residuals
+  double rms = 0.0;                    ///< RMS of the image residuals (the cameras' image unit, mm or px)
   double max_intersection_angle_rad = 0.0;  ///< widest ray pair: small angles mean a weak height
   int rays = 0;
 };
@@ -46,7 +48,10 @@ core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const 
     if (!im.has_eo) return core::Status::invalid_argument("forward intersection: image '" + im.id + "' has no EO");
     const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
     const Eigen::Matrix3d R = lie::rotation_from_angle_axis<double>(im.w_m_from_c);
-    Eigen::Vector3d d = R * Eigen::Vector3d(m.xy_mm.x() - cam.io[1], m.xy_mm.y() - cam.io[2], -cam.io[0]);
+    Eigen::Vector3d q;
+    if (core::Status s = ideal_ray_in_c(cam.model, cam.io.data(), m.xy, &q); !s.ok())
+      return s.with_context("forward intersection: image '" + im.id + "'");
+    Eigen::Vector3d d = R * q;
     d.normalize();
     dirs.push_back(d);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
@@ -65,7 +70,7 @@ core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const 
   res.rays = static_cast<int>(meas.size());
   res.x_in_m = A.ldlt().solve(b);
   // Gauss-Newton on the image model, EO/IO fixed. `normal` linearises at res.x_in_m (N, g and the
-  // sum of squared residuals in mm^2); the RMS is of the final point.
+  // sum of squared residuals in the image unit squared); the RMS is of the final point.
   Eigen::Matrix3d N;
   Eigen::Vector3d g;
   double ss = 0;
@@ -77,13 +82,11 @@ core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const 
       const ImageMeasurement& m = block.measurements[static_cast<std::size_t>(k)];
       const Image& im = block.images[static_cast<std::size_t>(m.image)];
       const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
-      observation::ImagePointBrown o;
-      o.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
       double r[2], J[6];
-      if (!o.evaluate(im.x0_in_m.data(), im.w_m_from_c.data(), res.x_in_m.data(), cam.io.data(), r, nullptr, nullptr,
-                      J, nullptr))
+      if (!image_residual(cam.model, cam.io.data(), m.xy, im.x0_in_m.data(), im.w_m_from_c.data(), res.x_in_m.data(), r,
+                          nullptr, nullptr, J))
         return core::Status::out_of_domain("forward intersection: point behind image '" + im.id + "'");
-      const double w = 1.0 / (m.sigma_mm * m.sigma_mm);
+      const double w = 1.0 / (m.sigma * m.sigma);
       Eigen::Map<const Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> Jm(J);
       N += w * Jm.transpose() * Jm;
       g += w * Jm.transpose() * Eigen::Vector2d(r[0], r[1]);
@@ -98,7 +101,7 @@ core::Result<IntersectionResult> intersect_point(const ImageBlock& block, const 
     if (dx.norm() < 1e-10 * (1 + res.x_in_m.norm())) break;
   }
   if (core::Status s = normal(); !s.ok()) return s;
-  res.rms_mm = std::sqrt(ss / (2.0 * static_cast<double>(meas.size())));
+  res.rms = std::sqrt(ss / (2.0 * static_cast<double>(meas.size())));
   return res;
 }
 

@@ -389,8 +389,8 @@ core::Result<LeverArmInFlightReport> lever_arm_in_flight_cases(const ImageBlock&
     for (const auto& p : r->parameters) {
       for (int k = 0; k < 3; ++k)
         if (p.name == std::string("lever_arm_") + "xyz"[k] + "_m") row.sigma_m[k] = p.sigma;
-      for (const char* io : CameraIo::kNames)
-        if (p.free && p.name == cam_prefix + io) row.io.push_back(p);
+      for (int k = 0; !block.cameras.empty() && k < block.cameras[0].num_params(); ++k)
+        if (p.free && p.name == cam_prefix + std::string(block.cameras[0].param_name(k))) row.io.push_back(p);
     }
     if (std::string(c.id) == "I")
       for (const auto& cr : r->correlations)

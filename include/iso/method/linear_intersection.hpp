@@ -7,7 +7,8 @@
 /// Each ray gives two linear equations in the homogeneous point X_h = (Y, 1) (normalised object
 /// coordinates, below). With the ideal reduced image coordinates (Brown correction eq 4.3.1 applied
 /// to the measurement, ideal = red - delta(red)), the camera-frame ray direction is
-/// d^c = (x_ideal, y_ideal, -c) / |.| (camera looks along -z, eq 4.2.1), and its mapping-frame planes
+/// d^c = (x_ideal, y_ideal, -c) / |.| (camera looks along -z, eq 4.2.1; for the other camera models
+/// the unprojected ray in c, `ideal_ray_in_c`), and its mapping-frame planes
 /// through the ray have the normals u_i = R_c^m e_i, e_i ⟂ d^c (i = 1, 2, orthonormal). Every row
 ///   [u_i^T, -u_i^T X0']  X_h = 0          (X0' = (X0 - m) / s, normalised centre)
 /// states "the point lies in a plane containing the ray" (the cross-product form d x (R^T (X - X0))
@@ -33,10 +34,10 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
-#include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/image_block.hpp"
 
 namespace iso::method {
@@ -52,16 +53,15 @@ struct LinearIntersectionResult {
 
 namespace detail {
 
-/// Mapping-frame unit direction of the ray of measurement `m` (ideal image point, Brown-corrected).
+/// Mapping-frame unit direction of the ray of measurement `m` (`ideal_ray_in_c`: Brown-corrected for
+/// the thesis camera, unprojected for the others).
 template <class Lazy = void>
 core::Result<Eigen::Vector3d> ray_direction_in_m(const ImageBlock& block, const ImageMeasurement& m) {
   const Image& im = block.images[static_cast<std::size_t>(m.image)];
   const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
-  const double red[2] = {m.xy_mm.x() - cam.io[1], m.xy_mm.y() - cam.io[2]};
-  double ideal[2];
-  if (core::Status s = camera::distortion::Brown<>::closed_form(red, cam.io.data() + 3, ideal); !s.ok())
-    return s.with_context("image '" + im.id + "'");
-  const Eigen::Vector3d d_c = Eigen::Vector3d(ideal[0], ideal[1], -cam.io[0]).normalized();
+  Eigen::Vector3d q;
+  if (core::Status s = ideal_ray_in_c(cam.model, cam.io.data(), m.xy, &q); !s.ok()) return s.with_context("image '" + im.id + "'");
+  const Eigen::Vector3d d_c = q.normalized();
   return Eigen::Vector3d(lie::rotation_from_angle_axis<double>(im.w_m_from_c) * d_c);
 }
 

@@ -12,7 +12,7 @@
 /// | iso_relative_position         | ties + GCP       | yes | relative 4.6.1   | -                |
 /// | iso_full_aerial_control       | ties + GCP       | yes | absolute         | absolute 4.5.2   |
 /// | iso_relative_attitude         | ties + GCP       | yes | absolute         | relative 4.6.2   |
-/// | fast_at                       | GCP only         | yes | absolute         | absolute         |
+/// | fast_at (boresight known)     | GCP (+ ChP)      | yes | absolute         | absolute         |
 /// | spatio_temporal               | ties + GCP       | yes | abs. + V, dt 4.7.1 | abs. + rates 4.7.2-4 |
 /// Direct georeferencing (DiSO, no adjustment) is `direct_georeferencing` in `direct.hpp`.
 ///
@@ -20,9 +20,21 @@
 /// lever-arm, boresight misalignment delta (R_b^c = exp(delta) M; one per navigation set with
 /// attitude, redundant IMUs Tab. 7.14, unless `shared_boresight`), a GNSS shift per strip,
 /// velocities and body rates per event (spatio-temporal) and the delay dt. Lever-arm, shifts and dt
-/// are common to all navigation sets. Check points never enter the
-/// adjustment: they are intersected afterwards from the adjusted orientation and compared with their
-/// surveyed coordinates (thesis tables 7.2-7.19).
+/// are common to all navigation sets. The surveyed coordinates of check points never enter the
+/// adjustment (with `check_points_as_ties` their image observations do, as tie points, TopoBun §4.1):
+/// they are intersected afterwards from the adjusted orientation and compared with their surveyed
+/// coordinates (thesis tables 7.2-7.19).
+///
+/// Every camera model of the block (`camera_model.hpp`) enters through its own image-point
+/// observation (the fused thesis kernel for the thesis camera, `observation::ImagePoint<Model>` for
+/// the others), in the model's image unit. Control is chosen per event (`AerialObservation::
+/// position_control` / `attitude_control`; default: the config's), so one block may carry absolute
+/// positions on some images and relative ones on the others (CR1 B2/C2). User-defined groups
+/// (`config.user_groups`) add any observation solve accepts and are reported by name;
+/// `config.before_solve` sees the complete problem. The datum is whatever the normal equations say:
+/// with fewer than 3 GCPs and 3 absolute positions it is checked before solving
+/// (`solve::datum_report`), and a defect names the unknowns that are free. Settings that would be
+/// ignored in a combination are errors naming both (`detail::check_combinations`).
 ///
 /// Stochastic output (§4.10, `orientation_result.hpp`): sigma0 and r = n - u; residual RMS per
 /// observation type; redundancy numbers; with `config.data_snooping`, Baarda's data snooping (eq
@@ -40,7 +52,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <type_traits>
@@ -74,10 +88,33 @@ namespace iso::method {
 
 enum class ControlMode { kNone, kAbsolute, kRelative };
 
+class UserGroupContext;
+
+/// A user-defined observation group: any observation the solve module accepts (a taped distance
+/// between two points, a rolling-shutter image point, a height constraint), added by `add` through
+/// the context (which gives the parameter blocks of the block's unknowns and whitens and tags the
+/// residuals) and reported under `name` like the built-in groups: residual RMS, redundancy, data
+/// snooping.
+struct UserGroup {
+  std::string name;
+  std::function<core::Status(UserGroupContext&)> add;
+};
+
 struct OrientationConfig {
   std::string name = "custom";
   bool use_tie_points = true;
   bool use_control_points = true;
+  /// The check points' image observations enter the adjustment as tie points (TopoBun §4.1; the
+  /// thesis' Fast AT, §7.4, uses the image observations of GCPs and check points). They are still
+  /// reported as check points: intersected from the final orientation and compared with their
+  /// surveyed coordinates, which never enter.
+  bool check_points_as_ties = false;
+  /// User-defined observation groups (see UserGroup), added after the built-in ones.
+  std::vector<UserGroup> user_groups;
+  /// Called with the complete problem before it is solved (the escape hatch of Ceres' Problem and
+  /// COLMAP's BundleAdjuster::Problem()): set blocks constant, add a loss, inspect it. An error
+  /// stops the orientation with that error.
+  std::function<core::Status(solve::Problem&, const UserGroupContext&)> before_solve;
   ControlMode position = ControlMode::kNone;
   ControlMode attitude = ControlMode::kNone;
   bool gnss_shift_per_strip = false;  ///< S^m per strip (eq 4.5.1)
@@ -157,13 +194,15 @@ struct OrientationConfig {
     c.attitude = ControlMode::kRelative;
     return c;
   }
+  /// Fast AT (§7.4): no tie points; the image observations of the GCPs (and, with
+  /// check_points_as_ties, of the check points) with absolute GNSS/IMU control; the boresight is
+  /// known (calibrated beforehand, fixed at the block's value).
   static OrientationConfig fast_at() {
     OrientationConfig c;
     c.name = "fast_at";
     c.use_tie_points = false;
     c.position = ControlMode::kAbsolute;
     c.attitude = ControlMode::kAbsolute;
-    c.free_boresight = true;
     return c;
   }
   static OrientationConfig spatio_temporal() {
@@ -232,6 +271,7 @@ struct ResidualTag {
   int image = -1;
   int point = -1;
   std::array<double, 8> sigma{};  ///< per residual component (at most 8: ComponentPrior<8>)
+  int user_group = -1;  ///< index in config.user_groups (type kUser)
 };
 
 template <class O, class... P>
@@ -247,21 +287,27 @@ core::Status add_tagged(solve::Problem& problem, solve::LargeVector<ResidualTag>
   return {};
 }
 
-/// Residual RMS per observation type in the type's units, the image and GNSS position residuals
-/// per observation, and the redundancy-number sums (when statistics are given).
+/// Residual RMS per observation group in the group's units (built-in types; image points once per
+/// image unit; each user-defined group by its name), the image and GNSS position residuals per
+/// observation, and the redundancy-number sums (when statistics are given).
 template <class Lazy = void>
 void residual_groups(const solve::Problem& problem, const solve::LargeVector<ResidualTag>& tags,
-                            const solve::Statistics* stats, const ImageBlock& block, OrientationResult& res) {
+                     const solve::Statistics* stats, const ImageBlock& block, const OrientationConfig& config,
+                     OrientationResult& res) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  res.image_residuals_mm.assign(block.measurements.size(), Eigen::Vector2d::Constant(nan));
+  res.image_residuals.assign(block.measurements.size(), Eigen::Vector2d::Constant(nan));
   res.position_residuals_m.assign(block.aerial.size(), Eigen::Vector3d::Constant(nan));
   std::vector<double> r_sum(tags.size(), 0.0);
   if (stats != nullptr)
     for (const auto& r : stats->residuals) r_sum[static_cast<std::size_t>(r.residual)] += r.redundancy;
-  constexpr std::size_t kTypes = static_cast<std::size_t>(ObservationType::kPrior) + 1;
-  std::array<Eigen::VectorXd, kTypes> sum_sq;
-  std::array<double, kTypes> sum_w2{}, redundancy{};
-  std::array<int, kTypes> count{};
+  // key: 2 type + (px ? 1 : 0) for the built-in types, 2 (kUser + 1) + g for user group g
+  constexpr int kUserBase = 2 * (static_cast<int>(ObservationType::kUser) + 1);
+  struct Acc {
+    Eigen::VectorXd sum_sq;
+    double sum_w2 = 0, redundancy = 0;
+    int count = 0;
+  };
+  std::map<int, Acc> acc;
   std::vector<double> v;
   for (std::size_t id = 0; id < tags.size(); ++id) {
     const auto rid = static_cast<solve::ResidualId>(id);
@@ -270,28 +316,40 @@ void residual_groups(const solve::Problem& problem, const solve::LargeVector<Res
     v.assign(static_cast<std::size_t>(rb.num_residuals), 0.0);
     if (!problem.evaluate_residual_block(rid, v.data())) continue;
     const ResidualTag& t = tags[id];
-    const auto ti = static_cast<std::size_t>(t.type);
-    if (sum_sq[ti].size() == 0) sum_sq[ti] = Eigen::VectorXd::Zero(rb.num_residuals);
+    const bool px = t.type == ObservationType::kImagePoint &&
+                    block.cameras[static_cast<std::size_t>(block.images[static_cast<std::size_t>(t.image)].camera)].info().pixels();
+    const int key = t.type == ObservationType::kUser ? kUserBase + t.user_group : 2 * static_cast<int>(t.type) + (px ? 1 : 0);
+    Acc& a = acc[key];
+    if (a.sum_sq.size() == 0) a.sum_sq = Eigen::VectorXd::Zero(rb.num_residuals);
     Eigen::VectorXd native(rb.num_residuals);
     for (int c = 0; c < rb.num_residuals; ++c) {
-      native[c] = v[static_cast<std::size_t>(c)] * t.sigma[static_cast<std::size_t>(c)];
-      sum_w2[ti] += v[static_cast<std::size_t>(c)] * v[static_cast<std::size_t>(c)];
+      const double sc = c < static_cast<int>(t.sigma.size()) ? t.sigma[static_cast<std::size_t>(c)] : 1.0;
+      native[c] = v[static_cast<std::size_t>(c)] * sc;
+      a.sum_w2 += v[static_cast<std::size_t>(c)] * v[static_cast<std::size_t>(c)];
     }
-    if (sum_sq[ti].size() == native.size()) sum_sq[ti] += native.cwiseProduct(native);
-    ++count[ti];
-    redundancy[ti] += r_sum[id];
-    if (t.type == ObservationType::kImagePoint) res.image_residuals_mm[static_cast<std::size_t>(t.index)] = native.head<2>();
+    if (a.sum_sq.size() == native.size()) a.sum_sq += native.cwiseProduct(native);
+    ++a.count;
+    a.redundancy += r_sum[id];
+    if (t.type == ObservationType::kImagePoint) res.image_residuals[static_cast<std::size_t>(t.index)] = native.head<2>();
     if (t.type == ObservationType::kAbsolutePosition || t.type == ObservationType::kSpatioTemporalPosition)
       res.position_residuals_m[static_cast<std::size_t>(t.index)] = native.head<3>();
   }
-  for (std::size_t ti = 0; ti < kTypes; ++ti) {
-    if (count[ti] == 0) continue;
+  for (const auto& [key, a] : acc) {
+    if (a.count == 0) continue;
     ObservationGroup g;
-    g.type = static_cast<ObservationType>(ti);
-    g.count = count[ti];
-    g.rms = (sum_sq[ti] / count[ti]).cwiseSqrt();
-    g.rms_normalised = std::sqrt(sum_w2[ti] / (static_cast<double>(count[ti]) * static_cast<double>(sum_sq[ti].size())));
-    g.redundancy_sum = redundancy[ti];
+    if (key >= kUserBase) {
+      g.type = ObservationType::kUser;
+      g.name = config.user_groups[static_cast<std::size_t>(key - kUserBase)].name;
+      g.unit = "";
+    } else {
+      g.type = static_cast<ObservationType>(key / 2);
+      g.name = to_string(g.type);
+      g.unit = key % 2 == 1 ? "px" : unit_of(g.type);
+    }
+    g.count = a.count;
+    g.rms = (a.sum_sq / a.count).cwiseSqrt();
+    g.rms_normalised = std::sqrt(a.sum_w2 / (static_cast<double>(a.count) * static_cast<double>(a.sum_sq.size())));
+    g.redundancy_sum = a.redundancy;
     res.groups.push_back(std::move(g));
   }
 }
@@ -318,7 +376,7 @@ int backend_threads(const B& backend) {
 template <class Lazy = void>
 core::Status precision(const solve::Problem& problem, const ImageBlock& block, const std::vector<V3>& x0,
                               const std::vector<V3>& w, const std::vector<V3>& X,
-                              const std::vector<std::array<double, 8>>& io, const V3& lever, const std::vector<V3>& bore,
+                              const std::vector<std::vector<double>>& io, const V3& lever, const std::vector<V3>& bore,
                               const std::vector<std::string>& bore_prefix, const std::array<double, 1>& dt,
                               const std::vector<V3>& shift, bool use_shift, const std::vector<V3>& drift,
                               const std::vector<std::size_t>& eo_named, const OrientationConfig& config,
@@ -330,35 +388,39 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   };
   std::vector<Named> where;
   auto in_problem = [&](const double* b) { return problem.block_id(b) >= 0; };
-  auto add = [&](std::string name, const double* b, int coord, bool free) {
+  auto add = [&](std::string name, const double* b, int coord, bool free, ParameterUnit unit) {
     ParameterEstimate e;
     e.name = std::move(name);
     e.value = b[coord];
     e.free = free && in_problem(b);
+    e.unit = unit;
     res.parameters.push_back(std::move(e));
     where.push_back({b, coord});
   };
   const bool multi = block.cameras.size() > 1;
   for (std::size_t c = 0; c < block.cameras.size(); ++c)
-    for (int k = 0; k < 8; ++k)
-      add((multi ? block.cameras[c].id + "/" : std::string()) + CameraIo::kNames[static_cast<std::size_t>(k)], io[c].data(), k,
-          block.cameras[c].free[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < block.cameras[c].num_params(); ++k)
+      add((multi ? block.cameras[c].id + "/" : std::string()) + std::string(block.cameras[c].param_name(k)), io[c].data(), k,
+          block.cameras[c].free[static_cast<std::size_t>(k)], block.cameras[c].param_unit(k));
   const char* xyz[3] = {"x", "y", "z"};
   const char* opk[3] = {"omega", "phi", "kappa"};
-  for (int k = 0; k < 3; ++k) add(std::string("lever_arm_") + xyz[k] + "_m", lever.data(), k, config.free_lever_arm);
+  for (int k = 0; k < 3; ++k)
+    add(std::string("lever_arm_") + xyz[k] + "_m", lever.data(), k, config.free_lever_arm, ParameterUnit::kMetre);
+  const char* dxyz[3] = {"dx", "dy", "dz"};  // components of the angle-axis delta in c (not omega-phi-kappa)
   for (std::size_t j = 0; j < bore.size(); ++j)
     for (int k = 0; k < 3; ++k)
-      add(bore_prefix[j] + "boresight_" + opk[k] + "_rad", bore[j].data(), k, config.free_boresight);
-  add("delay_s", dt.data(), 0, config.estimate_delay);
+      add(bore_prefix[j] + "boresight_" + dxyz[k] + "_rad", bore[j].data(), k, config.free_boresight, ParameterUnit::kRadian);
+  add("delay_s", dt.data(), 0, config.estimate_delay, ParameterUnit::kSecond);
   if (use_shift)
     for (std::size_t st = 0; st < shift.size(); ++st)
       if (in_problem(shift[st].data()))
         for (int k = 0; k < 3; ++k)
-          add("gnss_shift_strip" + core::to_text(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true);
+          add("gnss_shift_strip" + core::to_text(st) + "_" + xyz[k] + "_m", shift[st].data(), k, true, ParameterUnit::kMetre);
   for (std::size_t st = 0; st < drift.size(); ++st)
     if (in_problem(drift[st].data()))
       for (int k = 0; k < 3; ++k)
-        add("gnss_drift_strip" + core::to_text(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true);
+        add("gnss_drift_strip" + core::to_text(st) + "_" + xyz[k] + "_m_per_s", drift[st].data(), k, true,
+            ParameterUnit::kMetrePerSecond);
   const char* x0_names[3] = {"X0_m", "Y0_m", "Z0_m"};
   auto opk_of = [](const V3& wv, lie::Opk<double>* a) {  // omega-phi-kappa of R_c^m = exp([w]x)
     double r[9];
@@ -371,12 +433,12 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
   };
   std::vector<OpkRows> opk_rows;
   for (std::size_t i : eo_named) {
-    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + x0_names[k], x0[i].data(), k, true);
+    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + x0_names[k], x0[i].data(), k, true, ParameterUnit::kMetre);
     lie::Opk<double> a{};
     if (core::Status st = opk_of(w[i], &a); !st.ok())
       return st.with_context("orient(" + config.name + "): correlated image '" + block.images[i].id + "'");
     const std::size_t first = res.parameters.size();
-    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + opk[k] + "_rad", w[i].data(), k, true);
+    for (int k = 0; k < 3; ++k) add(block.images[i].id + "/" + opk[k] + "_rad", w[i].data(), k, true, ParameterUnit::kRadian);
     res.parameters[first].value = a.omega;
     res.parameters[first + 1].value = a.phi;
     res.parameters[first + 2].value = a.kappa;
@@ -448,8 +510,169 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
 }
 }  // namespace detail
 
-/// Runs the configured adjustment. Errors (never a silent result): invalid block, no datum (no GCP
-/// with >= 2 rays and no absolute position control), images without approximate EO, solver failure.
+/// What a user-defined group (`UserGroup`) and the `before_solve` hook see: the problem, the block
+/// (its indices), and the parameter blocks of the unknowns (nullptr when that unknown is not part
+/// of this adjustment, e.g. a check point, or the boresight of a set without attitude). `add`
+/// whitens an observation by its sigmas (in the observation's units, at most 8 residuals) and tags
+/// it for the reports of the current group; a null parameter block is an error naming the group.
+/// Blocks: x0(i) (3, m), w(i) (angle-axis of R_c^m), point(p) (3, m), camera(c) (the model's
+/// parameters), lever_arm() (A^c, m), boresight(set) (angle-axis delta), delay() (s).
+class UserGroupContext {
+ public:
+  UserGroupContext(solve::Problem& problem, solve::LargeVector<detail::ResidualTag>& tags, const ImageBlock& block,
+                   std::vector<double*> x0, std::vector<double*> w, std::vector<double*> points,
+                   std::vector<double*> cameras, double* lever, std::vector<std::pair<int, double*>> bore, double* dt)
+      : problem_(&problem), tags_(&tags), block_(&block), x0_(std::move(x0)), w_(std::move(w)), points_(std::move(points)),
+        cameras_(std::move(cameras)), lever_(lever), bore_(std::move(bore)), dt_(dt) {}
+
+  solve::Problem& problem() const { return *problem_; }
+  const ImageBlock& block() const { return *block_; }
+  double* x0(int image) const { return at(x0_, image); }
+  double* w(int image) const { return at(w_, image); }
+  double* point(int point) const { return at(points_, point); }
+  double* camera(int camera) const { return at(cameras_, camera); }
+  double* lever_arm() const { return lever_; }
+  double* boresight(int set) const {
+    for (const auto& [s, b] : bore_)
+      if (s == set) return b;
+    return bore_.size() == 1 ? bore_[0].second : nullptr;
+  }
+  double* delay() const { return dt_; }
+  /// Index of a point by id, -1 when there is none.
+  int point_index(const std::string& id) const {
+    for (std::size_t p = 0; p < block_->points.size(); ++p)
+      if (block_->points[p].id == id) return static_cast<int>(p);
+    return -1;
+  }
+  /// Adds `obs` whitened by `sigma`, tagged with the current group (for RMS, redundancy, snooping).
+  template <class O, class... P>
+  core::Status add(O obs, const Eigen::Matrix<double, O::kNumResiduals, 1>& sigma, P*... blocks) {
+    const double* ptrs[] = {blocks...};
+    for (std::size_t k = 0; k < sizeof...(P); ++k)
+      if (ptrs[k] == nullptr)
+        return core::Status::invalid_argument("user group '" + group_name_ + "': parameter block " + core::to_text(k) +
+                                              " is not an unknown of this adjustment (nullptr)");
+    detail::ResidualTag tag;
+    tag.type = ObservationType::kUser;
+    tag.user_group = group_;
+    if (core::Status s = detail::add_tagged(*problem_, *tags_, tag, std::move(obs), sigma, blocks...); !s.ok())
+      return s.with_context("user group '" + group_name_ + "'");
+    // points that share a residual with another point are kept in the reduced system (the Schur
+    // elimination takes one eliminated block per residual)
+    int npts = 0;
+    for (std::size_t k = 0; k < sizeof...(P); ++k) npts += is_point(ptrs[k]) ? 1 : 0;
+    if (npts >= 2)
+      for (std::size_t k = 0; k < sizeof...(P); ++k)
+        if (is_point(ptrs[k])) kept_points_.push_back(ptrs[k]);
+    ++added_;
+    return {};
+  }
+  /// (internal) true when a user residual joins this point with another point.
+  bool keeps_point(const double* x) const {
+    return std::find(kept_points_.begin(), kept_points_.end(), x) != kept_points_.end();
+  }
+  /// (internal) the group whose residuals `add` tags.
+  void begin_group(int g, std::string name) {
+    group_ = g;
+    group_name_ = std::move(name);
+    added_ = 0;
+  }
+  int added() const { return added_; }
+
+ private:
+  static double* at(const std::vector<double*>& v, int k) {
+    return k >= 0 && k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : nullptr;
+  }
+  bool is_point(const double* x) const { return x != nullptr && std::find(points_.begin(), points_.end(), x) != points_.end(); }
+  std::vector<const double*> kept_points_;
+  solve::Problem* problem_;
+  solve::LargeVector<detail::ResidualTag>* tags_;
+  const ImageBlock* block_;
+  std::vector<double*> x0_, w_, points_, cameras_;
+  double* lever_;
+  std::vector<std::pair<int, double*>> bore_;
+  double* dt_;
+  int group_ = -1;
+  std::string group_name_;
+  int added_ = 0;
+};
+
+namespace detail {
+/// Settings that would be ignored in this combination are errors naming both (issue: never a silent
+/// fallback).
+inline ControlMode effective_control(EventControl e, ControlMode config) {
+  switch (e) {
+    case EventControl::kNone: return ControlMode::kNone;
+    case EventControl::kAbsolute: return ControlMode::kAbsolute;
+    case EventControl::kRelative: return ControlMode::kRelative;
+    case EventControl::kFromConfig: break;
+  }
+  return config;
+}
+template <class Lazy = void>
+core::Status check_combinations(const ImageBlock& block, const OrientationConfig& c) {
+  auto both = [&](const char* a, const char* b, const std::string& why) {
+    return core::Status::invalid_argument("orient(" + c.name + "): config." + a + " with config." + b + ": " + why);
+  };
+  // the control the events actually get (config, or their own per-event choice)
+  bool pos_abs = false, pos_any = false, att_any = false;
+  for (const auto& a : block.aerial) {
+    const ControlMode pm = effective_control(a.position_control, c.position);
+    const ControlMode am = effective_control(a.attitude_control, c.attitude);
+    pos_abs = pos_abs || (a.has_position && pm == ControlMode::kAbsolute);
+    pos_any = pos_any || (a.has_position && pm != ControlMode::kNone);
+    att_any = att_any || (a.has_attitude && am != ControlMode::kNone);
+  }
+  const bool pos_config = c.position != ControlMode::kNone || pos_any;
+  const bool att_config = c.attitude != ControlMode::kNone || att_any;
+  if (c.gnss_drift_per_strip && c.estimate_delay && c.use_velocity)
+    return both("gnss_drift_per_strip", "estimate_delay",
+                "the spatio-temporal position model (eq 4.7.1 with V and dt) has a shift per strip but no drift; "
+                "set use_velocity = false or drop the drift");
+  if ((c.gnss_shift_per_strip || c.gnss_drift_per_strip) && c.position != ControlMode::kAbsolute && !pos_abs)
+    return both(c.gnss_drift_per_strip ? "gnss_drift_per_strip" : "gnss_shift_per_strip", "position",
+                "a GNSS shift/drift needs absolute position control (relative positions cancel it, eq 4.6.1)");
+  if (c.boresight_prior_sigma_rad > 0 && !c.free_boresight)
+    return both("boresight_prior_sigma_rad", "free_boresight = false", "a prior on a fixed boresight has no effect");
+  if (c.lever_arm_prior_sigma_m > 0 && !c.free_lever_arm)
+    return both("lever_arm_prior_sigma_m", "free_lever_arm = false", "a prior on a fixed lever-arm has no effect");
+  if (c.delay_prior_sigma_s > 0 && !c.estimate_delay)
+    return both("delay_prior_sigma_s", "estimate_delay = false", "a prior on a fixed delay has no effect");
+  if (c.estimate_delay && !pos_config && !att_config)
+    return both("estimate_delay", "position = none and attitude = none", "dt is observed only through aerial control");
+  if (c.free_boresight && !att_config)
+    return both("free_boresight", "attitude = none", "no attitude observation reaches the boresight");
+  if (c.free_lever_arm && !pos_config)
+    return both("free_lever_arm", "position = none", "no position observation reaches the lever-arm");
+  // an event whose model would silently fall back to the one without dt
+  if (c.estimate_delay)
+    for (std::size_t k = 0; k < block.aerial.size(); ++k) {
+      const AerialObservation& a = block.aerial[k];
+      const bool pos = a.has_position && effective_control(a.position_control, c.position) != ControlMode::kNone &&
+                       c.use_velocity;
+      const bool att = a.has_attitude && effective_control(a.attitude_control, c.attitude) != ControlMode::kNone &&
+                       c.use_angular_rate;
+      const std::string img = a.image >= 0 && a.image < static_cast<int>(block.images.size())
+                                  ? block.images[static_cast<std::size_t>(a.image)].id
+                                  : core::to_text(a.image);
+      if (pos && !a.has_velocity)
+        return core::Status::invalid_argument("orient(" + c.name + "): config.estimate_delay with use_velocity: aerial "
+                                              "observation " + core::to_text(k) + " (image '" + img +
+                                              "') has a position but no velocity, its model would silently drop dt "
+                                              "(give the velocity, or set use_velocity = false)");
+      if (att && !a.has_angular_rate)
+        return core::Status::invalid_argument("orient(" + c.name + "): config.estimate_delay with use_angular_rate: aerial "
+                                              "observation " + core::to_text(k) + " (image '" + img +
+                                              "') has an attitude but no body rates, its model would silently drop dt "
+                                              "(give the rates, or set use_angular_rate = false)");
+    }
+  return {};
+}
+}  // namespace detail
+
+/// Runs the configured adjustment. Errors (never a silent result): invalid block, a combination of
+/// settings that would be ignored, no datum (the free unknowns named), images without approximate
+/// EO, a free parameter no observation reaches, solver failure.
 template <class Backend>
 core::Result<OrientationResult> orient(const ImageBlock& input, const OrientationConfig& config, const Backend& backend) {
   using detail::V3;
@@ -467,6 +690,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + core::to_text(v) +
                                               " must be finite and >= 0");
   }
+  if (core::Status s = detail::check_combinations(input, config); !s.ok()) return s;
   std::vector<std::size_t> eo_named;  // config.correlated_images as image indices (first occurrence)
   if (!config.correlated_images.empty() && !config.covariance)
     return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images (" +
@@ -491,7 +715,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
 
   // Which measurements enter: ties (optional) and control points; never check points.
   auto used_point = [&](const ObjectPoint& p) {
-    if (p.role == PointRole::kCheck) return false;
+    if (p.role == PointRole::kCheck) return config.check_points_as_ties;  // then estimated like a tie point
     if (p.role == PointRole::kTie) return config.use_tie_points;
     return config.use_control_points;
   };
@@ -513,7 +737,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       if (!meas_on[k]) continue;
       const auto& m = block.measurements[k];
       const bool weak_point = rays[static_cast<std::size_t>(m.point)] < 2 &&
-                              block.points[static_cast<std::size_t>(m.point)].role == PointRole::kTie;
+                              block.points[static_cast<std::size_t>(m.point)].role != PointRole::kControl;
       const bool weak_image = per_image[static_cast<std::size_t>(m.image)] < 3 && config.use_tie_points;
       if (weak_point || weak_image) {
         meas_on[k] = false;
@@ -524,7 +748,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   }
   int removed_points = 0, weak_images = 0;
   for (std::size_t p = 0; p < np; ++p)
-    if (used_point(block.points[p]) && block.points[p].role == PointRole::kTie && rays[p] < 2) ++removed_points;
+    if (used_point(block.points[p]) && block.points[p].role != PointRole::kControl && rays[p] < 2) ++removed_points;
   for (std::size_t i = 0; i < ni; ++i)
     if (per_image[i] < 3 && config.use_tie_points) ++weak_images;
   if (removed_points > 0)
@@ -536,17 +760,23 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   int gcp_usable = 0;
   for (std::size_t p = 0; p < np; ++p)
     if (block.points[p].role == PointRole::kControl && config.use_control_points) ++gcp_usable;
+  auto pos_mode = [&](const AerialObservation& a) { return detail::effective_control(a.position_control, config.position); };
+  auto att_mode = [&](const AerialObservation& a) { return detail::effective_control(a.attitude_control, config.attitude); };
   int abs_pos = 0;
-  for (const auto& a : block.aerial) abs_pos += a.has_position ? 1 : 0;
-  const bool abs_control = config.position == ControlMode::kAbsolute && abs_pos >= 3;
-  if (gcp_usable < 3 && !abs_control)
-    return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + core::to_text(gcp_usable) +
-                                        " control points and no absolute position control; add >= 3 GCPs or "
-                                        "absolute GNSS positions (datum: 3 translations, 3 rotations, scale)");
+  for (const auto& a : block.aerial) abs_pos += a.has_position && pos_mode(a) == ControlMode::kAbsolute ? 1 : 0;
+  // The datum: >= 3 GCPs or >= 3 absolute GNSS positions define it in every practical geometry; any
+  // other configuration (relative position control with 1 GCP, Tab. 7.8; user groups) is decided by
+  // the rank of the normal equations before solving (solve::datum_report), which names what is free.
+  // Without any GCP, absolute position or user group the translations are free for sure.
+  const bool datum_sure = gcp_usable >= 3 || abs_pos >= 3;
+  if (gcp_usable == 0 && abs_pos == 0 && config.user_groups.empty() && !config.before_solve)
+    return core::Status::rank_deficient("orient(" + config.name + "): no datum — no control points and no absolute "
+                                        "position control: the 3 translations are free; add GCPs or absolute GNSS "
+                                        "positions (datum: 3 translations, 3 rotations, scale)");
 
   // Parameter storage (stable addresses).
   std::vector<V3> x0(ni), w(ni), X(np);
-  std::vector<std::array<double, 8>> io(block.cameras.size());
+  std::vector<std::vector<double>> io(block.cameras.size());
   for (std::size_t i = 0; i < ni; ++i) {
     x0[i] = detail::to_arr(block.images[i].x0_in_m);
     w[i] = detail::to_arr(block.images[i].w_m_from_c);
@@ -625,15 +855,15 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     if (!meas_on[k]) continue;
     const auto& m = block.measurements[k];
     if (!point_on[static_cast<std::size_t>(m.point)]) continue;
-    observation::ImagePointBrown o;
-    o.measured_mm = {m.xy_mm.x(), m.xy_mm.y()};
     const auto i = static_cast<std::size_t>(m.image);
     const auto cam = static_cast<std::size_t>(block.images[i].camera);
-    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}}, o,
-                                    Sig2::Constant(m.sigma_mm), x0[i].data(), w[i].data(),
-                                      X[static_cast<std::size_t>(m.point)].data(), io[cam].data());
-        !s.ok())
-      return s;
+    // the camera's model picks the observation type (closed variant, camera_model.hpp)
+    core::Status s = visit_camera_model(block.cameras[cam].model, [&](auto traits) {
+      return detail::add_tagged(problem, tags, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}},
+                                decltype(traits)::make(m.xy), Sig2::Constant(m.sigma), x0[i].data(), w[i].data(),
+                                X[static_cast<std::size_t>(m.point)].data(), io[cam].data());
+    });
+    if (!s.ok()) return s;
   }
   for (std::size_t p = 0; p < np; ++p) {
     if (!point_on[p] || block.points[p].role != PointRole::kControl) continue;
@@ -674,7 +904,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     const int ik = static_cast<int>(k);
     const auto i = static_cast<std::size_t>(a.image);
     const std::size_t strip = static_cast<std::size_t>(std::max(0, block.images[i].strip));
-    if (config.position == ControlMode::kAbsolute && a.has_position) {
+    if (pos_mode(a) == ControlMode::kAbsolute && a.has_position) {
       if (config.estimate_delay && config.use_velocity && a.has_velocity) {
         observation::SpatioTemporalPosition o;
         o.observed_in_m = detail::to_arr(a.position_in_m);
@@ -708,7 +938,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
           return s;
       }
     }
-    if (config.attitude == ControlMode::kAbsolute && a.has_attitude) {
+    if (att_mode(a) == ControlMode::kAbsolute && a.has_attitude) {
       const Eigen::Matrix3d obs_aligned = a.m_from_b * M.transpose();  // R_b^m M^T = R_c^m exp(delta)
       if (config.estimate_delay && config.use_angular_rate && a.has_angular_rate) {
         observation::SpatioTemporalAttitude o;
@@ -729,7 +959,10 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     }
   }
   // Relative control between consecutive events of a strip.
-  if (config.position == ControlMode::kRelative || config.attitude == ControlMode::kRelative) {
+  bool any_relative = false;
+  for (const auto& a : block.aerial)
+    any_relative = any_relative || pos_mode(a) == ControlMode::kRelative || att_mode(a) == ControlMode::kRelative;
+  if (any_relative) {
     std::vector<std::size_t> order(block.aerial.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     auto time_of = [&](std::size_t k) { return block.images[static_cast<std::size_t>(block.aerial[k].image)].time_s; };
@@ -749,7 +982,9 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       const double sep = time_of(order[q]) - time_of(order[q - 1]);
       if (!(sep > 0) || sep > config.max_pair_separation_s) continue;
       const std::size_t ka = order[q - 1], kb = order[q];
-      if (config.position == ControlMode::kRelative && a.has_position && b.has_position && config.estimate_delay &&
+      const bool rel_pos = pos_mode(a) == ControlMode::kRelative && pos_mode(b) == ControlMode::kRelative;
+      const bool rel_att = att_mode(a) == ControlMode::kRelative && att_mode(b) == ControlMode::kRelative;
+      if (rel_pos && a.has_position && b.has_position && config.estimate_delay &&
           config.use_velocity && a.has_velocity && b.has_velocity) {
         // eq 4.8.1: dt is observed through the change of velocity between the two events
         if (auto s = add_velocity(ka); !s.ok()) return s;
@@ -764,7 +999,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
             !s.ok())
           return s;
         ++pairs;
-      } else if (config.position == ControlMode::kRelative && a.has_position && b.has_position) {
+      } else if (rel_pos && a.has_position && b.has_position) {
         observation::RelativePosition o;
         o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
         const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
@@ -776,7 +1011,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
           return s;
         ++pairs;
       }
-      if (config.attitude == ControlMode::kRelative && a.has_attitude && b.has_attitude) {
+      if (rel_att && a.has_attitude && b.has_attitude) {
         const bool with_rates = config.estimate_delay && config.use_angular_rate && a.has_angular_rate && b.has_angular_rate;
         const auto o = observation::RelativeAttitude::from_imu(detail::row_major(a.m_from_b), detail::row_major(b.m_from_b));
         Sig3 sg;
@@ -820,16 +1055,17 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   // Priors on IO (per free parameter with CameraIo::prior_sigma > 0), boresight and dt.
   for (std::size_t c = 0; c < block.cameras.size(); ++c) {
     if (problem.block_id(io[c].data()) < 0) continue;
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < block.cameras[c].num_params(); ++k) {
       const double sg = block.cameras[c].prior_sigma[static_cast<std::size_t>(k)];
       if (!block.cameras[c].free[static_cast<std::size_t>(k)] || !(sg > 0)) continue;
-      observation::ComponentPrior<8> pr;
-      pr.index = k;
-      pr.observed = io[c][static_cast<std::size_t>(k)];
-      if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, static_cast<int>(c), -1, -1, {}}, pr,
-                                      Eigen::Matrix<double, 1, 1>::Constant(sg), io[c].data());
-          !s.ok())
-        return s;
+      core::Status s = visit_camera_model(block.cameras[c].model, [&](auto traits) {
+        observation::ComponentPrior<decltype(traits)::kNumParams> pr;
+        pr.index = k;
+        pr.observed = io[c][static_cast<std::size_t>(k)];
+        return detail::add_tagged(problem, tags, {ObservationType::kPrior, static_cast<int>(c), -1, -1, {}}, pr,
+                                  Eigen::Matrix<double, 1, 1>::Constant(sg), io[c].data());
+      });
+      if (!s.ok()) return s;
     }
   }
   for (auto& bj : bore) {
@@ -849,13 +1085,56 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
         !s.ok())
       return s;
   }
+  // User-defined groups: the context hands out the unknowns' blocks (nullptr for those not in this
+  // adjustment) and tags their residuals with the group.
+  std::vector<double*> ctx_x0(ni), ctx_w(ni), ctx_points(np, nullptr), ctx_cams(block.cameras.size());
+  for (std::size_t i = 0; i < ni; ++i) {
+    ctx_x0[i] = x0[i].data();
+    ctx_w[i] = w[i].data();
+  }
+  for (std::size_t p = 0; p < np; ++p)
+    if (point_on[p]) ctx_points[p] = X[p].data();
+  for (std::size_t c = 0; c < block.cameras.size(); ++c) ctx_cams[c] = io[c].data();
+  std::vector<std::pair<int, double*>> ctx_bore;
+  for (std::size_t j = 0; j < bore.size(); ++j) ctx_bore.emplace_back(bore_sets[j], bore[j].data());
+  UserGroupContext context(problem, tags, block, ctx_x0, ctx_w, ctx_points, ctx_cams, lever.data(), ctx_bore, dt.data());
+  for (std::size_t g = 0; g < config.user_groups.size(); ++g) {
+    const UserGroup& ug = config.user_groups[g];
+    if (ug.name.empty() || !ug.add)
+      return core::Status::invalid_argument("orient(" + config.name + "): user group " + core::to_text(g) +
+                                            " needs a name and an add function");
+    context.begin_group(static_cast<int>(g), ug.name);
+    if (core::Status s = ug.add(context); !s.ok()) return s.with_context("orient(" + config.name + ")");
+    res.notes.push_back("user group '" + ug.name + "': " + core::to_text(context.added()) + " observations");
+  }
+  // A free parameter that no observation reaches would be silently ignored: an error instead.
+  {
+    auto unused = [&](bool wanted, const double* b, const char* setting, const char* why) -> core::Status {
+      if (!wanted || problem.block_id(b) >= 0) return {};
+      return core::Status::invalid_argument("orient(" + config.name + "): config." + setting + " = true but " + why);
+    };
+    if (auto s = unused(config.free_lever_arm, lever.data(), "free_lever_arm",
+                        "no GNSS position observation enters (position control none, or no image has a position)");
+        !s.ok())
+      return s;
+    bool any_bore = false;
+    for (const auto& bj : bore) any_bore = any_bore || problem.block_id(bj.data()) >= 0;
+    if (config.free_boresight && !any_bore)
+      return core::Status::invalid_argument("orient(" + config.name + "): config.free_boresight = true but no observation "
+                                            "reaches the boresight (absolute attitude control, or relative attitude with "
+                                            "body rates and estimate_delay)");
+    if (auto s = unused(config.estimate_delay, dt.data(), "estimate_delay",
+                        "no spatio-temporal observation enters (no velocity / body rate at the events)");
+        !s.ok())
+      return s;
+  }
   // Fixed parameters.
   for (std::size_t c = 0; c < block.cameras.size(); ++c) {
     if (problem.block_id(io[c].data()) < 0) continue;
     std::vector<int> fixed;
-    for (int k = 0; k < 8; ++k)
+    for (int k = 0; k < block.cameras[c].num_params(); ++k)
       if (!block.cameras[c].free[static_cast<std::size_t>(k)]) fixed.push_back(k);
-    if (fixed.size() == 8) {
+    if (fixed.size() == static_cast<std::size_t>(block.cameras[c].num_params())) {
       (void)problem.set_constant(io[c].data());
     } else {
       (void)problem.set_fixed_subset(io[c].data(), fixed);
@@ -868,8 +1147,41 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   for (auto& s : shift)
     if (problem.block_id(s.data()) >= 0 && !use_shift) (void)problem.set_constant(s.data());
   for (std::size_t p = 0; p < np; ++p)
-    if (problem.block_id(X[p].data()) >= 0) (void)problem.set_elimination(X[p].data(), solve::Elimination::kEliminate);
+    if (problem.block_id(X[p].data()) >= 0)
+      (void)problem.set_elimination(X[p].data(), context.keeps_point(X[p].data()) ? solve::Elimination::kKeep
+                                                                                   : solve::Elimination::kEliminate);
 
+  if (config.before_solve)
+    if (core::Status s = config.before_solve(problem, context); !s.ok()) return s.with_context("orient(" + config.name + "): before_solve");
+  if (!datum_sure) {  // decided by the rank of the normal equations, naming what is free
+    solve::DatumReport dr = solve::datum_report(problem, detail::backend_threads(backend));
+    if (!dr.status.ok()) {
+      if (dr.status.code() != core::StatusCode::kRankDeficient) return dr.status.with_context("orient(" + config.name + ")");
+      std::string names;
+      for (std::size_t q = 0; q < dr.free_blocks.size() && q < 6; ++q) {
+        const double* d = problem.parameter_block(dr.free_blocks[q]).data;
+        std::string n = "parameter block #" + core::to_text(dr.free_blocks[q]);
+        for (std::size_t i = 0; i < ni; ++i) {
+          if (d == x0[i].data()) n = "projection centre of image '" + block.images[i].id + "'";
+          if (d == w[i].data()) n = "attitude of image '" + block.images[i].id + "'";
+        }
+        for (std::size_t pp = 0; pp < np; ++pp)
+          if (d == X[pp].data()) n = "point '" + block.points[pp].id + "'";
+        if (d == lever.data()) n = "lever-arm";
+        if (d == dt.data()) n = "delay dt";
+        for (std::size_t c = 0; c < io.size(); ++c)
+          if (d == io[c].data()) n = "camera '" + block.cameras[c].id + "'";
+        for (std::size_t j = 0; j < bore.size(); ++j)
+          if (d == bore[j].data()) n = "boresight of navigation set " + core::to_text(bore_sets[j]);
+        names += (q ? ", " : "") + n;
+      }
+      return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + core::to_text(gcp_usable) +
+                                          " control points, " + core::to_text(abs_pos) +
+                                          " absolute GNSS positions and the other observations leave unknowns free "
+                                          "(the datum: 3 translations, 3 rotations, scale); free mainly: " + names +
+                                          ". Solver: " + dr.status.message());
+    }
+  }
   solve::Statistics stats;
   bool have_stats = false;
   if (config.data_snooping) {
@@ -885,6 +1197,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       const detail::ResidualTag& t = tags[static_cast<std::size_t>(rj.residual)];
       RejectedObservation r;
       r.type = t.type;
+      r.group = t.type == ObservationType::kUser ? config.user_groups[static_cast<std::size_t>(t.user_group)].name
+                                                 : std::string(to_string(t.type));
       r.index = t.index;
       if (t.image >= 0) r.image = block.images[static_cast<std::size_t>(t.image)].id;
       if (t.point >= 0) r.point = block.points[static_cast<std::size_t>(t.point)].id;
@@ -915,7 +1229,7 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       res.notes.push_back("redundancy numbers not computed: " + st.status().message());
     }
   }
-  detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, res);
+  detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, config, res);
   if (config.covariance) {
     const auto t_cov = std::chrono::steady_clock::now();
     core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,

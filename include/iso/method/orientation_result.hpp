@@ -51,7 +51,7 @@ struct CheckPointResidual {
 
 /// Observation types of an orientation (one residual block each).
 enum class ObservationType {
-  kImagePoint,            ///< collinearity, 2 components x, y (mm)
+  kImagePoint,            ///< collinearity, 2 components x, y (the camera model's image unit: mm or px)
   kControlPoint,          ///< GCP coordinates, 3 components X, Y, Z (m)
   kAbsolutePosition,      ///< GNSS antenna position, eq 4.5.1 (m)
   kAbsoluteAttitude,      ///< IMU attitude, eq 4.5.2 (rad, camera-aligned body axes)
@@ -64,6 +64,7 @@ enum class ObservationType {
   kVelocity,              ///< velocity pseudo-observation (m/s)
   kAngularRate,           ///< body-rate pseudo-observation (rad/s)
   kPrior,                 ///< parameter priors (lever-arm, IO): units of the parameter
+  kUser,                  ///< a user-defined group (`OrientationConfig::user_groups`), reported by its name
 };
 
 inline const char* to_string(ObservationType t) {
@@ -81,6 +82,7 @@ inline const char* to_string(ObservationType t) {
     case ObservationType::kVelocity: return "velocity";
     case ObservationType::kAngularRate: return "angular_rate";
     case ObservationType::kPrior: return "prior";
+    case ObservationType::kUser: return "user";
   }
   return "unknown";
 }
@@ -88,7 +90,7 @@ inline const char* to_string(ObservationType t) {
 /// Unit of the residual components of a type ("mm", "m", "rad", "m/s", "rad/s", "" for priors).
 inline const char* unit_of(ObservationType t) {
   switch (t) {
-    case ObservationType::kImagePoint: return "mm";
+    case ObservationType::kImagePoint: return "mm";  // or px: ObservationGroup::unit
     case ObservationType::kControlPoint:
     case ObservationType::kAbsolutePosition:
     case ObservationType::kRelativePosition:
@@ -100,7 +102,8 @@ inline const char* unit_of(ObservationType t) {
     case ObservationType::kRelativeSpatioTemporalAttitude: return "rad";
     case ObservationType::kVelocity: return "m/s";
     case ObservationType::kAngularRate: return "rad/s";
-    case ObservationType::kPrior: return "";
+    case ObservationType::kPrior:
+    case ObservationType::kUser: return "";
   }
   return "";
 }
@@ -109,18 +112,24 @@ inline const char* unit_of(ObservationType t) {
 /// adjustment (rejected ones excluded). Residual v = model - observation, in the type's unit.
 struct ObservationGroup {
   ObservationType type = ObservationType::kImagePoint;
+  /// The group's name in reports: `to_string(type)`, or the user-defined group's own name.
+  std::string name;
+  /// Unit of `rms`: `unit_of(type)`, but image points have one group per image unit ("mm" for the
+  /// thesis camera model, "px" for the computer-vision models).
+  std::string unit;
   int count = 0;                  ///< residual blocks (observations) of this type
-  Eigen::VectorXd rms;            ///< per component, in `unit_of(type)` (x, y for images; X, Y, Z otherwise)
+  Eigen::VectorXd rms;            ///< per component, in `unit` (x, y for images; X, Y, Z otherwise)
   double rms_normalised = 0.0;    ///< RMS of the whitened residuals v_i / sigma_i (unitless)
   double redundancy_sum = 0.0;    ///< sum of the redundancy numbers r_i (0 when not computed)
 };
 
 /// One estimated (or fixed) scalar parameter. `name` follows the report convention: SI units unless
-/// the suffix says otherwise, e.g. `c_mm`, `x0_mm`, `K1`, `lever_arm_x_m`, `boresight_omega_rad`
+/// the suffix says otherwise, e.g. `c_mm`, `x0_mm`, `K1`, `fx` (px), `lever_arm_x_m`, `boresight_dx_rad`
+/// (component x of the angle-axis misalignment delta in c, R_b^c = exp([delta]x) M; not omega)
 /// (small rotation about the camera x axis, ~ the omega misalignment), `delay_s`,
 /// `gnss_shift_strip3_z_m`. With several cameras the IO names are prefixed by the camera id and '/'.
 /// With several navigation sets (redundant IMUs, not `shared_boresight`) the boresight names are
-/// prefixed by `imu<set>/` (e.g. `imu1/boresight_kappa_rad`; a lone set 0 keeps the plain names).
+/// prefixed by `imu<set>/` (e.g. `imu1/boresight_dz_rad`; a lone set 0 keeps the plain names).
 /// The EO of `OrientationConfig::correlated_images` adds `<image id>/X0_m`, `/Y0_m`, `/Z0_m`,
 /// `/omega_rad`, `/phi_rad`, `/kappa_rad`: the omega-phi-kappa angles of R_c^m (eq 4.2.2), whose
 /// sigmas and correlations are propagated from the tangent covariance through
@@ -130,6 +139,9 @@ struct ParameterEstimate {
   double value = 0.0;
   double sigma = 0.0;  ///< a-posteriori; 0 for fixed parameters or when covariances were not computed
   bool free = false;
+  /// Unit of `value` and `sigma` (SI or the camera model's own): reports convert by it, never by
+  /// the name.
+  ParameterUnit unit = ParameterUnit::kNone;
 };
 
 /// A correlation |rho| above the configured threshold between two named parameters.
@@ -147,6 +159,7 @@ struct RejectedObservation {
   int component = 0;  ///< component with the largest |w|
   double w = 0.0;     ///< normalised residual when rejected
   int cycle = 0;      ///< adjustment cycle (1-based)
+  std::string group = {};  ///< the group's report name (`ObservationGroup::name`)
 };
 
 /// A-posteriori precision of the adjusted EO of one image (zero when the EO was not estimated).
@@ -183,9 +196,10 @@ struct OrientationResult {
   std::vector<ParameterEstimate> parameters;   ///< IO, lever-arm, boresight(s), delay, GNSS shifts, named EO
   std::vector<Correlation> correlations;       ///< |rho| >= threshold among `parameters`
   std::vector<RejectedObservation> rejected;   ///< data snooping
-  /// Image residuals (model - measured, mm) aligned with `adjusted.measurements`; NaN when the
-  /// measurement did not enter (check point, excluded, rejected).
-  std::vector<Eigen::Vector2d> image_residuals_mm;
+  /// Image residuals (model - measured, in the image unit of the measurement's camera: mm or px)
+  /// aligned with `adjusted.measurements`; NaN when the measurement did not enter (check point,
+  /// excluded, rejected).
+  std::vector<Eigen::Vector2d> image_residuals;
   /// GNSS position residuals (m) aligned with `adjusted.aerial`; NaN when not used.
   std::vector<Eigen::Vector3d> position_residuals_m;
   /// Precision aligned with `adjusted.images` / `adjusted.points` (empty without covariances).

@@ -3,11 +3,13 @@
 /// Space resection of one image without exterior orientation (thesis §2.6 / §4.11: approximate EO
 /// of images that have no GNSS/IMU record): from >= 4 known object points measured in the image
 /// (control points at their surveyed coordinates, or points with an estimate), a closed-form start,
-/// then Gauss-Newton on the collinearity model (eq 4.2.1 + Brown 4.3.1, `observation::ImagePointBrown`)
-/// with the measurement sigmas as weights; IO and object points fixed.
+/// then Gauss-Newton on the camera's image model (eq 4.2.1 + Brown 4.3.1 for the thesis camera,
+/// `observation::ImagePoint<Model>` for the other models of `camera_model.hpp`) with the measurement
+/// sigmas as weights; IO and object points fixed.
 ///
 /// Start (no approximate EO needed). With the ideal image ray q_i = (x_i/c, y_i/c, -1) (reduced,
-/// Brown-corrected) and n_i = R^T (X_i - X0) = lambda_i q_i, lambda_i > 0:
+/// Brown-corrected; for the other models the unprojected ray in c scaled to z = -1,
+/// `ideal_ray_in_c`) and n_i = R^T (X_i - X0) = lambda_i q_i, lambda_i > 0:
 /// - DLT (11 parameters, H&Z §7.1): q_i x (P X_i) = 0 for P = [M | p] ~ [R^T | -R^T X0] (3x4) on
 ///   normalised object coordinates; R^T = orthonormal part of M / cbrt(det M) (SVD), X0 = -R p / mu.
 ///   Needs >= 6 points not on one plane.
@@ -36,13 +38,12 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "iso/camera/distortion/brown.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
 #include "iso/method/detail/nearest_rotation.hpp"
 #include "iso/lie/so3.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/image_block.hpp"
-#include "iso/observation/image_point.hpp"
 
 namespace iso::method {
 
@@ -62,7 +63,7 @@ struct ResectionResult {
   Eigen::Vector3d w_m_from_c = Eigen::Vector3d::Zero();  ///< angle-axis of R_c^m
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  ///< X0 (m), dw (rad)
   double sigma0 = 0.0;  ///< a-posteriori s0 (unitless, a-priori 1)
-  double rms_mm = 0.0;  ///< image residual RMS (per coordinate)
+  double rms = 0.0;     ///< image residual RMS (per coordinate, the camera's image unit: mm or px)
   int points = 0;
   int redundancy = 0;   ///< 2n - 6
   int iterations = 0;
@@ -91,8 +92,8 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
   if (im.camera < 0 || im.camera >= static_cast<int>(block.cameras.size()))
     return core::Status::invalid_argument(where + ": camera index " + core::to_text(im.camera) + " out of range");
   const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
-  const double c = cam.io[0];
-  if (!(c > 0)) return core::Status::invalid_argument(where + ": principal distance c_mm = " + core::to_text(c) + " must be > 0");
+  if (cam.model == CameraModel::kThesisBrown && !(cam.io[0] > 0))
+    return core::Status::invalid_argument(where + ": principal distance c_mm = " + core::to_text(cam.io[0]) + " must be > 0");
 
   std::vector<detail::ResectionObs> obs;
   for (const ImageMeasurement& m : block.measurements) {
@@ -106,11 +107,10 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
       x = p.x_in_m;
     else
       continue;
-    if (!x.allFinite() || !m.xy_mm.allFinite() || !(m.sigma_mm > 0)) continue;
-    const double red[2] = {m.xy_mm.x() - cam.io[1], m.xy_mm.y() - cam.io[2]};
-    double ideal[2];
-    if (!camera::distortion::Brown<>::closed_form(red, cam.io.data() + 3, ideal).ok()) continue;
-    obs.push_back({x, Eigen::Vector3d(ideal[0] / c, ideal[1] / c, -1.0), &m, m.point});
+    if (!x.allFinite() || !m.xy.allFinite() || !(m.sigma > 0)) continue;
+    Eigen::Vector3d q;
+    if (!ideal_ray_in_c(cam.model, cam.io.data(), m.xy, &q).ok()) continue;
+    obs.push_back({x, q, &m, m.point});
   }
   const int n = static_cast<int>(obs.size());
   if (n < 4)
@@ -238,15 +238,13 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     lie::so3_plus_jacobian(pw.data(), jr_inv);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Jri(jr_inv);
     for (const auto& o : obs) {
-      observation::ImagePointBrown ip;
-      ip.measured_mm = {o.m->xy_mm.x(), o.m->xy_mm.y()};
       double r[2], jx0[6], jw[6];
-      if (!ip.evaluate(px0.data(), pw.data(), o.x.data(), cam.io.data(), r, jac ? jx0 : nullptr, jac ? jw : nullptr,
-                       nullptr, nullptr)) {
+      if (!image_residual(cam.model, cam.io.data(), o.m->xy, px0.data(), pw.data(), o.x.data(), r, jac ? jx0 : nullptr,
+                          jac ? jw : nullptr, nullptr)) {
         *bad = block.points[static_cast<std::size_t>(o.point)].id;
         return false;
       }
-      const double wt = 1.0 / (o.m->sigma_mm * o.m->sigma_mm);
+      const double wt = 1.0 / (o.m->sigma * o.m->sigma);
       cost += wt * (r[0] * r[0] + r[1] * r[1]);
       ss_mm += r[0] * r[0] + r[1] * r[1];
       if (jac) {
@@ -304,7 +302,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
     return core::Status::not_converged(where + ": Gauss-Newton did not converge in " + core::to_text(opt.max_iterations) +
                                        " iterations");
   res.sigma0 = res.redundancy > 0 ? std::sqrt(cost / res.redundancy) : 0.0;
-  res.rms_mm = std::sqrt(ss_mm / (2.0 * n));
+  res.rms = std::sqrt(ss_mm / (2.0 * n));
   Eigen::FullPivLU<Mat6> lu(N);
   if (!lu.isInvertible()) return core::Status::rank_deficient(where + ": singular normal matrix at the solution");
   res.covariance = res.sigma0 * res.sigma0 * lu.inverse();

@@ -1,12 +1,12 @@
 #pragma once
 /// \file
-/// Step-wise self-calibration of the thesis camera model (Brown, `CameraIo`: c x0 y0 K1 K2 K3 P1 P2,
-/// eq 4.3.1) on a 3D target field, the procedure of the CR2 calibration (thesis §6.5.1, Tabs. 6.7,
+/// Step-wise self-calibration of a block camera of any model (`CameraIo`; the thesis Brown model
+/// c x0 y0 K1 K2 K3 P1 P2, eq 4.3.1, by default) on a 3D target field or an aerial block, the procedure of the CR2 calibration (thesis §6.5.1, Tabs. 6.7,
 /// 6.8, Figs. 6.16-6.17): "several processing cases were considered, each time including a new
 /// additional distortion parameter and analysing the observation residuals". Each step adds one
 /// group of parameters (e.g. {K3} or {P1, P2}) to the accepted set, re-adjusts the block and reports
 ///   - every IO estimate with its a-posteriori sigma and t = |estimate| / sigma,
-///   - the image residual RMS (x, y and the norm, mm) and its relative change against the accepted
+///   - the image residual RMS (x, y and the norm, in the camera's image unit: mm or px) and its relative change against the accepted
 ///     set, dRMS = (RMS_accepted - RMS_step) / RMS_accepted,
 ///   - the correlations |rho| >= threshold among the named parameters (as Tab. 6.8),
 ///   - the residuals against the radial distance from the principal point, binned: per bin the RMS
@@ -35,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -48,8 +49,12 @@ namespace iso::method {
 
 struct SelfCalibrationOptions {
   int camera = 0;                                  ///< index in block.cameras
-  std::vector<int> base{0, 1, 2};                  ///< CameraIo indices free from the start (c x0 y0)
-  std::vector<std::vector<int>> steps{{3}, {4}, {5}, {6, 7}};  ///< groups added in turn (K1, K2, K3, P1+P2)
+  /// Indices into the camera's parameters (`CameraIo::param_name`). Empty base and steps: the
+  /// model's defaults (`default_self_calibration_groups`): thesis c x0 y0, then K1, K2, K3, P1+P2;
+  /// opencv fx fy cx cy, then k1, k2, p1+p2, k3; kannala_brandt fx fy cx cy, then k1 .. k4;
+  /// pinhole fx fy cx cy; bal f, then k1, k2.
+  std::vector<int> base;                           ///< free from the start
+  std::vector<std::vector<int>> steps;             ///< groups added in turn
   double significance = 3.0;                       ///< keep only if max |estimate| / sigma >= this
   double min_relative_rms_decrease = 0.01;         ///< ... and the image RMS drops by at least this fraction
   double correlation_threshold = 0.8;              ///< report |rho| >= this
@@ -73,7 +78,7 @@ struct SelfCalibrationStep {
   double rms_x_mm = 0.0, rms_y_mm = 0.0, rms_mm = 0.0;  ///< image residuals, rms_mm = sqrt(mean |v|²)
   double relative_rms_decrease = 0.0;  ///< against the accepted set before this step
   double sigma0 = 0.0;
-  std::vector<ParameterEstimate> io;   ///< the 8 CameraIo parameters (sigma 0 when fixed)
+  std::vector<ParameterEstimate> io;   ///< every parameter of the camera (sigma 0 when fixed)
   std::vector<Correlation> correlations;
   std::vector<RadialResidualBin> radial;
 };
@@ -85,13 +90,29 @@ struct SelfCalibrationReport {
   OrientationResult result;                ///< the final adjustment (kept set)
 };
 
+/// The default groups of a model (see `SelfCalibrationOptions`): {base, steps}.
+inline std::pair<std::vector<int>, std::vector<std::vector<int>>> default_self_calibration_groups(CameraModel m) {
+  const int n = camera_model_info(m).num_params;
+  switch (m) {
+    case CameraModel::kThesisBrown: return {{0, 1, 2}, {{3}, {4}, {5}, {6, 7}}};
+    case CameraModel::kOpenCv: return {{n - 4, n - 3, n - 2, n - 1}, {{0}, {1}, {2, 3}, {4}}};
+    case CameraModel::kKannalaBrandt: return {{n - 4, n - 3, n - 2, n - 1}, {{0}, {1}, {2}, {3}}};
+    case CameraModel::kPinhole: return {{0, 1, 2, 3}, {}};
+    case CameraModel::kBal: return {{0}, {{1}, {2}}};
+  }
+  return {{}, {}};
+}
+
 namespace detail {
 
 template <class Lazy = void>
-std::string io_group_name(const std::vector<int>& idx) {
-  static constexpr std::array<const char*, 8> kShort{"c", "x0", "y0", "K1", "K2", "K3", "P1", "P2"};
+std::string io_group_name(const CameraIo& cam, const std::vector<int>& idx) {
   std::string s;
-  for (int i : idx) s += (s.empty() ? "" : "+") + std::string(kShort[static_cast<std::size_t>(i)]);
+  for (int i : idx) {
+    std::string n(cam.param_name(i));
+    if (n.size() > 3 && n.compare(n.size() - 3, 3, "_mm") == 0) n.resize(n.size() - 3);  // "c_mm" -> "c"
+    s += (s.empty() ? "" : "+") + n;
+  }
   return s;
 }
 
@@ -104,9 +125,9 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
   const bool multi = b.cameras.size() > 1;
   s.sigma0 = r.sigma0;
   s.io.clear();
-  for (std::size_t k = 0; k < 8; ++k) {
+  for (std::size_t k = 0; k < io.io.size(); ++k) {
     ParameterEstimate e;
-    e.name = (multi ? io.id + "/" : std::string()) + CameraIo::kNames[k];
+    e.name = (multi ? io.id + "/" : std::string()) + std::string(io.param_name(static_cast<int>(k)));
     e.value = io.io[k];
     e.free = io.free[k];
     for (const auto& p : r.parameters)
@@ -119,13 +140,13 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
   // residuals of this camera's measurements vs radius
   std::vector<std::pair<double, Eigen::Vector2d>> rv;
   double sx = 0, sy = 0, rmax = 0;
-  for (std::size_t i = 0; i < b.measurements.size() && i < r.image_residuals_mm.size(); ++i) {
+  for (std::size_t i = 0; i < b.measurements.size() && i < r.image_residuals.size(); ++i) {
     const ImageMeasurement& m = b.measurements[i];
-    if (b.images[static_cast<std::size_t>(m.image)].camera != cam || !r.image_residuals_mm[i].allFinite()) continue;
-    const Eigen::Vector2d d = m.xy_mm - Eigen::Vector2d(io.io[1], io.io[2]);
-    rv.emplace_back(d.norm(), r.image_residuals_mm[i]);
-    sx += r.image_residuals_mm[i].x() * r.image_residuals_mm[i].x();
-    sy += r.image_residuals_mm[i].y() * r.image_residuals_mm[i].y();
+    if (b.images[static_cast<std::size_t>(m.image)].camera != cam || !r.image_residuals[i].allFinite()) continue;
+    const Eigen::Vector2d d = m.xy - io.principal_point();
+    rv.emplace_back(d.norm(), r.image_residuals[i]);
+    sx += r.image_residuals[i].x() * r.image_residuals[i].x();
+    sy += r.image_residuals[i].y() * r.image_residuals[i].y();
     rmax = std::max(rmax, d.norm());
   }
   if (rv.empty())
@@ -142,16 +163,16 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
     s.radial[static_cast<std::size_t>(k)].r_max_mm = rmax * (k + 1) / nb;
   }
   // the points of one view of a target field are measured with their own centre; here: from x0 y0
-  for (std::size_t i = 0, j = 0; i < b.measurements.size() && i < r.image_residuals_mm.size(); ++i) {
+  for (std::size_t i = 0, j = 0; i < b.measurements.size() && i < r.image_residuals.size(); ++i) {
     const ImageMeasurement& m = b.measurements[i];
-    if (b.images[static_cast<std::size_t>(m.image)].camera != cam || !r.image_residuals_mm[i].allFinite()) continue;
+    if (b.images[static_cast<std::size_t>(m.image)].camera != cam || !r.image_residuals[i].allFinite()) continue;
     const double rad = rv[j].first;
     const Eigen::Vector2d v = rv[j].second;
     ++j;
     int k = rmax > 0 ? static_cast<int>(rad / rmax * nb) : 0;
     k = std::min(std::max(k, 0), nb - 1);
     RadialResidualBin& bin = s.radial[static_cast<std::size_t>(k)];
-    const Eigen::Vector2d d = m.xy_mm - Eigen::Vector2d(io.io[1], io.io[2]);
+    const Eigen::Vector2d d = m.xy - io.principal_point();
     bin.count += 1;
     bin.rms_mm += v.squaredNorm();
     bin.mean_radial_mm += rad > 0 ? v.dot(d) / rad : 0.0;
@@ -175,15 +196,22 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
   if (o.camera < 0 || o.camera >= static_cast<int>(block.cameras.size()))
     return core::Status::invalid_argument("self-calibration: camera index " + core::to_text(o.camera) +
                                           " outside [0, " + core::to_text(block.cameras.size()) + ")");
-  auto check = [](const std::vector<int>& g, const char* what) -> core::Status {
+  const CameraIo& cam_in = block.cameras[static_cast<std::size_t>(o.camera)];
+  std::vector<int> base_set = o.base;
+  std::vector<std::vector<int>> step_sets = o.steps;
+  if (base_set.empty() && step_sets.empty()) std::tie(base_set, step_sets) = default_self_calibration_groups(cam_in.model);
+  auto check = [&](const std::vector<int>& g, const char* what) -> core::Status {
     for (int i : g)
-      if (i < 0 || i >= 8)
-        return core::Status::invalid_argument(std::string("self-calibration: ") + what + " index " +
-                                              core::to_text(i) + " outside [0, 8) (c x0 y0 K1 K2 K3 P1 P2)");
+      if (i < 0 || i >= cam_in.num_params()) {
+        std::string names;
+        for (int k = 0; k < cam_in.num_params(); ++k) names += (k ? " " : "") + std::string(cam_in.param_name(k));
+        return core::Status::invalid_argument(std::string("self-calibration: ") + what + " index " + core::to_text(i) +
+                                              " outside [0, " + core::to_text(cam_in.num_params()) + ") (" + names + ")");
+      }
     return {};
   };
-  if (auto s = check(o.base, "base"); !s.ok()) return s;
-  for (const auto& g : o.steps) {
+  if (auto s = check(base_set, "base"); !s.ok()) return s;
+  for (const auto& g : step_sets) {
     if (g.empty()) return core::Status::invalid_argument("self-calibration: empty parameter group");
     if (auto s = check(g, "step"); !s.ok()) return s;
   }
@@ -192,19 +220,19 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
   const std::size_t cam = static_cast<std::size_t>(o.camera);
 
   SelfCalibrationReport rep;
-  std::vector<int> accepted = o.base;
+  std::vector<int> accepted = base_set;
   ImageBlock start = block;
   auto run = [&](const std::vector<int>& free) -> core::Result<OrientationResult> {
     ImageBlock b = start;
-    b.cameras[cam].free.fill(false);
+    b.cameras[cam].free.assign(b.cameras[cam].io.size(), false);
     for (int i : free) b.cameras[cam].free[static_cast<std::size_t>(i)] = true;
     return orient(static_cast<const ImageBlock&>(b), static_cast<const OrientationConfig&>(config));
   };
 
   auto base = run(accepted);
-  if (!base.ok()) return base.status().with_context("self-calibration, base set " + detail::io_group_name(accepted));
+  if (!base.ok()) return base.status().with_context("self-calibration, base set " + detail::io_group_name(cam_in, accepted));
   SelfCalibrationStep s0;
-  s0.added = detail::io_group_name(accepted);
+  s0.added = detail::io_group_name(cam_in, accepted);
   s0.tested = accepted;
   s0.kept = true;
   s0.reason = "base set";
@@ -213,15 +241,15 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
   OrientationResult current = std::move(*base);
   double current_rms = s0.rms_mm;
 
-  for (const auto& g : o.steps) {
+  for (const auto& g : step_sets) {
     std::vector<int> trial = accepted;
     for (int i : g)
       if (std::find(trial.begin(), trial.end(), i) == trial.end()) trial.push_back(i);
     start = current.adjusted;  // warm start from the accepted adjustment
     auto r = run(trial);
-    if (!r.ok()) return r.status().with_context("self-calibration, step " + detail::io_group_name(g));
+    if (!r.ok()) return r.status().with_context("self-calibration, step " + detail::io_group_name(cam_in, g));
     SelfCalibrationStep s;
-    s.added = detail::io_group_name(g);
+    s.added = detail::io_group_name(cam_in, g);
     s.tested = g;
     if (auto st = detail::fill_self_calibration_step(*r, o.camera, o, s); !st.ok()) return st;
     s.relative_rms_decrease = current_rms > 0 ? (current_rms - s.rms_mm) / current_rms : 0.0;

@@ -7,11 +7,15 @@
 ///   eq 4.3.1 on the measured reduced coordinates, in mm (camera::CollinearityBrown, the hand-fused
 ///   fast kernel), with analytic Jacobians for all four blocks.
 ///   Residual (2, mm) v = x0 - c N_x/N_z + dx(x_m - x0, y_m - y0) - x_m (and y), N = R_c^m^T (X - X0).
-/// - `ImagePoint<Model>`: any camera model of module camera (a stage with kIn = 3, kOut = 2, e.g.
-///   camera::OpenCvCamera, PhotogrammetricBrown), residual = Model.project(N, params) - measured, in the
-///   model's output units (pixels for the chains ending in a sensor or focal/centre stage).
-///   The camera frame c is the model's: photogrammetric models look along -z (y up), computer-vision
-///   models along +z (y down); w is m_from_c for that c.
+/// - `ImagePoint<Model>`: any camera model of module camera (a stage with kIn = 3, kOut = 2 that
+///   declares its `kAxes`, e.g. camera::OpenCvCamera, KannalaBrandtCamera, PhotogrammetricBrown),
+///   residual = Model.project(F N, params) - measured, in the model's output units (pixels for the
+///   chains ending in a sensor or focal/centre stage, mm for the photogrammetric ones).
+///   One camera frame for every model: w is m_from_c of the thesis camera frame c (x right, y up,
+///   looking along -z). A computer-vision model (kAxes = kComputerVision: +z forward, y down) sees
+///   the point in c rotated 180 deg about x, F = diag(1, -1, -1); for photogrammetric models F = I.
+///   Analytic Jacobians (`evaluate`) from the model's d_out_d_in / d_out_d_params and the rotation:
+///     d r/d X = J_in F R^T,  d r/d X0 = -d r/d X,  d r/d w = J_in F [N]x Jr(w),  d r/d params = J_par.
 /// Blocks, in order: X0 (3, m), w (SO3), X (3, m), camera parameters (Block<kNumParams>).
 /// A point behind the camera makes the observation "not evaluable" (returns false): the solver then
 /// rejects the step.
@@ -20,6 +24,8 @@
 #include <tuple>
 
 #include "iso/camera/collinearity_brown.hpp"
+#include "iso/camera/stage.hpp"
+#include "iso/core/status.hpp"
 #include "iso/core/parameter_block.hpp"
 #include "iso/lie/so3.hpp"
 
@@ -66,8 +72,12 @@ struct ImagePointBrown {
 template <class Model>
 struct ImagePoint {
   static_assert(Model::kIn == 3 && Model::kOut == 2, "ImagePoint needs a 3D -> 2D camera model");
+  static_assert(camera::kHasAxes<Model>,
+                "ImagePoint: the camera model must declare its camera axes (Model::kAxes, camera/stage.hpp)");
   static constexpr int kNumResiduals = 2;
   static constexpr int kNumParams = Model::kNumParams;
+  /// true: the model's frame is c rotated 180 deg about x (F = diag(1, -1, -1)).
+  static constexpr bool kFlip = Model::kAxes == camera::CameraAxes::kComputerVision;
   using Blocks = std::tuple<core::Block<3>, core::RotationBlock, core::Block<3>, core::Block<kNumParams>>;
 
   Model model{};
@@ -79,10 +89,70 @@ struct ImagePoint {
     const T wi[3] = {-w[0], -w[1], -w[2]};  // c_from_m
     T n[3];
     lie::so3_rotate(wi, d, n);
+    if constexpr (kFlip) {
+      n[1] = -n[1];
+      n[2] = -n[2];
+    }
     T out[2];
     if (!model.project(n, params, out).ok()) return false;
     r[0] = out[0] - T(measured[0]);
     r[1] = out[1] - T(measured[1]);
+    return true;
+  }
+
+  /// Residual and Jacobians (row-major, 2 x block size; any may be nullptr), see the file comment.
+  bool evaluate(const double* x0, const double* w, const double* point, const double* params, double* r,
+                double* d_r_d_x0, double* d_r_d_w, double* d_r_d_point, double* d_r_d_params) const {
+    double R[9];  // R_c^m, row-major
+    lie::so3_exp(w, R);
+    const double d[3] = {point[0] - x0[0], point[1] - x0[1], point[2] - x0[2]};
+    double n[3];  // N = R^T d in c
+    for (int i = 0; i < 3; ++i) n[i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2];
+    const double f1 = kFlip ? -1.0 : 1.0;  // F = diag(1, f1, f1)
+    const double nm[3] = {n[0], f1 * n[1], f1 * n[2]};
+    double out[2];
+    double ji[6];  // d out / d (F N), 2 x 3
+    const bool want_geo = d_r_d_x0 != nullptr || d_r_d_w != nullptr || d_r_d_point != nullptr;
+    core::Status st;
+    if (d_r_d_params != nullptr) {
+      if constexpr (kNumParams > 0) st = model.project(nm, params, out, ji, d_r_d_params);
+      else st = model.project(nm, params, out, ji);
+    } else if (want_geo) {
+      st = model.project(nm, params, out, ji);
+    } else {
+      st = model.project(nm, params, out);
+    }
+    if (!st.ok()) return false;
+    r[0] = out[0] - measured[0];
+    r[1] = out[1] - measured[1];
+    if (!want_geo) return true;
+    double jn[6];  // d out / d N = J_in F
+    for (int i = 0; i < 2; ++i) {
+      jn[3 * i] = ji[3 * i];
+      jn[3 * i + 1] = f1 * ji[3 * i + 1];
+      jn[3 * i + 2] = f1 * ji[3 * i + 2];
+    }
+    if (d_r_d_point != nullptr || d_r_d_x0 != nullptr) {
+      double jp[6];  // J_N R^T: (R^T)_{kj} = R_{jk}
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) jp[3 * i + j] = jn[3 * i] * R[3 * j] + jn[3 * i + 1] * R[3 * j + 1] + jn[3 * i + 2] * R[3 * j + 2];
+      for (int k = 0; k < 6; ++k) {
+        if (d_r_d_point != nullptr) d_r_d_point[k] = jp[k];
+        if (d_r_d_x0 != nullptr) d_r_d_x0[k] = -jp[k];
+      }
+    }
+    if (d_r_d_w != nullptr) {
+      // right perturbation R exp([e]x): N(e) = exp(-[e]x) N = N + [N]x e; then d e / d w = Jr(w)
+      const double sk[9] = {0, -n[2], n[1], n[2], 0, -n[0], -n[1], n[0], 0};
+      double je[6];
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) je[3 * i + j] = jn[3 * i] * sk[j] + jn[3 * i + 1] * sk[3 + j] + jn[3 * i + 2] * sk[6 + j];
+      double jr[9];
+      lie::so3_right_jacobian(w, jr);
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j)
+          d_r_d_w[3 * i + j] = je[3 * i] * jr[j] + je[3 * i + 1] * jr[3 + j] + je[3 * i + 2] * jr[6 + j];
+    }
     return true;
   }
 };

@@ -128,7 +128,7 @@ inline method::ImageBlock noisy_block(const method::ImageBlock& noise_free, std:
   std::normal_distribution<double> g(0.0, 1.0);
   auto n3 = [&]() { return Eigen::Vector3d(g(rng), g(rng), g(rng)); };
   method::ImageBlock b = noise_free;
-  for (auto& m : b.measurements) m.xy_mm += m.sigma_mm * Eigen::Vector2d(g(rng), g(rng));
+  for (auto& m : b.measurements) m.xy += m.sigma * Eigen::Vector2d(g(rng), g(rng));
   for (auto& p : b.points)
     if (p.role == method::PointRole::kControl) {
       p.reference_in_m += p.sigma_m.cwiseProduct(n3());

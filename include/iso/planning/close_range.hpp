@@ -52,7 +52,7 @@ inline core::Result<Mission> plan_orbits(const geodesy::LocalCartesian& frame, c
     return core::Status::invalid_argument("orbit: depression = " + num(o.depression) + " rad (must be in [0, pi/2))");
   if (core::Status s = detail::check_overlap("forward", o.forward_overlap); !s.ok()) return s;
   if (core::Status s = detail::check_overlap("side", o.side_overlap); !s.ok()) return s;
-  const bool standard = cam.mount == CameraMount::kStandard;
+  const bool standard = cam.mount == CameraMount::kNadirImageXRight;
   const double w = (standard ? cam.sensor_width() : cam.sensor_height()) * o.distance / cam.principal_distance;
   const double v = (standard ? cam.sensor_height() : cam.sensor_width()) * o.distance / cam.principal_distance;
   const double dz = v * (1 - o.side_overlap);

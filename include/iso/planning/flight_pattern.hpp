@@ -187,12 +187,14 @@ struct LinePlan {
   double height = 0;  // above the reference
 };
 
+/// R_c^m of a level nadir exposure flown along u: R_b^m M^T with the body b = (forward, right,
+/// down) in m and the nominal mounting M = frames::nominal_mounting(mount) (the block's
+/// convention, so the exposure is the EO of a block whose nominal_c_from_b is M).
 inline Eigen::Matrix3d nadir_attitude(const Eigen::Vector2d& u, CameraMount mount) {
-  const Eigen::Vector3d fwd(u.x(), u.y(), 0), right(u.y(), -u.x(), 0), up(0, 0, 1);
-  Eigen::Matrix3d r;
-  if (mount == CameraMount::kStandard) r << right, fwd, up;
-  else r << fwd, -right, up;
-  return r;
+  const Eigen::Vector3d fwd(u.x(), u.y(), 0), right(u.y(), -u.x(), 0), down(0, 0, -1);
+  Eigen::Matrix3d m_from_b;
+  m_from_b << fwd, right, down;  // columns
+  return m_from_b * frames::nominal_mounting(mount).matrix().transpose();
 }
 
 /// Lines (unordered, all flown along +u) covering `poly` at heading psi.

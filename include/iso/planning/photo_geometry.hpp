@@ -12,6 +12,7 @@
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
 #include "iso/core/units.hpp"
+#include "iso/frames/lever_arm.hpp"
 #include "iso/planning/detail/format.hpp"
 
 namespace iso::planning {
@@ -19,10 +20,14 @@ namespace iso::planning {
 /// Standard gravity [m/s^2] used by the turning radius.
 inline constexpr double kStandardGravity = 9.80665;
 
-/// How the sensor is mounted relative to the flight direction.
-/// - kStandard: image x (columns, sensor width) across track to the right, image y (up) forward.
-/// - kSideways: camera turned 90 deg about its axis: image x forward, image y to the left.
-enum class CameraMount { kStandard, kSideways };
+/// How the sensor is mounted relative to the flight direction: the library's one mounting
+/// convention (`frames::Mounting`, R_b^c = `frames::nominal_mounting(mount)`), so a planned
+/// exposure's attitude and a block's `SystemCalibration::nominal_c_from_b` agree:
+/// - kNadirImageXRight ("standard", planning's default: the long side across track): image x
+///   (columns, sensor width) across track to the right, image y (up) forward.
+/// - kNadirImageXForward ("sideways" for planning, the block's and the simulator's default):
+///   image x forward, image y to the left.
+using CameraMount = frames::Mounting;
 
 /// An ideal (distortion-free) frame camera for planning: principal distance c and square pixels of
 /// size p, principal point at the sensor centre, and its triggering/exposure limits.
@@ -33,7 +38,7 @@ struct FrameCamera {
   int height_px = 0;                  ///< rows (image y)
   double min_trigger_interval = 0;    ///< shortest time between two exposures [s] (0: no limit)
   double exposure_time = 0;           ///< shutter time epsilon [s] (for blur; 0: unknown)
-  CameraMount mount = CameraMount::kStandard;
+  CameraMount mount = CameraMount::kNadirImageXRight;
 
   /// From the camera module's sensor geometry (square pixels) and c [mm].
   static FrameCamera from_sensor(const camera::Sensor& s, double c_mm) {
@@ -55,8 +60,8 @@ struct FrameCamera {
   double sensor_width() const { return width_px * pixel_size; }    ///< [m]
   double sensor_height() const { return height_px * pixel_size; }  ///< [m]
   /// Sensor extent across track / along track [m] for the mount.
-  double sensor_across() const { return mount == CameraMount::kStandard ? sensor_width() : sensor_height(); }
-  double sensor_along() const { return mount == CameraMount::kStandard ? sensor_height() : sensor_width(); }
+  double sensor_across() const { return mount == CameraMount::kNadirImageXRight ? sensor_width() : sensor_height(); }
+  double sensor_along() const { return mount == CameraMount::kNadirImageXRight ? sensor_height() : sensor_width(); }
 
   /// Valid: c > 0, p > 0, sizes > 0, interval and exposure >= 0 (all finite).
   core::Status check() const {

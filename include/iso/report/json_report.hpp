@@ -70,7 +70,8 @@ nlohmann::ordered_json to_json(const method::OrientationResult& r) {
   nlohmann::ordered_json groups = nlohmann::ordered_json::array();
   for (const auto& g : r.groups)
     groups.push_back({{"type", method::to_string(g.type)},
-                      {"unit", method::unit_of(g.type)},
+                      {"name", g.name.empty() ? std::string(method::to_string(g.type)) : g.name},
+                      {"unit", g.unit},
                       {"count", g.count},
                       {"rms", array(g.rms)},
                       {"rms_normalised", number(g.rms_normalised)},
@@ -93,7 +94,8 @@ nlohmann::ordered_json to_json(const method::OrientationResult& r) {
 
   nlohmann::ordered_json params = nlohmann::ordered_json::object();
   for (const auto& p : r.parameters)
-    params[p.name] = {{"value", number(p.value)}, {"sigma", number(p.sigma)}, {"free", p.free}};
+    params[p.name] = {{"value", number(p.value)}, {"sigma", number(p.sigma)}, {"free", p.free},
+                      {"unit", std::string(method::to_string(p.unit))}};
   j["parameters"] = params;
 
   nlohmann::ordered_json corr = nlohmann::ordered_json::array();
@@ -103,6 +105,7 @@ nlohmann::ordered_json to_json(const method::OrientationResult& r) {
   nlohmann::ordered_json rej = nlohmann::ordered_json::array();
   for (const auto& x : r.rejected)
     rej.push_back({{"type", method::to_string(x.type)},
+                   {"group", x.group.empty() ? std::string(method::to_string(x.type)) : x.group},
                    {"index", x.index},
                    {"image", x.image},
                    {"point", x.point},

@@ -107,8 +107,22 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
                                           (o.image >= 0 ? "image '" + b.images[static_cast<std::size_t>(o.image)].id + "'"
                                                         : "camera " + core::to_text(camera)));
   const auto& cam = b.cameras[static_cast<std::size_t>(camera)];
+  // px cameras (computer-vision models): columns right, rows down, drawn upright (y = -row)
+  const bool px = cam.info().pixels();
+  auto pos = [&](const Eigen::Vector2d& v) { return px ? Eigen::Vector2d(v.x(), -v.y()) : v; };
   PlotFrame f = detail::inset_frame(o.plot);
-  if (cam.width_mm > 0 && cam.height_mm > 0) {
+  if (px && cam.width_px > 0 && cam.height_px > 0) {
+    f.x_min = 0;
+    f.x_max = cam.width_px;
+    f.y_min = -cam.height_px;
+    f.y_max = 0;
+    if (cam.model == method::CameraModel::kBal) {  // BAL: pixels from the centre, y up
+      f.x_min = -0.5 * cam.width_px;
+      f.x_max = 0.5 * cam.width_px;
+      f.y_min = -0.5 * cam.height_px;
+      f.y_max = 0.5 * cam.height_px;
+    }
+  } else if (!px && cam.width_mm > 0 && cam.height_mm > 0) {
     f.x_min = -0.5 * cam.width_mm;
     f.x_max = 0.5 * cam.width_mm;
     f.y_min = -0.5 * cam.height_mm;
@@ -117,15 +131,16 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
     f.x_min = f.y_min = 1e300;
     f.x_max = f.y_max = -1e300;
     for (const auto& p : res) {
-      f.x_min = std::min(f.x_min, p.xy_mm.x());
-      f.x_max = std::max(f.x_max, p.xy_mm.x());
-      f.y_min = std::min(f.y_min, p.xy_mm.y());
-      f.y_max = std::max(f.y_max, p.xy_mm.y());
+      const Eigen::Vector2d q = pos(p.xy);
+      f.x_min = std::min(f.x_min, q.x());
+      f.x_max = std::max(f.x_max, q.x());
+      f.y_min = std::min(f.y_min, q.y());
+      f.y_max = std::max(f.y_max, q.y());
     }
   }
   f = f.equal_aspect();
   double sum2 = 0;
-  for (const auto& p : res) sum2 += p.v_mm.squaredNorm();
+  for (const auto& p : res) sum2 += p.v.squaredNorm();
   const double rms_len = std::sqrt(sum2 / static_cast<double>(res.size()));
   double scale = o.scale;
   if (!(scale > 0)) scale = rms_len > 0 ? nice_number(0.04 * (f.x_max - f.x_min) / rms_len, false) : 1.0;
@@ -133,18 +148,19 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
   SvgDocument doc(o.plot.width_px, o.plot.height_px);
   const std::string what = o.image >= 0 ? "image " + b.images[static_cast<std::size_t>(o.image)].id
                                         : "all images of camera " + (cam.id.empty() ? core::to_text(camera) : cam.id);
-  draw_axes(doc, f, "x [mm]", "y [mm]",
+  draw_axes(doc, f, px ? "column [px]" : "x [mm]", px ? "-row [px]" : "y [mm]",
             o.plot.title.empty()
-                ? detail::fmt("Image residuals, %s (n = %zu, RMS %.2f µm)", what.c_str(), res.size(), 1e3 * rms_len)
+                ? (px ? detail::fmt("Image residuals, %s (n = %zu, RMS %.2f px)", what.c_str(), res.size(), rms_len)
+                      : detail::fmt("Image residuals, %s (n = %zu, RMS %.2f µm)", what.c_str(), res.size(), 1e3 * rms_len))
                 : o.plot.title);
-  if (cam.width_mm > 0 && cam.height_mm > 0)
+  if (!px && cam.width_mm > 0 && cam.height_mm > 0)
     doc.rect(f.px(-0.5 * cam.width_mm), f.py(0.5 * cam.height_mm), cam.width_mm * f.x_scale(),
              cam.height_mm * f.y_scale(), Style{"#888888", 1.0, {}, 1.0});
   const Style vec{"#d62728", 1.0, {}, 1.0};
   doc.begin_group("residuals");
   for (const auto& p : res) {
-    const double x = f.px(p.xy_mm.x()), y = f.py(p.xy_mm.y());
-    doc.arrow(x, y, f.px(p.xy_mm.x() + scale * p.v_mm.x()), f.py(p.xy_mm.y() + scale * p.v_mm.y()), vec, 4.0);
+    const Eigen::Vector2d q = pos(p.xy), e = pos(p.xy + scale * p.v);
+    doc.arrow(f.px(q.x()), f.py(q.y()), f.px(e.x()), f.py(e.y()), vec, 4.0);
   }
   doc.end_group();
   // scale arrow under the frame
@@ -153,7 +169,7 @@ core::Result<std::string> image_residual_plot(const method::OrientationResult& r
   doc.begin_group("scale");
   doc.arrow(f.left_px, y, f.left_px + len_mm * scale * f.x_scale(), y, vec, 6.0);
   doc.text(f.left_px + len_mm * scale * f.x_scale() + 8, y + 4,
-           detail::length_label_mm(len_mm) + " (" + detail::scale_label(scale) + ")", 11);
+           (px ? detail::fmt("%g px", len_mm) : detail::length_label_mm(len_mm)) + " (" + detail::scale_label(scale) + ")", 11);
   doc.end_group();
   return doc.str();
 }
@@ -170,8 +186,8 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
   if (res.empty()) return core::Status::invalid_argument("radial_residual_plot: no finite image residuals");
   double rmax = 0, vmax = 0;
   for (const auto& p : res) {
-    rmax = std::max(rmax, p.radial_distance_mm);
-    vmax = std::max({vmax, std::abs(p.v_radial_mm), std::abs(p.v_tangential_mm)});
+    rmax = std::max(rmax, p.radial_distance);
+    vmax = std::max({vmax, std::abs(p.v_radial), std::abs(p.v_tangential)});
   }
   PlotFrame f = detail::inset_frame(o.plot);
   f.x_min = 0;
@@ -190,20 +206,20 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
   const Style rad{"#1f77b4", 0.5, "#1f77b4", 0.5}, tan{"#ff7f0e", 0.5, "#ff7f0e", 0.5};
   doc.begin_group("radial");
   for (std::size_t k = 0; k < res.size(); k += stride)
-    doc.circle(f.px(res[k].radial_distance_mm), f.py(1e3 * res[k].v_radial_mm), 1.5, rad);
+    doc.circle(f.px(res[k].radial_distance), f.py(1e3 * res[k].v_radial), 1.5, rad);
   doc.end_group();
   doc.begin_group("tangential");
   for (std::size_t k = 0; k < res.size(); k += stride)
-    doc.circle(f.px(res[k].radial_distance_mm), f.py(1e3 * res[k].v_tangential_mm), 1.5, tan);
+    doc.circle(f.px(res[k].radial_distance), f.py(1e3 * res[k].v_tangential), 1.5, tan);
   doc.end_group();
   // mean per bin
   const int nb = std::max(1, o.bins);
   std::vector<double> sr(static_cast<std::size_t>(nb), 0), st(static_cast<std::size_t>(nb), 0);
   std::vector<int> cnt(static_cast<std::size_t>(nb), 0);
   for (const auto& p : res) {
-    const int k = std::min(nb - 1, static_cast<int>(p.radial_distance_mm / f.x_max * nb));
-    sr[static_cast<std::size_t>(k)] += p.v_radial_mm;
-    st[static_cast<std::size_t>(k)] += p.v_tangential_mm;
+    const int k = std::min(nb - 1, static_cast<int>(p.radial_distance / f.x_max * nb));
+    sr[static_cast<std::size_t>(k)] += p.v_radial;
+    st[static_cast<std::size_t>(k)] += p.v_tangential;
     ++cnt[static_cast<std::size_t>(k)];
   }
   std::vector<Eigen::Vector2d> lr, lt;

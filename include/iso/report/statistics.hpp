@@ -94,7 +94,7 @@ template <class Lazy = void>
 ImageResidualStats image_residual_stats(const method::OrientationResult& r) {
   ImageResidualStats s;
   Eigen::Vector2d sum2 = Eigen::Vector2d::Zero();
-  for (const auto& v : r.image_residuals_mm) {
+  for (const auto& v : r.image_residuals) {
     if (!v.allFinite()) continue;
     sum2 += v.cwiseProduct(v);
     s.max_abs_mm = s.max_abs_mm.cwiseMax(v.cwiseAbs());
@@ -106,16 +106,18 @@ ImageResidualStats image_residual_stats(const method::OrientationResult& r) {
 
 /// One image residual placed on the sensor: measured position (mm, c'), residual (mm), radial
 /// distance from the principal point (x0, y0) of the camera and the radial / tangential components
-/// (v_r = v . u, v_t = v . (-u_y, u_x), u = (xy - x0y0) / |xy - x0y0|).
+/// (v_r = v . u, v_t = v . (-u_y, u_x), u = (xy - x0y0) / |xy - x0y0|). Lengths are in the image
+/// unit of the camera (`CameraIo::image_unit()`): mm in c' for the thesis model, px about the
+/// principal point (cx, cy) for the computer-vision models.
 struct PlacedResidual {
   int measurement = -1;
   int image = -1;
   int camera = -1;
-  Eigen::Vector2d xy_mm = Eigen::Vector2d::Zero();
-  Eigen::Vector2d v_mm = Eigen::Vector2d::Zero();
-  double radial_distance_mm = 0.0;
-  double v_radial_mm = 0.0;
-  double v_tangential_mm = 0.0;
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  double radial_distance = 0.0;
+  double v_radial = 0.0;
+  double v_tangential = 0.0;
 };
 
 /// The finite image residuals with their sensor positions; `image` >= 0 keeps one image,
@@ -125,9 +127,9 @@ std::vector<PlacedResidual> placed_image_residuals(const method::OrientationResu
                                                           int camera = -1) {
   std::vector<PlacedResidual> out;
   const auto& b = r.adjusted;
-  const std::size_t n = std::min(r.image_residuals_mm.size(), b.measurements.size());
+  const std::size_t n = std::min(r.image_residuals.size(), b.measurements.size());
   for (std::size_t k = 0; k < n; ++k) {
-    const auto& v = r.image_residuals_mm[k];
+    const auto& v = r.image_residuals[k];
     if (!v.allFinite()) continue;
     const auto& m = b.measurements[k];
     if (m.image < 0 || static_cast<std::size_t>(m.image) >= b.images.size()) continue;
@@ -138,17 +140,17 @@ std::vector<PlacedResidual> placed_image_residuals(const method::OrientationResu
     p.measurement = static_cast<int>(k);
     p.image = m.image;
     p.camera = cam;
-    p.xy_mm = m.xy_mm;
-    p.v_mm = v;
+    p.xy = m.xy;
+    p.v = v;
     Eigen::Vector2d pp = Eigen::Vector2d::Zero();
     if (cam >= 0 && static_cast<std::size_t>(cam) < b.cameras.size())
-      pp = Eigen::Vector2d(b.cameras[static_cast<std::size_t>(cam)].io[1], b.cameras[static_cast<std::size_t>(cam)].io[2]);
-    const Eigen::Vector2d d = m.xy_mm - pp;
-    p.radial_distance_mm = d.norm();
-    if (p.radial_distance_mm > 0) {
-      const Eigen::Vector2d u = d / p.radial_distance_mm;
-      p.v_radial_mm = v.dot(u);
-      p.v_tangential_mm = -v.x() * u.y() + v.y() * u.x();
+      pp = b.cameras[static_cast<std::size_t>(cam)].principal_point();
+    const Eigen::Vector2d d = m.xy - pp;
+    p.radial_distance = d.norm();
+    if (p.radial_distance > 0) {
+      const Eigen::Vector2d u = d / p.radial_distance;
+      p.v_radial = v.dot(u);
+      p.v_tangential = -v.x() * u.y() + v.y() * u.x();
     }
     out.push_back(p);
   }

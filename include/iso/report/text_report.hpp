@@ -48,9 +48,10 @@ struct TextReportOptions {
   bool show_fixed_parameters = false;  ///< false: fixed parameters in one line "fixed: name = value, ..."
 };
 
-/// "1.2345 ± 0.0012"-style strings for a parameter: value and sigma in the display unit of the
-/// name's suffix (`_rad` -> deg, `_s` -> ms, `_mm` -> mm, `_m` -> m, otherwise unitless); decimals
-/// follow the sigma (2 significant digits), scientific notation for |value| < 1e-3.
+/// "1.2345 ± 0.0012"-style strings for a parameter: value and sigma in the display unit of its
+/// `ParameterEstimate::unit` (rad -> deg, s -> ms, m/s -> mm/s, the others as they are: m, mm, px,
+/// 1/mm^k, "-" for dimensionless); never from the name. Decimals follow the sigma (2 significant
+/// digits), scientific notation for |value| < 1e-3.
 struct ParameterDisplay {
   std::string value, sigma, unit;
 };
@@ -60,18 +61,21 @@ ParameterDisplay display_parameter(const method::ParameterEstimate& p) {
   constexpr double kPi = 3.14159265358979323846;
   double f = 1.0;
   ParameterDisplay d;
-  if (detail::ends_with(p.name, "_rad")) {
-    f = 180.0 / kPi;
-    d.unit = "deg";
-  } else if (detail::ends_with(p.name, "_s")) {
-    f = 1e3;
-    d.unit = "ms";
-  } else if (detail::ends_with(p.name, "_mm")) {
-    d.unit = "mm";
-  } else if (detail::ends_with(p.name, "_m")) {
-    d.unit = "m";
-  } else {
-    d.unit = "-";
+  switch (p.unit) {
+    case method::ParameterUnit::kRadian:
+      f = 180.0 / kPi;
+      d.unit = "deg";
+      break;
+    case method::ParameterUnit::kSecond:
+      f = 1e3;
+      d.unit = "ms";
+      break;
+    case method::ParameterUnit::kMetrePerSecond:
+      f = 1e3;
+      d.unit = "mm/s";
+      break;
+    default:
+      d.unit = std::string(method::to_string(p.unit));
   }
   const double v = p.value * f, s = p.sigma * f;
   const bool sci = (v != 0.0 && std::abs(v) < 1e-3) || std::abs(v) >= 1e6;
@@ -147,14 +151,19 @@ std::string text_report(const method::OrientationResult& r, const TextReportOpti
     for (const auto& g : r.groups) {
       std::string comps;
       for (Eigen::Index c = 0; c < g.rms.size(); ++c) comps += (c > 0 ? " / " : "") + fmt("%.4g", g.rms[c]);
-      t.rows.push_back({method::to_string(g.type), core::to_text(g.count), comps, method::unit_of(g.type),
+      t.rows.push_back({(g.name.empty() ? std::string(method::to_string(g.type)) : g.name), core::to_text(g.count), comps, g.unit,
                         fmt("%.3f", g.rms_normalised), fmt("%.1f", g.redundancy_sum)});
     }
     w.table(t);
     for (const auto& g : r.groups) {
       if (g.type == method::ObservationType::kImagePoint && g.rms.size() >= 2) {
-        std::string line = fmt("Image residuals RMS vx / vy = %.2f / %.2f µm", 1e3 * g.rms[0], 1e3 * g.rms[1]);
-        if (o.pixel_mm > 0) line += fmt(" = %.2f / %.2f px", g.rms[0] / o.pixel_mm, g.rms[1] / o.pixel_mm);
+        std::string line;
+        if (g.unit == "px") {  // a computer-vision camera: measured in pixels
+          line = fmt("Image residuals RMS vx / vy = %.2f / %.2f px", g.rms[0], g.rms[1]);
+        } else {
+          line = fmt("Image residuals RMS vx / vy = %.2f / %.2f µm", 1e3 * g.rms[0], 1e3 * g.rms[1]);
+          if (o.pixel_mm > 0) line += fmt(" = %.2f / %.2f px", g.rms[0] / o.pixel_mm, g.rms[1] / o.pixel_mm);
+        }
         w.para(line);
       }
       if ((g.type == method::ObservationType::kAbsoluteAttitude || g.type == method::ObservationType::kRelativeAttitude ||
@@ -224,7 +233,7 @@ std::string text_report(const method::OrientationResult& r, const TextReportOpti
     int listed = 0;
     for (const auto& x : r.rejected) {
       if (listed++ >= o.max_rejections) break;
-      t.rows.push_back({core::to_text(x.cycle), method::to_string(x.type), core::to_text(x.index),
+      t.rows.push_back({core::to_text(x.cycle), (x.group.empty() ? std::string(method::to_string(x.type)) : x.group), core::to_text(x.index),
                         x.image.empty() ? "-" : x.image, x.point.empty() ? "-" : x.point, core::to_text(x.component),
                         fmt("%.2f", x.w)});
     }

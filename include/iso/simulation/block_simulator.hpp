@@ -26,6 +26,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
@@ -39,6 +40,7 @@
 #include "iso/core/text.hpp"
 #include "iso/frames/elevation_grid.hpp"
 #include "iso/lie/so3.hpp"
+#include "iso/method/camera_model.hpp"
 #include "iso/method/image_block.hpp"
 #include "iso/trajectory/nav_sample.hpp"
 
@@ -55,6 +57,12 @@ struct ScenarioOptions {
   // camera (thesis Tab. 7.9, Sony NEX-5R + 16 mm, sensor 23.5 x 15.6 mm, pixel 4.78 um)
   std::array<double, 8> io{15.8352, -0.0645, 0.0609, -2.62e-4, 1.42e-6, 0.0, 0.0, 0.0};
   double width_mm = 23.5, height_mm = 15.6, pixel_mm = 0.00478;
+  /// Another camera model instead of the thesis camera above (empty: the thesis camera `io`): any
+  /// block camera (`method::CameraIo::of_model`, e.g. opencv with fx fy cx cy k1 k2 p1 p2 in px),
+  /// measured in its image unit with sigma `image_sigma_px` (px models) and kept inside the image
+  /// (`CameraIo::width_px`, `height_px`, required for px models). The thesis camera frame c is the
+  /// same for every model (the image-point observation flips the computer-vision axes).
+  std::optional<method::CameraIo> camera;
   // flight
   Pattern pattern = Pattern::kBlock;
   Terrain terrain = Terrain::kHills;
@@ -242,9 +250,36 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   SimulatedBlock sim;
   method::CameraIo cam;
   cam.id = "cam0";
-  cam.io = o.io;
+  cam.io.assign(o.io.begin(), o.io.end());
   cam.width_mm = o.width_mm;
   cam.height_mm = o.height_mm;
+  if (o.camera) {
+    cam = *o.camera;
+    if (cam.id.empty()) cam.id = "cam0";
+    cam.free.assign(cam.io.size(), false);
+    if (cam.info().pixels() && (cam.width_px <= 0 || cam.height_px <= 0))
+      return core::Status::invalid_argument("scenario '" + o.name + "': camera model " + std::string(cam.info().name) +
+                                            " needs its image size (CameraIo::width_px, height_px)");
+    method::ImageBlock probe;
+    probe.cameras.push_back(cam);
+    if (core::Status st = probe.validate(); !st.ok()) return st.with_context("scenario '" + o.name + "'");
+  }
+  const bool generic_camera = o.camera.has_value();
+  // image format over principal distance (footprint per flying height) along camera x and y
+  double fov_x = o.width_mm / c, fov_y = o.height_mm / c;
+  if (generic_camera) {
+    const std::size_t n = cam.io.size();
+    if (cam.model == method::CameraModel::kThesisBrown) {
+      fov_x = cam.width_mm / cam.io[0];
+      fov_y = cam.height_mm / cam.io[0];
+    } else if (cam.model == method::CameraModel::kBal) {
+      fov_x = cam.width_px / cam.io[0];
+      fov_y = cam.height_px / cam.io[0];
+    } else {
+      fov_x = cam.width_px / cam.io[n - 4];
+      fov_y = cam.height_px / cam.io[n - 3];
+    }
+  }
   sim.truth.cameras.push_back(cam);
   sim.block.cameras.push_back(cam);
   method::SystemCalibration sys;
@@ -261,7 +296,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   if (o.second_height_m > 0) heights.push_back(o.second_height_m);
   int sid = 0;
   for (double h : heights) {
-    const double footprint_across = o.height_mm / c * h;  // camera y across track
+    const double footprint_across = fov_y * h;  // camera y across track
     const double spacing = footprint_across * (1 - o.side_overlap);
     int n_lines = 1;
     if (o.pattern == Pattern::kCorridorDouble) n_lines = 2;
@@ -311,7 +346,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   };
   for (const auto& s : strips) {
     const double h = s.start.z();
-    const double base = o.width_mm / c * h * (1 - o.forward_overlap);
+    const double base = fov_x * h * (1 - o.forward_overlap);
     const int n = static_cast<int>(std::floor(s.length / base)) + 1;
     // time of the k-th exposure: solve along(tau) = k * base
     for (int k = 0; k < n; ++k) {
@@ -414,7 +449,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     ymin = std::min(ymin, im.x0_in_m.y());
     ymax = std::max(ymax, im.x0_in_m.y());
   }
-  const double margin = 0.25 * o.height_mm / c * o.height_m;
+  const double margin = 0.25 * fov_y * o.height_m;
   xmin -= margin;
   xmax += margin;
   ymin -= margin;
@@ -467,7 +502,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   // Image measurements: exact projection + noise. The thesis' Brown model corrects the measurement
   // (ideal = measured - delta(measured), eq 4.2.1 with 4.3.1), so the measurement of an ideal image
   // point is the inverse: camera::distortion::Brown<>::project (Newton).
-  const double sigma_mm = o.image_sigma_px * o.pixel_mm;
+  const double sigma_mm = generic_camera && cam.info().pixels() ? o.image_sigma_px : o.image_sigma_px * o.pixel_mm;
   const camera::distortion::Brown<> brown;
   std::mt19937_64 match_rng(o.seed ^ 0x5851f42d4c957f2dULL);  // tie_measurement_rate draws (own stream)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -477,6 +512,28 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     for (std::size_t p = 0; p < sim.truth.points.size(); ++p) {
       const Eigen::Vector3d n = R.transpose() * (sim.truth.points[p].x_in_m - im.x0_in_m);
       if (n.z() >= 0) continue;
+      if (generic_camera) {  // the model's own projection (observation with measured = 0: r = prediction)
+        double xy[2];
+        if (!method::image_residual(cam.model, cam.io.data(), Eigen::Vector2d::Zero(), im.x0_in_m.data(),
+                                    im.w_m_from_c.data(), sim.truth.points[p].x_in_m.data(), xy, nullptr, nullptr, nullptr))
+          continue;
+        const bool inside = cam.info().pixels()
+                                ? (cam.model == method::CameraModel::kBal
+                                       ? std::abs(xy[0]) < 0.5 * cam.width_px - 2 && std::abs(xy[1]) < 0.5 * cam.height_px - 2
+                                       : xy[0] > 2 && xy[0] < cam.width_px - 2 && xy[1] > 2 && xy[1] < cam.height_px - 2)
+                                : std::abs(xy[0]) < 0.5 * cam.width_mm - 0.2 && std::abs(xy[1]) < 0.5 * cam.height_mm - 0.2;
+        if (!inside) continue;
+        if (o.tie_measurement_rate < 1 && sim.truth.points[p].role == method::PointRole::kTie &&
+            !(unit(match_rng) < o.tie_measurement_rate))
+          continue;
+        method::ImageMeasurement m;
+        m.image = static_cast<int>(i);
+        m.point = static_cast<int>(p);
+        m.xy = Eigen::Vector2d(xy[0], xy[1]);
+        m.sigma = sigma_mm;
+        sim.truth.measurements.push_back(m);
+        continue;
+      }
       const double ideal_reduced[2] = {-c * n.x() / n.z(), -c * n.y() / n.z()};
       if (std::abs(o.io[1] + ideal_reduced[0]) > 0.5 * o.width_mm - 0.2 ||
           std::abs(o.io[2] + ideal_reduced[1]) > 0.5 * o.height_mm - 0.2)
@@ -490,8 +547,8 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       method::ImageMeasurement m;
       m.image = static_cast<int>(i);
       m.point = static_cast<int>(p);
-      m.xy_mm = Eigen::Vector2d(mx, my);
-      m.sigma_mm = sigma_mm;
+      m.xy = Eigen::Vector2d(mx, my);
+      m.sigma = sigma_mm;
       sim.truth.measurements.push_back(m);
     }
   }
@@ -501,7 +558,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   sim.block.points = sim.truth.points;
   sim.block.measurements = sim.truth.measurements;
   sim.block.aerial = sim.truth.aerial;
-  for (auto& m : sim.block.measurements) m.xy_mm += sigma_mm * Eigen::Vector2d(gauss(rng), gauss(rng));
+  for (auto& m : sim.block.measurements) m.xy += sigma_mm * Eigen::Vector2d(gauss(rng), gauss(rng));
   for (auto& p : sim.block.points) {
     if (p.role == method::PointRole::kTie) {
       p.has_estimate = false;

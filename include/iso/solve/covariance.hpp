@@ -418,4 +418,36 @@ extern template core::Result<Covariances> covariances<void>(const Problem&, cons
                                                             const std::vector<const double*>&, const CovarianceOptions&);
 #endif
 
+/// The datum of a problem at its current values: the rank of the undamped normal equations (Schur
+/// reduced over the eliminated blocks, dense, eigenvalues below 1e-10 of the largest after Jacobi
+/// scaling). `defect` 0: every free unknown is determined. Otherwise `status` is rank_deficient
+/// and `free_blocks` lists the parameter blocks (indices of `Problem::parameter_block`) that carry
+/// the null space, largest share first, so that a caller can name them (a free network's missing
+/// translations, rotations, scale; a point seen by one ray). Cost: one linearisation and a dense
+/// eigendecomposition of the reduced system (n³, meant for small or doubtful configurations).
+struct DatumReport {
+  core::Status status;
+  std::vector<int> free_blocks;
+};
+
+template <class Lazy = void>
+DatumReport datum_report(const Problem& problem, int threads = 1) {
+  DatumReport rep;
+  detail::Structure st;
+  rep.status = detail::build_structure<Lazy>(problem, true, detail::DenseChoice::always(true), st);
+  if (!rep.status.ok()) return rep;
+  if (st.n_dim == 0) return rep;
+  detail::LinearizationT<Lazy> lin(problem, st);
+  double cost = 0;
+  if (!lin.evaluate(true, threads, cost)) {
+    rep.status = core::Status::numerical_failure("datum check: residuals not evaluable at the current values");
+    return rep;
+  }
+  detail::ReducedSystemT<Lazy> rs(st, linear::ReducedSolver::kDense);
+  rs.build(lin, detail::fixed_diagonal<Lazy>(st), std::max(1, threads));
+  rep.status = detail::datum_status(problem, st, rs, &rep.free_blocks);
+  if (rep.status.ok()) rep.free_blocks.clear();
+  return rep;
+}
+
 }  // namespace iso::solve

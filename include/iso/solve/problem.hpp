@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <typeindex>
 #include <typeinfo>
 #include <unordered_map>
 #include <utility>
@@ -182,12 +183,14 @@ class Problem {
       return core::Status::invalid_argument("add_residual_block: loss scale " + core::to_text(loss.scale) +
                                             " must be > 0");
     }
-    auto it = group_of_type_.find(typeid(O).name());
+    // keyed by the type itself: two observation types of one name (e.g. from anonymous namespaces of
+    // two translation units) are two groups
+    auto it = group_of_type_.find(std::type_index(typeid(O)));
     int g;
     if (it == group_of_type_.end()) {
       g = static_cast<int>(groups_.size());
       groups_.push_back(std::make_unique<detail::ResidualGroup<O>>());
-      group_of_type_.emplace(typeid(O).name(), g);
+      group_of_type_.emplace(std::type_index(typeid(O)), g);
     } else {
       g = it->second;
     }
@@ -255,7 +258,7 @@ class Problem {
   LargeVector<ResidualBlock> residuals_;  // huge pages (memory.hpp)
   LargeVector<int> block_ids_;
   std::vector<std::unique_ptr<detail::ResidualGroupBase>> groups_;
-  std::unordered_map<std::string, int> group_of_type_;
+  std::unordered_map<std::type_index, int> group_of_type_;
   int num_residuals_ = 0;
 };
 

@@ -26,6 +26,7 @@ namespace iso::camera::projection {
 
 struct Bal {
   static constexpr std::string_view kName = "bal";
+  static constexpr CameraAxes kAxes = CameraAxes::kPhotogrammetric;
   static constexpr int kIn = 3, kOut = 2, kNumParams = 3;
   static constexpr std::array<std::string_view, 3> kParamNames{"f", "k1", "k2"};
   static constexpr Direction kDirection = Direction::kDistortsPrediction;

@@ -23,6 +23,7 @@ namespace iso::camera::projection {
 
 struct Collinearity {
   static constexpr std::string_view kName = "collinearity";
+  static constexpr CameraAxes kAxes = CameraAxes::kPhotogrammetric;
   static constexpr int kIn = 3, kOut = 2, kNumParams = 3;
   static constexpr std::array<std::string_view, 3> kParamNames{"c", "x0", "y0"};
   static constexpr Direction kDirection = Direction::kExact;

@@ -23,6 +23,7 @@ namespace iso::camera::projection {
 
 struct Equidistant {
   static constexpr std::string_view kName = "equidistant";
+  static constexpr CameraAxes kAxes = CameraAxes::kComputerVision;
   static constexpr int kIn = 3, kOut = 2, kNumParams = 0;
   static constexpr std::array<std::string_view, 0> kParamNames{};
   static constexpr Direction kDirection = Direction::kExact;

@@ -20,6 +20,7 @@ namespace iso::camera::projection {
 
 struct PrincipalDistance {
   static constexpr std::string_view kName = "principal_distance";
+  static constexpr CameraAxes kAxes = CameraAxes::kPhotogrammetric;
   static constexpr int kIn = 3, kOut = 2, kNumParams = 1;
   static constexpr std::array<std::string_view, 1> kParamNames{"c"};
   static constexpr Direction kDirection = Direction::kExact;

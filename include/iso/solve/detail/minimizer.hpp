@@ -75,11 +75,15 @@ class StateT {
 };
 
 /// Rank analysis of the normal equations at the current linearisation (undamped). ok when regular.
+/// `free_blocks` (optional): the parameter blocks carrying the null space, largest share first (all
+/// of them with a share above 1e-6 of the defect).
 template <class Lazy>
-core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystemT<Lazy>& rs) {
+core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystemT<Lazy>& rs,
+                          std::vector<int>* free_blocks = nullptr) {
   const int bad = rs.bad_e_block();
   if (bad >= 0) {
     const int b = st.block_of_var[static_cast<std::size_t>(st.num_f + bad)];
+    if (free_blocks != nullptr) free_blocks->assign(1, b);
     return core::Status::rank_deficient(
         "parameter block #" + core::to_text(b) + " (size " + core::to_text(p.parameter_block(b).info.size) +
         ") is not determined by its observations (singular normal-equation block, e.g. a point seen by a single ray)");
@@ -107,6 +111,11 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
   std::vector<int> order(static_cast<std::size_t>(st.num_f));
   for (int a = 0; a < st.num_f; ++a) order[static_cast<std::size_t>(a)] = a;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+  if (free_blocks != nullptr) {
+    free_blocks->clear();
+    for (int a : order)
+      if (weight[a] > 1e-6 * defect) free_blocks->push_back(st.block_of_var[static_cast<std::size_t>(a)]);
+  }
   std::ostringstream os;
   os << "rank defect " << defect << " of the normal equations (" << st.n_dim
      << " unknowns): the datum is not defined. A free photogrammetric network lacks 7 datum parameters "
