@@ -31,6 +31,17 @@
 
 namespace iso::observation {
 
+namespace image_point_detail {
+/// d r / d w (2x3, ambient angle-axis) = d r / d e (2x3, right perturbation R exp([e]x)) Jr(w).
+inline void times_right_jacobian(const double* d_r_d_e, const double* w, double* d_r_d_w) {
+  double jr[9];
+  lie::so3_right_jacobian(w, jr);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j)
+      d_r_d_w[3 * i + j] = d_r_d_e[3 * i] * jr[j] + d_r_d_e[3 * i + 1] * jr[3 + j] + d_r_d_e[3 * i + 2] * jr[6 + j];
+}
+}  // namespace image_point_detail
+
 struct ImagePointBrown {
   static constexpr int kNumResiduals = 2;
   static constexpr int kNumIo = camera::CollinearityBrown::kNumIo;  ///< c, x0, y0, K1, K2, K3, P1, P2
@@ -57,13 +68,7 @@ struct ImagePointBrown {
                                                         d_r_d_w != nullptr ? d_rot : nullptr, d_r_d_x0,
                                                         d_r_d_point, d_r_d_io)
                         .ok();
-    if (d_r_d_w != nullptr) {
-      double jr[9];
-      lie::so3_right_jacobian(w, jr);
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 3; ++j)
-          d_r_d_w[3 * i + j] = d_rot[3 * i] * jr[j] + d_rot[3 * i + 1] * jr[3 + j] + d_rot[3 * i + 2] * jr[6 + j];
-    }
+    if (d_r_d_w != nullptr) image_point_detail::times_right_jacobian(d_rot, w, d_r_d_w);
     return ok;
   }
 };
@@ -147,11 +152,7 @@ struct ImagePoint {
       double je[6];
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 3; ++j) je[3 * i + j] = jn[3 * i] * sk[j] + jn[3 * i + 1] * sk[3 + j] + jn[3 * i + 2] * sk[6 + j];
-      double jr[9];
-      lie::so3_right_jacobian(w, jr);
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 3; ++j)
-          d_r_d_w[3 * i + j] = je[3 * i] * jr[j] + je[3 * i + 1] * jr[3 + j] + je[3 * i + 2] * jr[6 + j];
+      image_point_detail::times_right_jacobian(je, w, d_r_d_w);
     }
     return true;
   }
