@@ -209,3 +209,48 @@ TEST_CASE("COLMAP: SIMPLE_RADIAL and OPENCV_FISHEYE cameras are read exactly in 
 }
 
 }  // namespace iso_tests_io_camera_models_io_test
+
+namespace iso_tests_io_camera_models_io_test {
+
+TEST_CASE("project: per-event control (absolute on some events, relative on the others) round-trips and adjusts") {
+  auto o = *iso::simulation::preset("cr1");
+  o.num_control = 0;
+  o.seed = 4;
+  auto sim = iso::simulation::simulate(o);
+  REQUIRE(sim.ok());
+  io::Project p;
+  p.block = sim->block;
+  p.block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;
+  p.config = m::OrientationConfig::iso_relative_position();
+  const std::size_t n = p.block.aerial.size();
+  for (int k = 0; k < 6; ++k) p.block.aerial[k * (n - 1) / 5].position_control = m::EventControl::kAbsolute;
+  p.block.aerial[1].attitude_control = m::EventControl::kNone;
+  const fs::path d = fresh_dir("event_control");
+  REQUIRE(io::write_project(d, p).ok());
+  auto q = io::load_project(d / "project.json");
+  REQUIRE_MESSAGE(q.ok(), q.status().to_string());
+  REQUIRE(q->block.aerial.size() == n);
+  int absolute = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    CHECK(q->block.aerial[k].position_control == p.block.aerial[k].position_control);
+    CHECK(q->block.aerial[k].attitude_control == p.block.aerial[k].attitude_control);
+    absolute += q->block.aerial[k].position_control == m::EventControl::kAbsolute;
+  }
+  CHECK(absolute == 6);
+  auto r = iso::test::orient_lm(q->block, q->config);
+  REQUIRE_MESSAGE(r.ok(), r.status().to_string());
+  int abs_group = 0;
+  for (const auto& g : r->groups)
+    if (g.type == m::ObservationType::kAbsolutePosition) abs_group = g.count;
+  CHECK(abs_group == 6);
+  CHECK(r->checkpoints.rms_m.maxCoeff() < 0.08);
+  // a bad value names the file, the line, the column and the value
+  write_text(d / "eo_bad.txt", "# image time X Y Z position_control\na 0 1 2 3 absolut\n");
+  auto bad = io::read_exterior_orientations(d / "eo_bad.txt", iso::core::AngleUnit::kDeg);
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.status().message().find("eo_bad.txt:2") != std::string::npos);
+  CHECK(bad.status().message().find("position_control") != std::string::npos);
+  CHECK(bad.status().message().find("absolut") != std::string::npos);
+}
+
+}  // namespace iso_tests_io_camera_models_io_test

@@ -19,6 +19,7 @@
 /// | strip                                 | no       | flight line index >= 0 (-1: none)              |
 /// | camera                                | no       | camera id (default: the only / first camera)   |
 /// | set                                   | no       | navigation system index >= 0 (redundant IMUs), default 0 |
+/// | position_control, attitude_control    | no       | how this event's GNSS position / IMU attitude enters: `config` (default: the method's), `absolute`, `relative`, `none` (`method::EventControl`; thesis CR1 B2/C2 mixes absolute and relative events) |
 ///
 /// Angles are in the unit given by the caller (project key `units.angles`: deg, gon or rad); the
 /// records hold radians. Errors: as every table, plus a mixed attitude convention, incomplete
@@ -37,6 +38,7 @@
 #include "iso/io/detail/nav_columns.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/io/table.hpp"
+#include "iso/method/image_block.hpp"
 
 namespace iso::io {
 
@@ -49,15 +51,38 @@ struct ExteriorOrientationRecord {
   int strip = -1;
   std::string camera;  ///< empty: not given
   int set = 0;
+  method::EventControl position_control = method::EventControl::kFromConfig;
+  method::EventControl attitude_control = method::EventControl::kFromConfig;
   int line = 0;
 };
+
+/// The table text of a per-event control choice, and back (`config`, `absolute`, `relative`, `none`).
+inline const char* to_string(method::EventControl c) {
+  switch (c) {
+    case method::EventControl::kFromConfig: return "config";
+    case method::EventControl::kNone: return "none";
+    case method::EventControl::kAbsolute: return "absolute";
+    case method::EventControl::kRelative: return "relative";
+  }
+  return "config";
+}
+inline bool event_control_from_string(const std::string& s, method::EventControl* c) {
+  for (auto v : {method::EventControl::kFromConfig, method::EventControl::kNone, method::EventControl::kAbsolute,
+                 method::EventControl::kRelative})
+    if (s == to_string(v)) {
+      *c = v;
+      return true;
+    }
+  return false;
+}
 
 template <class Lazy = void>
 const TableSchema& exterior_orientations_schema() {
   static const TableSchema kSchema = [] {
     TableSchema s{"exterior orientations", {{"image", true}, {"time", false}}};
     for (auto& c : detail::nav_columns()) s.columns.push_back(c);
-    s.columns.insert(s.columns.end(), {{"strip", false}, {"camera", false}, {"set", false}});
+    s.columns.insert(s.columns.end(), {{"strip", false}, {"camera", false}, {"set", false}, {"position_control", false},
+                                       {"attitude_control", false}});
     return s;
   }();
   return kSchema;
@@ -98,6 +123,13 @@ core::Result<std::vector<ExteriorOrientationRecord>> exterior_orientations_from_
         return t.error(r, "set", "must be in [0, 1000]", *t.text(r, "set"), core::StatusCode::kInvalidArgument).to_status();
       rec.set = *v;
     }
+    for (auto [col, dst] : {std::pair<const char*, method::EventControl*>{"position_control", &rec.position_control},
+                            {"attitude_control", &rec.attitude_control}}) {
+      if (!t.has_value(r, col)) continue;
+      const std::string v = *t.text(r, col);
+      if (!event_control_from_string(v, dst))
+        return t.error(r, col, "expected config, absolute, relative or none", v, core::StatusCode::kInvalidArgument).to_status();
+    }
     auto [it, inserted] = seen.emplace(std::make_pair(rec.image, rec.set), rec.line);
     if (!inserted)
       return t.error(r, "image",
@@ -135,7 +167,7 @@ std::string format_exterior_orientations(const std::vector<ExteriorOrientationRe
                                                 core::AngleUnit unit) {
   detail::NavWriter w;
   w.unit = unit;
-  bool time = !records.empty(), strip = false, camera = !records.empty(), set = false;
+  bool time = !records.empty(), strip = false, camera = !records.empty(), set = false, control = false;
   w.attitude = !records.empty();
   w.convention = records.empty() ? AttitudeConvention::kOpk : records.front().nav.attitude;
   w.attitude = w.convention != AttitudeConvention::kNone;
@@ -144,6 +176,8 @@ std::string format_exterior_orientations(const std::vector<ExteriorOrientationRe
     strip = strip || r.strip >= 0;
     camera = camera && !r.camera.empty();
     set = set || r.set != 0;
+    control = control || r.position_control != method::EventControl::kFromConfig ||
+              r.attitude_control != method::EventControl::kFromConfig;
     w.sigma_position = w.sigma_position && r.nav.sigma_position.allFinite();
     w.attitude = w.attitude && r.nav.attitude == w.convention;
     w.sigma_attitude = w.sigma_attitude && r.nav.sigma_angles_rad.allFinite();
@@ -159,6 +193,7 @@ std::string format_exterior_orientations(const std::vector<ExteriorOrientationRe
   if (strip) cols.push_back("strip");
   if (camera) cols.push_back("camera");
   if (set) cols.push_back("set");
+  if (control) cols.insert(cols.end(), {"position_control", "attitude_control"});
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : records) {
     std::vector<std::string> row{r.image};
@@ -167,6 +202,7 @@ std::string format_exterior_orientations(const std::vector<ExteriorOrientationRe
     if (strip) row.push_back(core::to_text(r.strip));
     if (camera) row.push_back(r.camera);
     if (set) row.push_back(core::to_text(r.set));
+    if (control) row.insert(row.end(), {to_string(r.position_control), to_string(r.attitude_control)});
     rows.push_back(std::move(row));
   }
   return format_table({"iso exterior orientations, angles in " + std::string(core::to_string(unit))}, cols, rows);

@@ -622,6 +622,8 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
       method::AerialObservation a;
       a.image = it->second;
       a.set = r.set;
+      a.position_control = r.position_control;
+      a.attitude_control = r.attitude_control;
       a.position_in_m = *x;
       a.has_position = st.gnss_use;
       if (a.has_position) {
@@ -1019,6 +1021,8 @@ core::Status write_project(const std::filesystem::path& dir, const Project& p) {
         r.strip = im.strip;
         r.camera = B.cameras[static_cast<std::size_t>(im.camera)].id;
         r.set = ao.set;
+        r.position_control = ao.position_control;
+        r.attitude_control = ao.attitude_control;
         r.nav.position = ao.position_in_m;
         r.nav.sigma_position = ao.sigma_position_m;
         gnss = gnss || ao.has_position;
