@@ -58,6 +58,7 @@
 #include <string>
 #include <utility>
 #include <type_traits>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -523,7 +524,10 @@ class UserGroupContext {
                    std::vector<double*> x0, std::vector<double*> w, std::vector<double*> points,
                    std::vector<double*> cameras, double* lever, std::vector<std::pair<int, double*>> bore, double* dt)
       : problem_(&problem), tags_(&tags), block_(&block), x0_(std::move(x0)), w_(std::move(w)), points_(std::move(points)),
-        cameras_(std::move(cameras)), lever_(lever), bore_(std::move(bore)), dt_(dt) {}
+        cameras_(std::move(cameras)), lever_(lever), bore_(std::move(bore)), dt_(dt) {
+    for (const double* x : points_)
+      if (x != nullptr) point_set_.insert(x);
+  }
 
   solve::Problem& problem() const { return *problem_; }
   const ImageBlock& block() const { return *block_; }
@@ -563,14 +567,12 @@ class UserGroupContext {
     for (std::size_t k = 0; k < sizeof...(P); ++k) npts += is_point(ptrs[k]) ? 1 : 0;
     if (npts >= 2)
       for (std::size_t k = 0; k < sizeof...(P); ++k)
-        if (is_point(ptrs[k])) kept_points_.push_back(ptrs[k]);
+        if (is_point(ptrs[k])) kept_points_.insert(ptrs[k]);
     ++added_;
     return {};
   }
   /// (internal) true when a user residual joins this point with another point.
-  bool keeps_point(const double* x) const {
-    return std::find(kept_points_.begin(), kept_points_.end(), x) != kept_points_.end();
-  }
+  bool keeps_point(const double* x) const { return kept_points_.count(x) > 0; }
   /// (internal) the group whose residuals `add` tags.
   void begin_group(int g, std::string name) {
     group_ = g;
@@ -583,8 +585,9 @@ class UserGroupContext {
   static double* at(const std::vector<double*>& v, int k) {
     return k >= 0 && k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : nullptr;
   }
-  bool is_point(const double* x) const { return x != nullptr && std::find(points_.begin(), points_.end(), x) != points_.end(); }
-  std::vector<const double*> kept_points_;
+  bool is_point(const double* x) const { return x != nullptr && point_set_.count(x) > 0; }
+  std::unordered_set<const double*> point_set_;    // the point blocks of this adjustment (O(1) look-up per residual)
+  std::unordered_set<const double*> kept_points_;  // joined with another point by a user residual
   solve::Problem* problem_;
   solve::LargeVector<detail::ResidualTag>* tags_;
   const ImageBlock* block_;
