@@ -145,6 +145,83 @@ TEST_CASE("redundancy numbers sum to n - u, match the dense Qvv, and sigma0 is n
   CHECK(r0.w_a_posteriori == doctest::Approx(r0.w_a_priori / st->sigma0));
 }
 
+namespace {
+// Residuals with two kept blocks (and one with a kept and an eliminated one): the translation
+// difference of two cameras and the distance-like link of a camera to a point, so that the
+// redundancy numbers need Q of camera pairs on and off the e-block neighbourhoods.
+struct CameraLink {
+  static constexpr int kNumResiduals = 3;
+  using Blocks = std::tuple<iso::core::Block<9>, iso::core::Block<9>>;
+  double d[3] = {0, 0, 0};
+  template <class T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    for (int k = 0; k < 3; ++k) r[k] = (b[3 + k] - a[3 + k] - T(d[k])) / T(0.05);
+    return true;
+  }
+};
+struct CameraPointLink {
+  static constexpr int kNumResiduals = 1;
+  using Blocks = std::tuple<iso::core::Block<9>, iso::core::Block<9>, iso::core::Block<3>>;
+  double value = 0;
+  template <class T>
+  bool operator()(const T* a, const T* b, const T* x, T* r) const {
+    r[0] = (a[3] + b[4] - x[2] - T(value)) / T(0.1);
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("redundancy numbers with residuals on two kept blocks: on the pattern, dense, sparse and joint") {
+  auto d = iso_examples::simulate_bal(6, 40, 13);
+  Problem p;
+  add_block(d, p);
+  for (int c = 0; c + 1 < 6; c += 2) {  // links 0-1, 2-3, 4-5 (pairs not all coupled by shared points)
+    CameraLink l;
+    for (int k = 0; k < 3; ++k) l.d[k] = d.cameras[static_cast<std::size_t>(9 * (c + 1) + 3 + k)] - d.cameras[static_cast<std::size_t>(9 * c + 3 + k)] + 0.01 * (k - 1);
+    REQUIRE(p.add_residual_block(l, d.cameras.data() + 9 * c, d.cameras.data() + 9 * (c + 1)).ok());
+  }
+  CameraPointLink cp;
+  cp.value = d.cameras[3] + d.cameras[9 * 5 + 4] - d.points[2] + 0.05;
+  REQUIRE(p.add_residual_block(cp, d.cameras.data(), d.cameras.data() + 45, d.points.data()).ok());
+  REQUIRE(solve(p, GaussNewton<linear::SchurDense>{tight()}).status.ok());
+  DenseModel dm(p);
+  const Eigen::MatrixXd N = dm.J.transpose() * dm.J;
+  const Eigen::MatrixXd H = dm.J * N.ldlt().solve(dm.J.transpose());
+  const int n = static_cast<int>(dm.J.rows());
+  for (const int dense_limit : {2000, 0}) {
+    CAPTURE(dense_limit);
+    StatisticsOptions so;
+    so.dense_limit = dense_limit;
+    so.num_threads = 2;
+    auto st = statistics(p, so);
+    REQUIRE(st.ok());
+    REQUIRE(static_cast<int>(st->residuals.size()) == n);
+    double err = 0;
+    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(st->residuals[static_cast<std::size_t>(i)].redundancy - (1.0 - H(i, i))));
+    CHECK(err < 1e-9);
+    CHECK(st->sum_redundancy_numbers == doctest::Approx(static_cast<double>(st->redundancy)).epsilon(1e-9));
+    // one factorisation for both: the same statistics and covariances as the separate calls
+    StochasticOptions o;
+    o.dense_limit = dense_limit;
+    const std::vector<const double*> joint = {d.cameras.data() + 9, d.points.data() + 3};
+    const std::vector<const double*> marg = {d.cameras.data() + 27, d.points.data() + 6, d.points.data()};
+    auto both = stochastic(p, joint, marg, o);
+    REQUIRE(both.ok());
+    CovarianceOptions co;
+    co.dense_limit = dense_limit;
+    auto cov = covariances(p, joint, marg, co);
+    REQUIRE(cov.ok());
+    CHECK((both->covariances.joint.q - cov->joint.q).cwiseAbs().maxCoeff() <= 1e-12 * cov->joint.q.cwiseAbs().maxCoeff());
+    for (std::size_t k = 0; k < marg.size(); ++k)
+      CHECK((both->covariances.marginal[k] - cov->marginal[k]).cwiseAbs().maxCoeff() <= 1e-12 * cov->marginal[k].cwiseAbs().maxCoeff());
+    double err2 = 0;
+    for (int i = 0; i < n; ++i)
+      err2 = std::max(err2, std::abs(both->statistics.residuals[static_cast<std::size_t>(i)].redundancy - st->residuals[static_cast<std::size_t>(i)].redundancy));
+    CHECK(err2 < 1e-12);
+    CHECK(both->statistics.sigma0 == doctest::Approx(st->sigma0));
+  }
+}
+
 TEST_CASE("data snooping finds the injected 5-20 sigma blunders and only them") {
   const std::vector<std::pair<int, double>> blunders = {{13, 5.5}, {101, 8.0}, {160, 20.0}, {222, 12.0}};
   for (int mode = 0; mode < 3; ++mode) {

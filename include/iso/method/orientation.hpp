@@ -381,7 +381,7 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
                               const std::vector<std::string>& bore_prefix, const std::array<double, 1>& dt,
                               const std::vector<V3>& shift, bool use_shift, const std::vector<V3>& drift,
                               const std::vector<std::size_t>& eo_named, const OrientationConfig& config,
-                              OrientationResult& res, int threads = 1) {
+                              OrientationResult& res, int threads = 1, solve::Statistics* stats = nullptr) {
   const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
   struct Named {
     const double* block;
@@ -458,10 +458,14 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     }
   for (const auto& p : X)
     if (in_problem(p.data())) mb.push_back(p.data());
-  solve::CovarianceOptions co;
-  co.num_threads = std::max(1, threads);
-  auto cov = solve::covariances(problem, blocks, mb, co);
-  if (!cov.ok()) return cov.status();
+  // with `stats`: the redundancy numbers from the same factorisation and selected inversion
+  solve::StochasticOptions so;
+  so.num_threads = std::max(1, threads);
+  so.redundancy_numbers = stats != nullptr;
+  auto sto = solve::stochastic(problem, blocks, mb, so);
+  if (!sto.ok()) return sto.status();
+  if (stats != nullptr) *stats = std::move(sto->statistics);
+  solve::Covariances* cov = &sto->covariances;
   if (!blocks.empty()) {
     solve::Covariance joint = std::move(cov->joint);
     std::vector<int> qi(where.size(), -1);
@@ -1223,8 +1227,23 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
   res.num_unknowns = res.summary.num_parameters;
   res.redundancy = res.summary.num_residuals - res.summary.num_parameters;
   res.sigma0 = res.redundancy > 0 ? std::sqrt(2.0 * res.summary.final_cost / res.redundancy) : 0.0;
+  res.seconds_solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  // the stochastic output: redundancy numbers and covariances from one factorisation and selected
+  // inversion (solve::stochastic) when both are asked for
+  const auto t_cov = std::chrono::steady_clock::now();
+  const int threads = detail::backend_threads(backend);
+  const bool joint_stats = !have_stats && config.redundancy_numbers && config.covariance;
+  if (config.covariance) {
+    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
+                                        eo_named, config, res, threads, joint_stats ? &stats : nullptr);
+    if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
+    else if (joint_stats) have_stats = true;
+    res.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
+  }
   if (!have_stats && config.redundancy_numbers) {
-    auto st = solve::statistics(problem);
+    solve::StatisticsOptions sto;
+    sto.num_threads = threads;
+    auto st = solve::statistics(problem, sto);
     if (st.ok()) {
       stats = std::move(*st);
       have_stats = true;
@@ -1232,14 +1251,8 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
       res.notes.push_back("redundancy numbers not computed: " + st.status().message());
     }
   }
+  res.seconds_stochastic = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
   detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, config, res);
-  if (config.covariance) {
-    const auto t_cov = std::chrono::steady_clock::now();
-    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
-                                       eo_named, config, res, detail::backend_threads(backend));
-    if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
-    res.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
-  }
 
   // Write back.
   for (std::size_t i = 0; i < ni; ++i) {

@@ -206,8 +206,13 @@ struct OrientationResult {
   std::vector<EoPrecision> eo_precision;
   std::vector<PointPrecision> point_precision;
   bool has_covariance = false;
-  double seconds = 0.0;  ///< wall time of orient()
-  double seconds_covariance = 0.0;  ///< of which the a-posteriori sigmas (config.covariance)
+  double seconds = 0.0;  ///< wall time of orient() (the whole adjustment)
+  /// of which building the problem, the datum check and the solve (with data snooping: all its
+  /// cycles, whose redundancy numbers are part of the snooping)
+  double seconds_solve = 0.0;
+  /// of which the stochastic output after the solve: redundancy numbers and covariances
+  double seconds_stochastic = 0.0;
+  double seconds_covariance = 0.0;  ///< of seconds_stochastic: the a-posteriori sigmas (config.covariance)
 };
 
 }  // namespace iso::method

@@ -3,7 +3,8 @@
 /// Machine-readable report of an `OrientationResult` (keys documented in docs/report.md; they are
 /// stable: new keys may be added, existing ones keep their name, unit and shape).
 ///
-/// Top-level keys: `method`, `converged`, `termination`, `iterations`, `seconds`, `sigma0`,
+/// Top-level keys: `method`, `converged`, `termination`, `iterations`, `seconds` (= `seconds_total`),
+/// `seconds_solve`, `seconds_stochastic`, `sigma0`,
 /// `redundancy`, `num_observations`, `num_unknowns`, `groups`, `checkpoints` {`count`, `mean_m`,
 /// `rms_m`, `max_m` as [X, Y, Z]}, `parameters` {name: {`value`, `sigma`, `free`}}, `correlations`,
 /// `rejected`, `position_residuals`, `point_precision`, `control_point_precision`, `notes`.
@@ -62,6 +63,9 @@ nlohmann::ordered_json to_json(const method::OrientationResult& r) {
   j["termination"] = detail::termination_key(r.summary.termination);
   j["iterations"] = r.summary.iterations;
   j["seconds"] = number(r.seconds);
+  j["seconds_total"] = number(r.seconds);
+  j["seconds_solve"] = number(r.seconds_solve);
+  j["seconds_stochastic"] = number(r.seconds_stochastic);
   j["sigma0"] = number(r.sigma0);
   j["redundancy"] = r.redundancy;
   j["num_observations"] = r.num_observations;

@@ -80,14 +80,13 @@ struct NormalSystemT {
     if (!lin->evaluate(true, threads, cost))
       return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
     rs = std::make_unique<ReducedSystemT<Lazy>>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
-    rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
-    rs->release_accumulators();  // one build only: their memory serves the inverse
-    if (rs->bad_e_block() >= 0) return datum_status(problem, st, *rs);
-    if (st.nf_dim <= dense_limit) {  // before the factorisation, which overwrites a dense S
-      core::Status d = datum_status(problem, st, *rs);
-      if (!d.ok()) return d;
-    }
-    return rs->factorize();
+    auto build = [&] {
+      rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
+      rs->release_accumulators();  // one build only: their memory serves the inverse
+    };
+    build();
+    // the datum from the factorisation's pivots (the rank analysis only when they are suspicious)
+    return factorize_with_datum_check(problem, st, *rs, build);
   }
 
   /// X = S⁻¹ restricted to the columns of the f vars `cols` (nf_dim x Σ tsize, on huge-page
@@ -341,12 +340,14 @@ struct Covariances {
 /// The joint part solves S for the columns of its kept blocks (and of the kept blocks observing its
 /// eliminated ones), as `covariance`; with a dense S and marginals requested it copies them from
 /// the full inverse instead (no second set of solves).
-template <class Lazy = void>
-core::Result<Covariances> covariances(const Problem& problem, const std::vector<const double*>& joint,
-                                      const std::vector<const double*>& marginal, const CovarianceOptions& options = {}) {
-  detail::NormalSystemT<Lazy> ns;
-  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit, options.dense_fill);
-  if (!s.ok()) return s.with_context("covariances");
+namespace detail {
+
+/// `covariances` on a set-up normal system; `zs` = S⁻¹ on the pattern of S when already computed
+/// (required when `marginal` is not empty).
+template <class Lazy>
+core::Result<Covariances> covariances_from(const Problem& problem, const NormalSystemT<Lazy>& ns,
+                                           const std::vector<const double*>& joint, const std::vector<const double*>& marginal,
+                                           const BigVector<double>* zs, int threads) {
   std::vector<int> vars;
   vars.reserve(marginal.size());
   for (const double* b : marginal) {
@@ -354,13 +355,11 @@ core::Result<Covariances> covariances(const Problem& problem, const std::vector<
     if (id < 0) return core::Status::not_found("covariances: unknown parameter block");
     vars.push_back(ns.st.var_of_block[static_cast<std::size_t>(id)]);
   }
-  // S⁻¹ on the pattern of S; for a dense S the full inverse, which also gives the joint columns
-  detail::BigVector<double> zs;
-  if (!marginal.empty()) zs = ns.rs->inverse_on_pattern();
+  if (!marginal.empty() && zs == nullptr) return core::Status::invalid_argument("internal: marginal covariances without S⁻¹");
   Covariances out;
   if (!joint.empty()) {
-    detail::CovarianceColumnsT<Lazy> cc;
-    if (s = cc.compute(problem, ns, joint, marginal.empty() ? nullptr : &zs); !s.ok()) return s;
+    CovarianceColumnsT<Lazy> cc;
+    if (core::Status s = cc.compute(problem, ns, joint, zs); !s.ok()) return s;
     int n = 0;
     for (std::size_t i = 0; i < joint.size(); ++i) {
       out.joint.blocks.push_back(problem.block_id(joint[i]));
@@ -378,21 +377,36 @@ core::Result<Covariances> covariances(const Problem& problem, const std::vector<
   }
   if (marginal.empty()) return out;
   out.marginal.resize(marginal.size());
-  const int nt = std::max(1, options.num_threads);
-  detail::parallel_for(nt, static_cast<int>(marginal.size()), [&](int, int b, int e) {
+  parallel_for(std::max(1, threads), static_cast<int>(marginal.size()), [&](int, int b, int e) {
     std::vector<Eigen::MatrixXd> wbuf;
-    typename detail::NormalSystemT<Lazy>::M3Buffer w3;
+    typename NormalSystemT<Lazy>::M3Buffer w3;
     for (int i = b; i < e; ++i) {
       const int v = vars[static_cast<std::size_t>(i)];
       if (v < 0) {
         const int t = problem.parameter_block(problem.block_id(marginal[static_cast<std::size_t>(i)])).info.tangent_size;
         out.marginal[static_cast<std::size_t>(i)] = Eigen::MatrixXd::Zero(t, t);
       } else {
-        out.marginal[static_cast<std::size_t>(i)] = ns.marginal(v, zs, wbuf, w3);
+        out.marginal[static_cast<std::size_t>(i)] = ns.marginal(v, *zs, wbuf, w3);
       }
     }
   });
   return out;
+}
+
+}  // namespace detail
+
+template <class Lazy = void>
+core::Result<Covariances> covariances(const Problem& problem, const std::vector<const double*>& joint,
+                                      const std::vector<const double*>& marginal, const CovarianceOptions& options = {}) {
+  detail::NormalSystemT<Lazy> ns;
+  core::Status s = ns.setup(problem, std::max(1, options.num_threads), options.dense_limit, options.dense_fill);
+  if (!s.ok()) return s.with_context("covariances");
+  for (const double* b : marginal)
+    if (problem.block_id(b) < 0) return core::Status::not_found("covariances: unknown parameter block");
+  // S⁻¹ on the pattern of S; for a dense S the full inverse, which also gives the joint columns
+  detail::BigVector<double> zs;
+  if (!marginal.empty()) zs = ns.rs->inverse_on_pattern();
+  return detail::covariances_from(problem, ns, joint, marginal, marginal.empty() ? nullptr : &zs, options.num_threads);
 }
 
 /// Marginal cofactor matrices Q_bb (tangent space, one per requested block, request order) sharing
@@ -419,12 +433,14 @@ extern template core::Result<Covariances> covariances<void>(const Problem&, cons
 #endif
 
 /// The datum of a problem at its current values: the rank of the undamped normal equations (Schur
-/// reduced over the eliminated blocks, dense, eigenvalues below 1e-10 of the largest after Jacobi
-/// scaling). `defect` 0: every free unknown is determined. Otherwise `status` is rank_deficient
+/// reduced over the eliminated blocks; eigenvalues below 1e-10 of the largest after Jacobi
+/// scaling). `status` ok: every free unknown is determined. Otherwise `status` is rank_deficient
 /// and `free_blocks` lists the parameter blocks (indices of `Problem::parameter_block`) that carry
 /// the null space, largest share first, so that a caller can name them (a free network's missing
-/// translations, rotations, scale; a point seen by one ray). Cost: one linearisation and a dense
-/// eigendecomposition of the reduced system (n³, meant for small or doubtful configurations).
+/// translations, rotations, scale; a point seen by one ray). Cost: one linearisation and one
+/// Cholesky factorisation of the reduced system (dense up to 2000 unknowns, sparse above); its
+/// relative pivots decide a regular system, and only a suspicious one gets the rank analysis
+/// (detail::datum_status: dense eigenvalues up to 1500 unknowns, subspace iteration above).
 struct DatumReport {
   core::Status status;
   std::vector<int> free_blocks;
@@ -434,7 +450,7 @@ template <class Lazy = void>
 DatumReport datum_report(const Problem& problem, int threads = 1) {
   DatumReport rep;
   detail::Structure st;
-  rep.status = detail::build_structure<Lazy>(problem, true, detail::DenseChoice::always(true), st);
+  rep.status = detail::build_structure<Lazy>(problem, true, detail::DenseChoice{2000, 0.25}, st);
   if (!rep.status.ok()) return rep;
   if (st.n_dim == 0) return rep;
   detail::LinearizationT<Lazy> lin(problem, st);
@@ -443,9 +459,10 @@ DatumReport datum_report(const Problem& problem, int threads = 1) {
     rep.status = core::Status::numerical_failure("datum check: residuals not evaluable at the current values");
     return rep;
   }
-  detail::ReducedSystemT<Lazy> rs(st, linear::ReducedSolver::kDense);
-  rs.build(lin, detail::fixed_diagonal<Lazy>(st), std::max(1, threads));
-  rep.status = detail::datum_status(problem, st, rs, &rep.free_blocks);
+  detail::ReducedSystemT<Lazy> rs(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
+  auto build = [&] { rs.build(lin, detail::fixed_diagonal<Lazy>(st), std::max(1, threads)); };
+  build();
+  rep.status = detail::factorize_with_datum_check(problem, st, rs, build, &rep.free_blocks);
   if (rep.status.ok()) rep.free_blocks.clear();
   return rep;
 }

@@ -43,6 +43,8 @@ template core::Result<std::vector<Eigen::MatrixXd>> marginal_covariances<void>(c
 template core::Result<Covariances> covariances<void>(const Problem&, const std::vector<const double*>&,
                                                      const std::vector<const double*>&, const CovarianceOptions&);
 template core::Result<Statistics> statistics<void>(const Problem&, const StatisticsOptions&);
+template core::Result<Stochastic> stochastic<void>(const Problem&, const std::vector<const double*>&,
+                                                   const std::vector<const double*>&, const StochasticOptions&);
 template double detail::excluded_w<void>(const Problem&, ResidualId, double);
 template core::Result<Eigen::MatrixXd> similarity_null_space<void>(const std::vector<Eigen::Vector3d>&, DatumDefect);
 template core::Result<Eigen::MatrixXd> s_transform<void>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,

@@ -2,10 +2,13 @@
 // Gauss-Newton and Levenberg-Marquardt iterations over the linearisation / reduced system.
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -74,12 +77,123 @@ class StateT {
   BigVector<double> saved_;
 };
 
-/// Rank analysis of the normal equations at the current linearisation (undamped). ok when regular.
-/// `free_blocks` (optional): the parameter blocks carrying the null space, largest share first (all
-/// of them with a share above 1e-6 of the defect).
+/// The rank analysis of the reduced system: the Jacobi-scaled S̃ = D⁻½ S D⁻½ (D = diag S; an
+/// unknown with S_ii = 0 keeps a zero row) is regular when every eigenvalue exceeds 1e-10 λ_max.
+/// Up to kDatumEigenLimit unknowns a dense eigendecomposition (exact, n³); above it (or forced) a
+/// subspace inverse iteration: m = min(n, 24) random vectors, X <- (S̃ + τ I)⁻¹ X orthonormalised
+/// five times (τ = 1e-9: a null direction grows by 1/τ per step, one with eigenvalue λ by
+/// 1/(λ + τ)), then Rayleigh-Ritz on XᵀS̃X; the sparse factor of S̃ + τ I costs what the solver's
+/// factorisation costs. A defect of m or more is reported as "at least m".
+inline constexpr Idx kDatumEigenLimit = 1500;
+/// The datum check after a factorisation: relative pivots (ReducedSystem::min_relative_pivot)
+/// below this start the rank analysis (a defect gives ~1e-13; the rank analysis decides).
+inline constexpr double kDatumPivotSuspect = 1e-8;
+
+enum class NullSpaceMethod { kAuto, kEigen, kSubspace };
+
+/// Null space of the scaled reduced system: its dimension, whether it may be larger (subspace
+/// iteration saturated), and per f var the share of the null vectors (squared norms).
+struct NullSpace {
+  int defect = 0;
+  bool at_least = false;
+  Vec weight;
+};
+
+template <class Lazy = void>
+NullSpace null_space_eigen(const Structure& st, Eigen::MatrixXd S) {
+  NullSpace ns;
+  Vec d = S.diagonal();
+  for (Idx i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
+  S = d.asDiagonal() * S * d.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
+  const Vec ev = es.eigenvalues();
+  const double tol = 1e-10 * std::max(ev.cwiseAbs().maxCoeff(), 1e-300);
+  for (Idx i = 0; i < ev.size(); ++i) ns.defect += ev[i] <= tol ? 1 : 0;
+  ns.weight = Vec::Zero(st.num_f);
+  for (int k = 0; k < ns.defect; ++k) {
+    const Vec nv = es.eigenvectors().col(k);
+    for (int a = 0; a < st.num_f; ++a)
+      ns.weight[a] += nv.segment(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]).squaredNorm();
+  }
+  return ns;
+}
+
+template <class Lazy = void>
+NullSpace null_space_subspace(const Structure& st, Eigen::SparseMatrix<double> S /* lower */) {
+  NullSpace ns;
+  const Idx n = S.rows();
+  ns.weight = Vec::Zero(st.num_f);
+  if (n == 0) return ns;
+  Vec d = S.diagonal();
+  for (Idx i = 0; i < n; ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
+  S = d.asDiagonal() * S * d.asDiagonal();
+  const auto Sf = S.template selfadjointView<Eigen::Lower>();
+  // λ_max by power iteration (tolerance scale only)
+  std::mt19937 rng(20261222u);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  Vec v(n);
+  for (Idx i = 0; i < n; ++i) v[i] = nd(rng);
+  double lmax = 0;
+  for (int it = 0; it < 30; ++it) {
+    const double nv = v.norm();
+    if (!(nv > 0)) break;
+    v /= nv;
+    Vec w = Sf * v;
+    lmax = std::max(lmax, v.dot(w));
+    v = w;
+  }
+  const double tol = 1e-10 * std::max(lmax, 1e-300);
+  Eigen::SparseMatrix<double> A = S;
+  Eigen::SparseMatrix<double> I(n, n);
+  I.setIdentity();
+#ifdef ISO_HAVE_CHOLMOD
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> fac;
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> fac;
+#endif
+  double tau = 1e-9;
+  bool factored = false;
+  for (int attempt = 0; attempt < 4 && !factored; ++attempt, tau *= 100) {
+    A = S + tau * I;
+    fac.compute(A);
+    factored = fac.info() == Eigen::Success;
+  }
+  const Idx m = std::min<Idx>(n, 24);
+  Eigen::MatrixXd X(n, m);
+  for (Idx c = 0; c < m; ++c)
+    for (Idx i = 0; i < n; ++i) X(i, c) = nd(rng);
+  auto orthonormalise = [&] {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(X);
+    X = qr.householderQ() * Eigen::MatrixXd::Identity(n, m);
+  };
+  orthonormalise();
+  if (factored)
+    for (int it = 0; it < 5; ++it) {
+      X = fac.solve(X).eval();
+      orthonormalise();
+    }
+  const Eigen::MatrixXd SX = Sf * X;
+  const Eigen::MatrixXd H = X.transpose() * SX;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H + H.transpose()));
+  const Vec th = es.eigenvalues();
+  for (Idx i = 0; i < th.size(); ++i) ns.defect += th[i] <= tol ? 1 : 0;
+  ns.at_least = ns.defect == m && m < n;
+  for (int k = 0; k < ns.defect; ++k) {
+    const Vec nv = X * es.eigenvectors().col(k);
+    for (int a = 0; a < st.num_f; ++a)
+      ns.weight[a] += nv.segment(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]).squaredNorm();
+  }
+  return ns;
+}
+
+/// Rank analysis of the normal equations at the current linearisation (undamped): ok when regular,
+/// else rank_deficient naming the defect and the blocks that carry it (see NullSpace; the method by
+/// size unless forced). `free_blocks` (optional): the parameter blocks carrying the null space,
+/// largest share first (all of them with a share above 1e-6 of the defect). Precondition: S built
+/// and not overwritten by a dense factorisation (has_s()).
 template <class Lazy>
 core::Status datum_status(const Problem& p, const Structure& st, const ReducedSystemT<Lazy>& rs,
-                          std::vector<int>* free_blocks = nullptr) {
+                          std::vector<int>* free_blocks = nullptr, NullSpaceMethod method = NullSpaceMethod::kAuto) {
   const int bad = rs.bad_e_block();
   if (bad >= 0) {
     const int b = st.block_of_var[static_cast<std::size_t>(st.num_f + bad)];
@@ -88,36 +202,22 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
         "parameter block #" + core::to_text(b) + " (size " + core::to_text(p.parameter_block(b).info.size) +
         ") is not determined by its observations (singular normal-equation block, e.g. a point seen by a single ray)");
   }
+  if (free_blocks != nullptr) free_blocks->clear();
   if (st.nf_dim == 0) return {};
   if (!rs.has_s()) return core::Status::numerical_failure("internal: datum analysis after the reduced system was factorised in place");
-  Eigen::MatrixXd S = rs.dense_s();
-  Vec d = S.diagonal();
-  for (Idx i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / std::sqrt(d[i]) : 0.0;
-  S = d.asDiagonal() * S * d.asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
-  const Vec ev = es.eigenvalues();
-  const double tol = 1e-10 * std::max(ev.cwiseAbs().maxCoeff(), 1e-300);
-  int defect = 0;
-  for (Idx i = 0; i < ev.size(); ++i) defect += ev[i] <= tol ? 1 : 0;
-  for (Idx i = 0; i < d.size(); ++i) defect += d[i] == 0.0 && ev.size() == 0 ? 1 : 0;
-  if (defect == 0) return {};
-  // blocks carrying the null space
-  Vec weight = Vec::Zero(st.num_f);
-  for (int k = 0; k < defect; ++k) {
-    const Vec nv = es.eigenvectors().col(k);
-    for (int a = 0; a < st.num_f; ++a)
-      weight[a] += nv.segment(st.offset[static_cast<std::size_t>(a)], st.tsize[static_cast<std::size_t>(a)]).squaredNorm();
-  }
+  const bool eigen = method == NullSpaceMethod::kEigen || (method == NullSpaceMethod::kAuto && st.nf_dim <= kDatumEigenLimit);
+  const NullSpace ns = eigen ? null_space_eigen<Lazy>(st, rs.dense_s()) : null_space_subspace<Lazy>(st, rs.sparse_s_lower());
+  if (ns.defect == 0) return {};
+  const int defect = ns.defect;
+  const Vec& weight = ns.weight;
   std::vector<int> order(static_cast<std::size_t>(st.num_f));
   for (int a = 0; a < st.num_f; ++a) order[static_cast<std::size_t>(a)] = a;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return weight[a] > weight[b]; });
-  if (free_blocks != nullptr) {
-    free_blocks->clear();
+  if (free_blocks != nullptr)
     for (int a : order)
       if (weight[a] > 1e-6 * defect) free_blocks->push_back(st.block_of_var[static_cast<std::size_t>(a)]);
-  }
   std::ostringstream os;
-  os << "rank defect " << defect << " of the normal equations (" << st.n_dim
+  os << "rank defect " << (ns.at_least ? "at least " : "") << defect << " of the normal equations (" << st.n_dim
      << " unknowns): the datum is not defined. A free photogrammetric network lacks 7 datum parameters "
         "(3 translations, 3 rotations, 1 scale) when there are no ground control points and no absolute "
         "aerial control (GNSS positions / IMU attitudes); add control, fix blocks or coordinates "
@@ -125,6 +225,30 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
   for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k)
     os << (k ? ", #" : " #") << st.block_of_var[static_cast<std::size_t>(order[k])];
   return core::Status::rank_deficient(os.str());
+}
+
+/// Factorises the built S and checks the datum on the way, without an eigendecomposition for a
+/// regular system: the factorisation's relative pivots (ReducedSystem::min_relative_pivot) all at
+/// or above kDatumPivotSuspect mean regular (the smallest eigenvalue of the scaled S is at most the
+/// smallest relative pivot, and a defect drives a pivot to rounding level); otherwise, or when the
+/// factorisation fails, `rebuild()` restores S (a dense factorisation overwrote it) and
+/// datum_status decides and names the free blocks. A regular but ill-conditioned S is factorised
+/// again and accepted.
+template <class Lazy, class Rebuild>
+core::Status factorize_with_datum_check(const Problem& p, const Structure& st, ReducedSystemT<Lazy>& rs, Rebuild&& rebuild,
+                                        std::vector<int>* free_blocks = nullptr) {
+  if (free_blocks != nullptr) free_blocks->clear();
+  if (rs.bad_e_block() >= 0) return datum_status(p, st, rs, free_blocks);
+  core::Status fs = rs.factorize();
+  if (fs.ok() && rs.min_relative_pivot() >= kDatumPivotSuspect) return {};
+  const bool rebuilt = !rs.has_s();
+  if (rebuilt) rebuild();
+  core::Status d = datum_status(p, st, rs, free_blocks);
+  if (!d.ok()) return d;
+  if (!fs.ok())
+    return core::Status::rank_deficient(fs.message() + " although the rank analysis finds every unknown determined "
+                                        "(numerically singular: an ill-conditioned configuration)");
+  return rebuilt ? rs.factorize() : core::Status{};
 }
 
 template <class Lazy = void>
@@ -209,7 +333,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   if (kind == Kind::kGaussNewton && o.check_datum) {
     const auto tb = Clock::now();
     rs.build(lin, dfix, threads);
-    core::Status ds = datum_status(problem, st, rs);
+    core::Status ds = factorize_with_datum_check(problem, st, rs, [&] { rs.build(lin, dfix, threads); });
     sum.seconds_linear_solver += seconds_since(tb);
     if (!ds.ok()) {
       sum.status = ds;

@@ -144,16 +144,27 @@ class ReducedSystemT {
     return -1;
   }
 
-  /// Factorise S (dense LLT or sparse LDLT). PCG: no-op.
+  /// Factorise S (dense LLT or sparse LDLT). PCG: no-op. Afterwards min_relative_pivot() tells how
+  /// close S came to singular.
   core::Status factorize() {
+    min_rel_pivot_ = 1.0;
+    min_rel_pivot_index_ = -1;
     if (st_.nf_dim == 0 || solver_ == linear::ReducedSolver::kPcg) return {};
+    const Idx n = st_.nf_dim;
+    diag_s(sdiag_);
     if (solver_ == linear::ReducedSolver::kDense) {
       // in place: S is not needed after its factorisation (the next step builds it again), so the
       // factor needs no second n² buffer (64 MB for FW1) nor a copy per iteration; reads the lower
       // triangle (= the stored upper blocks, transposed). dense_s() is unavailable from here on.
       s_factored_ = true;
-      if (!dense_cholesky(s_.data(), st_.nf_dim, threads_))  // blocked, parallel (dense_factor.hpp)
+      if (!dense_cholesky(s_.data(), n, threads_)) {  // blocked, parallel (dense_factor.hpp)
+        min_rel_pivot_ = 0.0;
         return core::Status::rank_deficient("reduced normal equations are not positive definite");
+      }
+      for (Idx i = 0; i < n; ++i) {
+        const double l = s_[static_cast<std::size_t>(i * n + i)];
+        note_pivot(i, l * l);
+      }
       return {};
     }
     if (!sparse_ready_) {
@@ -182,15 +193,89 @@ class ReducedSystemT {
     ldlt_.factorize(sp_);
 #ifdef ISO_HAVE_CHOLMOD
     // CHOLMOD stops at the first non-positive pivot (no relative pivot threshold as below)
-    if (ldlt_.info() != Eigen::Success)
+    if (ldlt_.info() != Eigen::Success) {
+      min_rel_pivot_ = 0.0;
       return core::Status::rank_deficient("reduced normal equations are not positive definite (CHOLMOD supernodal Cholesky failed)");
+    }
+    {  // the diagonal of the supernodal factor P S Pᵀ = L Lᵀ: column k of supernode sn at (k - k0, k - k0)
+      const cholmod_factor* f = ldlt_.factor();
+      const auto* super = static_cast<const int*>(f->super);
+      const auto* pi = static_cast<const int*>(f->pi);
+      const auto* px = static_cast<const int*>(f->px);
+      const auto* Lx = static_cast<const double*>(f->x);
+      const auto* perm = static_cast<const int*>(f->Perm);
+      for (int sn = 0; sn < static_cast<int>(f->nsuper); ++sn) {
+        const int nsrow = pi[sn + 1] - pi[sn];
+        for (int k = super[sn]; k < super[sn + 1]; ++k) {
+          const double l = Lx[px[sn] + static_cast<Idx>(k - super[sn]) * nsrow + (k - super[sn])];
+          note_pivot(perm != nullptr ? perm[k] : k, l * l);
+        }
+      }
+    }
 #else
-    if (ldlt_.info() != Eigen::Success) return core::Status::rank_deficient("sparse factorisation of the reduced system failed");
-    const Vec d = ldlt_.vectorD();
-    if (d.size() > 0 && (d.minCoeff() <= 1e-14 * d.cwiseAbs().maxCoeff()))
-      return core::Status::rank_deficient("reduced normal equations are not positive definite");
+    if (ldlt_.info() != Eigen::Success) {
+      min_rel_pivot_ = 0.0;
+      return core::Status::rank_deficient("sparse factorisation of the reduced system failed");
+    }
+    {  // P S Pᵀ = L D Lᵀ: the pivot of old index i is D at Pinv(i)
+      const Vec d = ldlt_.vectorD();
+      const auto& pinv = ldlt_.permutationPinv().indices();
+      for (Idx i = 0; i < n; ++i) note_pivot(i, d[pinv.size() == n ? pinv[i] : i]);
+    }
+    if (min_rel_pivot_ <= 1e-14) return core::Status::rank_deficient("reduced normal equations are not positive definite");
 #endif
     return {};
+  }
+
+  /// Smallest relative pivot ρ_i = pivot_i / S_ii of the last factorize() (dense: L_ii² of S = L Lᵀ;
+  /// sparse: of the permuted factor), i.e. the pivots of the Jacobi-scaled S D⁻½ S D⁻½, in (0, 1]
+  /// for a positive definite S, 0 after a failed factorisation, 1 without one (PCG). ρ_i bounds the
+  /// smallest eigenvalue of the scaled S from above, so a rank defect shows as ρ_min ~ 1e-13; a
+  /// healthy network has ρ_min well above 1e-8 (the datum check runs its rank analysis only below).
+  double min_relative_pivot() const noexcept { return min_rel_pivot_; }
+  /// Unknown (reduced-system coordinate) of min_relative_pivot(), -1 when none.
+  Idx min_relative_pivot_index() const noexcept { return min_rel_pivot_index_; }
+
+  /// diag(S) (stored S, before a dense factorisation overwrites it).
+  void diag_s(Vec& d) const {
+    const Idx n = st_.nf_dim;
+    d.resize(n);
+    if (st_.dense) {
+      for (Idx i = 0; i < n; ++i) d[i] = s_[static_cast<std::size_t>(i * n + i)];
+      return;
+    }
+    for (int a = 0; a < st_.num_f; ++a) {
+      const int t = st_.tsize[static_cast<std::size_t>(a)], o = st_.offset[static_cast<std::size_t>(a)];
+      for (int r = 0; r < t; ++r) d[o + r] = s_[static_cast<std::size_t>(st_.diag_off[static_cast<std::size_t>(a)] + static_cast<Idx>(r) * t + r)];
+    }
+  }
+
+  /// S as a sparse symmetric matrix, lower triangle, from the stored blocks (for the rank analysis of
+  /// large systems). Precondition: has_s().
+  Eigen::SparseMatrix<double> sparse_s_lower() const {
+    const Idx n = st_.nf_dim;
+    std::vector<Eigen::Triplet<double>> trip;
+    if (st_.dense) {
+      for (Idx c = 0; c < n; ++c)
+        for (Idx r = c; r < n; ++r) {
+          const double v = s_[static_cast<std::size_t>(c * n + r)];
+          if (v != 0.0) trip.emplace_back(static_cast<int>(r), static_cast<int>(c), v);
+        }
+    } else {
+      for (const auto& pr : st_.pairs) {
+        const int ta = st_.tsize[static_cast<std::size_t>(pr.a)], tb = st_.tsize[static_cast<std::size_t>(pr.b)];
+        const int oa = st_.offset[static_cast<std::size_t>(pr.a)], ob = st_.offset[static_cast<std::size_t>(pr.b)];
+        for (int i = 0; i < ta; ++i)
+          for (int j = 0; j < tb; ++j) {
+            const int row = ob + j, col = oa + i;
+            if (row < col) continue;
+            trip.emplace_back(row, col, s_[static_cast<std::size_t>(pr.off + static_cast<Idx>(i) * tb + j)]);
+          }
+      }
+    }
+    Eigen::SparseMatrix<double> S(n, n);
+    S.setFromTriplets(trip.begin(), trip.end());
+    return S;
   }
 
   /// Solve S X = B with the factorisation (dense / sparse) or PCG column by column.
@@ -1059,6 +1144,17 @@ class ReducedSystemT {
   std::vector<char> e_bad_;
   Vec g_f_, rhs_;
   bool s_factored_ = false;  // dense: s_ holds the Cholesky factor of S (factorize)
+  Vec sdiag_;                // diag(S) of the last factorize()
+  double min_rel_pivot_ = 1.0;
+  Idx min_rel_pivot_index_ = -1;
+  void note_pivot(Idx i, double pivot) {
+    const double s = sdiag_[i];
+    const double rho = s > 0 ? pivot / s : (pivot > 0 ? 1.0 : 0.0);
+    if (rho < min_rel_pivot_ || min_rel_pivot_index_ < 0) {
+      min_rel_pivot_ = std::min(min_rel_pivot_, rho);
+      min_rel_pivot_index_ = i;
+    }
+  }
   int threads_ = 1;  // of the last build
 
   Eigen::SparseMatrix<double> sp_;
