@@ -1,8 +1,9 @@
 # iso_simulate: a simulated block with known truth written as an iso project (module simulation +
 # io::write_project). CTest: the cr1 scenario with a 6.2 ms delay; fw1 with a 10 ms delay adjusted by
 # iso_adjust (method IV), which must recover delay_s within 1 ms (Tab. 7.18: method IV recovers the
-# injected delay to about 1 ms); cr1 on the olinda DEM of ISO_DATA_DIR (SKIPPED without the data); bad
-# arguments (exit code 1, one line naming the option and the value).
+# injected delay to about 1 ms); cr1 on the olinda DEM of ISO_DATA_DIR (SKIPPED without the data); the
+# scale scenario block (4 x 10) adjusted by iso_adjust; bad arguments (exit code 1, one line naming the
+# option and the value).
 iso_add_example(iso_simulate iso_simulate.cpp LIBS iso::io iso::simulation
   ARGS --scenario cr1 --out ${CMAKE_CURRENT_BINARY_DIR}/cr1_project --delay-ms 6.2)
 if(ISO_BUILD_TESTS)
@@ -68,6 +69,36 @@ if(ISO_BUILD_TESTS)
   iso_simulate_dem("rejects a --dem-centre-m that puts the block off the DEM" 1
     "iso_simulate: option --dem-centre-m: value '288800 9117000': the block does not fit on the DEM: [^\n]*outside the grid"
     --scenario cr1 --out ${_bad} --dem ${_olinda} --dem-centre-m 288800 9117000)
+  # The scale scenario: a 4 x 10 block through iso_adjust (sigma0, check points at the noise level).
+  add_test(NAME "example: iso_adjust runs an iso_simulate block of 4 x 10 images"
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:iso_simulate> -DADJUST=$<TARGET_FILE:iso_adjust>
+            -DSTRIPS=4 -DIMAGES=10 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/block_4x10
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_block.cmake)
+  set_tests_properties("example: iso_adjust runs an iso_simulate block of 4 x 10 images" PROPERTIES TIMEOUT 300)
+  iso_simulate_bad("rejects --strips with another scenario"
+    "iso_simulate: option --strips: value '4' is only for --scenario block \\(not 'cr1'\\)"
+    --scenario cr1 --out ${_bad} --strips 4)
+  iso_simulate_bad("rejects --images-per-strip with another scenario"
+    "iso_simulate: option --images-per-strip: value '12' is only for --scenario block \\(not 'fw2'\\)"
+    --scenario fw2 --out ${_bad} --images-per-strip 12)
+  iso_simulate_bad("requires --strips with block"
+    "iso_simulate: missing required option --strips S for --scenario block"
+    --scenario block --out ${_bad} --images-per-strip 12)
+  iso_simulate_bad("requires --images-per-strip with block"
+    "iso_simulate: missing required option --images-per-strip K for --scenario block"
+    --scenario block --out ${_bad} --strips 4)
+  iso_simulate_bad("rejects --strips 1"
+    "iso_simulate: option --strips: value '1' out of range \\[2, 6666\\]"
+    --scenario block --out ${_bad} --strips 1 --images-per-strip 12)
+  iso_simulate_bad("rejects a non-integer --images-per-strip"
+    "iso_simulate: option --images-per-strip: value '12.5' is not an integer"
+    --scenario block --out ${_bad} --strips 4 --images-per-strip 12.5)
+  iso_simulate_bad("rejects --images-per-strip 2"
+    "iso_simulate: option --images-per-strip: value '2' out of range \\[3, 10000\\]"
+    --scenario block --out ${_bad} --strips 4 --images-per-strip 2)
+  iso_simulate_bad("rejects a block of more than 20000 images"
+    "iso_simulate: options --strips 200 --images-per-strip 101: block scenario: strips x images_per_strip = 200 x 101 = 20200 images is above the limit of 20000"
+    --scenario block --out ${_bad} --strips 200 --images-per-strip 101)
   iso_simulate_bad("rejects an unknown --camera"
     "iso_simulate: option --camera: value 'fisheye624' is not a camera model" --scenario cr1 --out ${_bad} --camera fisheye624)
 endif()

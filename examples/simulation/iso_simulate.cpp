@@ -3,6 +3,7 @@
 //   iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]
 //                [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]
 //                [--camera brown|opencv|pinhole|kannala_brandt]
+//   iso_simulate --scenario block --strips S --images-per-strip K --out DIR [options above]
 //
 // What the written project estimates: the EO of every image, the tie points, the boresight
 // misalignment (free) with absolute GNSS position and IMU attitude control and the GCPs
@@ -28,6 +29,11 @@
 // 16 mm lens as the thesis camera, as an OpenCV (fx = fy = 3313 px, k1 k2 p1 p2), pinhole or
 // Kannala-Brandt (k1..k4) calibration in pixels: the image table of the project is then in px and
 // the camera file names the model (default brown: the thesis camera in mm).
+// --scenario block (the scale scenario, iso::simulation::block_preset): a nadir block of S parallel
+// strips (--strips, 2 ..) with K images each (--images-per-strip, 3 ..; S x K <= 20000), 80 % forward
+// and 60 % side overlap from the camera's footprint at 120 m, GNSS/IMU on every image, GCPs at the
+// four block corners, check points inside, about 190 tie points per image. --strips and
+// --images-per-strip are required with block and rejected with the other scenarios.
 // Every bad argument prints one line naming the option and the value and exits with code 1.
 
 #include <algorithm>
@@ -64,7 +70,10 @@ void usage(std::FILE* f) {
                "usage: iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]\n"
                "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]\n"
                "                    [--camera brown|opencv|pinhole|kannala_brandt]\n"
-               "scenarios: cr1, fw1, fw2, fw1-corridor\n");
+               "       iso_simulate --scenario block --strips S --images-per-strip K --out DIR [options above]\n"
+               "scenarios: cr1, fw1, fw2, fw1-corridor (thesis data sets in miniature);\n"
+               "           block: S parallel strips (S >= 2) of K images (K >= 3, S x K <= 20000), 80 %% / 60 %% overlap,\n"
+               "           GNSS/IMU on every image, GCPs at the 4 corners, check points inside (scale tests)\n");
 }
 
 /// A finite number with |value| <= max_abs; `range` is the domain for the message.
@@ -75,6 +84,19 @@ double parse_double(const std::string& option, const char* text, double max_abs,
   const double v = *parsed;
   if (std::abs(v) > max_abs) fail("option " + option + ": value '" + s + "' out of range " + range);
   return v;
+}
+
+/// An integer in [lo, hi] (the range of the message) for option `option`.
+int parse_int(const std::string& option, const char* text, int lo, int hi) {
+  const std::string_view s(text);
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec == std::errc::invalid_argument || ptr != s.data() + s.size())
+    fail("option " + option + ": value '" + std::string(s) + "' is not an integer");
+  if (ec != std::errc() || v < lo || v > hi)
+    fail("option " + option + ": value '" + std::string(s) + "' out of range [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  return static_cast<int>(v);
 }
 
 unsigned parse_seed(const std::string& option, const char* text) {
@@ -96,6 +118,8 @@ int main(int argc, char** argv) {
   std::optional<Eigen::Vector2d> dem_centre_m;
   std::string dem_centre_text;
   std::optional<unsigned> seed;
+  std::optional<int> strips, images_per_strip;
+  std::string strips_text, images_text;
   std::optional<double> delay_ms, bias_m;
   std::optional<Eigen::Vector3d> boresight_deg, lever_arm_m;
   std::set<std::string> seen;
@@ -107,7 +131,7 @@ int main(int argc, char** argv) {
     }
     int values = 0;
     if (opt == "--scenario" || opt == "--out" || opt == "--seed" || opt == "--delay-ms" || opt == "--gnss-bias-m" ||
-        opt == "--dem" || opt == "--camera")
+        opt == "--dem" || opt == "--camera" || opt == "--strips" || opt == "--images-per-strip")
       values = 1;
     else if (opt == "--dem-centre-m")
       values = 2;
@@ -141,6 +165,12 @@ int main(int argc, char** argv) {
       dem_centre_m = Eigen::Vector2d(parse_double(opt, argv[i + 1], 1e8, "[-1e8, 1e8] m"),
                                      parse_double(opt, argv[i + 2], 1e8, "[-1e8, 1e8] m"));
       dem_centre_text = std::string(argv[i + 1]) + " " + argv[i + 2];
+    } else if (opt == "--strips") {
+      strips = parse_int(opt, v, 2, static_cast<int>(iso::simulation::kMaxBlockImages / 3));
+      strips_text = v;
+    } else if (opt == "--images-per-strip") {
+      images_per_strip = parse_int(opt, v, 3, static_cast<int>(iso::simulation::kMaxBlockImages / 2));
+      images_text = v;
     } else if (opt == "--seed") {
       seed = parse_seed(opt, v);
     } else if (opt == "--delay-ms") {
@@ -156,11 +186,21 @@ int main(int argc, char** argv) {
     }
     i += values;
   }
-  if (!scenario) fail("missing required option --scenario NAME (cr1, fw1, fw2, fw1-corridor)");
+  if (!scenario) fail("missing required option --scenario NAME (cr1, fw1, fw2, fw1-corridor, block)");
   if (!out) fail("missing required option --out DIR");
   if (dem_centre_m && !dem) fail("option --dem-centre-m: value '" + dem_centre_text + "' needs --dem FILE.asc");
 
-  auto preset = iso::simulation::preset(*scenario);
+  const bool block = *scenario == "block";
+  if (!block && strips)
+    fail("option --strips: value '" + strips_text + "' is only for --scenario block (not '" + *scenario + "')");
+  if (!block && images_per_strip)
+    fail("option --images-per-strip: value '" + images_text + "' is only for --scenario block (not '" + *scenario + "')");
+  if (block && !strips) fail("missing required option --strips S for --scenario block (number of parallel strips, >= 2)");
+  if (block && !images_per_strip)
+    fail("missing required option --images-per-strip K for --scenario block (images per strip, >= 3)");
+  auto preset = block ? iso::simulation::block_preset(*strips, *images_per_strip) : iso::simulation::preset(*scenario);
+  if (!preset.ok() && block)
+    fail("options --strips " + strips_text + " --images-per-strip " + images_text + ": " + preset.status().message());
   if (!preset.ok()) fail("option --scenario: " + preset.status().message());
   iso::simulation::ScenarioOptions o = *preset;
   if (seed) o.seed = *seed;
@@ -205,7 +245,8 @@ int main(int argc, char** argv) {
   p.config = delay_ms ? iso::method::OrientationConfig::spatio_temporal()
                       : iso::method::OrientationConfig::iso_full_aerial_control();
   p.backend = "lm-schur-dense";
-  p.name = "simulated " + *scenario + " (seed " + std::to_string(o.seed) + ")";
+  p.name = "simulated " + *scenario + (block ? " " + strips_text + " x " + images_text : std::string()) + " (seed " +
+           std::to_string(o.seed) + ")";
   if (auto s = iso::io::write_project(*out, p); !s.ok()) fail("writing the project to '" + *out + "': " + s.to_string());
 
   const auto& t = sim->truth.system;

@@ -73,6 +73,13 @@ struct ScenarioOptions {
   Eigen::Vector2d terrain_grid_origin = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double area_length_m = 400.0;  ///< along the flight lines
   double area_width_m = 250.0;   ///< across (ignored for corridors)
+  /// > 0 (Pattern::kBlock only): exactly this many parallel strips, `strip spacing` = footprint
+  /// across track x (1 - side_overlap) apart (area_width_m is then ignored); 0: from area_width_m.
+  int num_strips = 0;
+  /// > 0 (Pattern::kBlock only): exactly this many images per strip, the strip (K - 1) bases long
+  /// with base = footprint along track x (1 - forward_overlap) (area_length_m is then ignored); 0:
+  /// from area_length_m.
+  int images_per_strip = 0;
   double height_m = 120.0;       ///< above the mean terrain
   double second_height_m = 0.0;  ///< > 0: repeat the strips at this height (Fig. 3.6 B)
   double forward_overlap = 0.8, side_overlap = 0.6;
@@ -88,6 +95,10 @@ struct ScenarioOptions {
   /// (tie point, image) pair is kept with this probability, drawn from a generator of its own (the
   /// other noise does not change with it); 1: every visible tie point is measured (no draws).
   double tie_measurement_rate = 1.0;
+  /// Tie points measured in fewer images are dropped with their measurements (a matcher outputs no
+  /// single-ray ties); 0: keep every tie point that was measured at all. Control and check points
+  /// are always kept. The ids of the kept points do not change.
+  int min_tie_rays = 0;
   int num_control = 6;
   int num_check = 10;
   double control_sigma_m = 0.01;
@@ -135,6 +146,7 @@ struct SimulatedBlock {
 /// Presets mirroring the thesis data sets at reduced size (documented per preset): "cr1" (small
 /// multicopter block, 4 strips), "fw1" (fixed-wing block with cross strips, two heights),
 /// "fw2" (fixed-wing block), "fw1-corridor" (single-strip corridor). Unknown names: not_found.
+/// The scale scenario of any size is `block_preset(strips, images_per_strip)`.
 inline core::Result<ScenarioOptions> preset(std::string_view name) {
   ScenarioOptions o;
   o.name = std::string(name);
@@ -170,8 +182,83 @@ inline core::Result<ScenarioOptions> preset(std::string_view name) {
     o.num_control = 4;
     o.num_check = 9;
   } else {
-    return core::Status::not_found("unknown scenario '" + std::string(name) + "' (known: cr1, fw1, fw2, fw1-corridor)");
+    return core::Status::not_found("unknown scenario '" + std::string(name) + "' (known: cr1, fw1, fw2, fw1-corridor" +
+                                   (name == "block" ? "; the scale scenario block is block_preset(strips, images_per_strip))"
+                                                    : ")"));
   }
+  return o;
+}
+
+namespace detail {
+/// Image format over principal distance / focal length along camera x and y (the footprint per
+/// metre of flying height): the thesis camera, or the generic `camera` of the options.
+inline Eigen::Vector2d format_over_focal(const ScenarioOptions& o) {
+  double fov_x = o.width_mm / o.io[0], fov_y = o.height_mm / o.io[0];
+  if (o.camera) {
+    const auto& cam = *o.camera;
+    const std::size_t n = cam.io.size();
+    if (cam.model == method::CameraModel::kThesisBrown) {
+      fov_x = cam.width_mm / cam.io[0];
+      fov_y = cam.height_mm / cam.io[0];
+    } else if (cam.model == method::CameraModel::kBal) {
+      fov_x = cam.width_px / cam.io[0];
+      fov_y = cam.height_px / cam.io[0];
+    } else {
+      fov_x = cam.width_px / cam.io[n - 4];
+      fov_y = cam.height_px / cam.io[n - 3];
+    }
+  }
+  return {fov_x, fov_y};
+}
+}  // namespace detail
+
+/// Upper bound of `block_preset`'s number of images (strips x images_per_strip).
+inline constexpr long long kMaxBlockImages = 20000;
+
+/// Footprint of the nadir image on the mean terrain (z = 0) at the flying height of `o`: along the
+/// flight line (camera x) and across it (camera y) [m]. The thesis camera's format over its principal
+/// distance; with a generic `camera` its own format over its focal length.
+inline Eigen::Vector2d nadir_footprint_m(const ScenarioOptions& o) { return detail::format_over_focal(o) * o.height_m; }
+
+/// A scale scenario "block": a nadir block of `strips` parallel strips with `images_per_strip`
+/// images each (the thesis camera at 120 m, GSD 3.6 cm, hilly terrain), 80 % forward and 60 % side
+/// overlap: the base (35.6 m) and the strip spacing (47.3 m) follow from the camera's footprint at
+/// the flying height (`nadir_footprint_m`, 178 x 118 m). GNSS/IMU on every image with the sigmas of
+/// the other presets, ground control points at the four block corners (the outer projection
+/// centres), check points inside (10 + images / 50), tie points on an 8 m grid of which each image
+/// measures 60 % of those it sees (`tie_measurement_rate`, tie points with fewer than 2 rays
+/// dropped: `min_tie_rays`), typically about 190 per image and 7 rays per tie point. Sizes: 500
+/// images about 14k points and 90k image observations, 5000 images 133k and 0.93M.
+/// Errors (invalid_argument): strips < 2, images_per_strip < 3, more than kMaxBlockImages images.
+inline core::Result<ScenarioOptions> block_preset(int strips, int images_per_strip) {
+  if (strips < 2)
+    return core::Status::invalid_argument("block scenario: strips = " + core::to_text(strips) +
+                                          " is below 2 (a block needs at least two parallel strips)");
+  if (images_per_strip < 3)
+    return core::Status::invalid_argument("block scenario: images_per_strip = " + core::to_text(images_per_strip) +
+                                          " is below 3 (a strip needs at least three images for its forward overlap)");
+  const long long n = static_cast<long long>(strips) * images_per_strip;
+  if (n > kMaxBlockImages)
+    return core::Status::invalid_argument("block scenario: strips x images_per_strip = " + core::to_text(strips) + " x " +
+                                          core::to_text(images_per_strip) + " = " + core::to_text(n) +
+                                          " images is above the limit of " + core::to_text(kMaxBlockImages));
+  ScenarioOptions o;
+  o.name = "block";
+  o.pattern = Pattern::kBlock;
+  o.terrain = Terrain::kHills;
+  o.height_m = 120;
+  o.forward_overlap = 0.8;
+  o.side_overlap = 0.6;
+  o.num_strips = strips;
+  o.images_per_strip = images_per_strip;
+  const Eigen::Vector2d footprint = nadir_footprint_m(o);
+  o.area_length_m = (images_per_strip - 1) * footprint.x() * (1 - o.forward_overlap);  // first to last centre
+  o.area_width_m = (strips - 1) * footprint.y() * (1 - o.side_overlap);              // outer strips
+  o.tie_spacing_m = 8;
+  o.tie_measurement_rate = 0.6;
+  o.min_tie_rays = 2;
+  o.num_control = 4;  // the corners (simulate places the first four at the corners)
+  o.num_check = static_cast<int>(10 + n / 50);
   return o;
 }
 
@@ -210,15 +297,21 @@ inline Eigen::Matrix3d rot(const Eigen::Vector3d& w) { return lie::rotation_from
 inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   if (!(o.height_m > 0) || !(o.area_length_m > 0) || !(o.forward_overlap > 0 && o.forward_overlap < 1) ||
       !(o.side_overlap > 0 && o.side_overlap < 1) || !(o.speed_mps > 0) || !(o.tie_spacing_m > 0) ||
-      !(o.tie_measurement_rate > 0 && o.tie_measurement_rate <= 1))
+      !(o.tie_measurement_rate > 0 && o.tie_measurement_rate <= 1) || o.min_tie_rays < 0)
     return core::Status::invalid_argument("scenario '" + o.name + "': heights, sizes, speed and spacing must be > 0, "
                                           "overlaps in (0, 1), tie_measurement_rate in (0, 1] (is " +
-                                          core::to_text(o.tie_measurement_rate) + ")");
+                                          core::to_text(o.tie_measurement_rate) + "), min_tie_rays >= 0 (is " +
+                                          core::to_text(o.min_tie_rays) + ")");
   if (!(o.navigation_rate_hz >= 0) || !std::isfinite(o.navigation_rate_hz) || !(o.navigation_margin_s >= 0) ||
       !(o.navigation_margin_s <= 25.0) || !(o.navigation_correlation_s > 0))
     return core::Status::invalid_argument("scenario '" + o.name + "': navigation_rate_hz = " +
                                           core::to_text(o.navigation_rate_hz) + " must be >= 0 and navigation_margin_s = " +
                                           core::to_text(o.navigation_margin_s) + " in [0, 25] s (strips are 60 s apart), navigation_correlation_s > 0");
+  if (o.num_strips < 0 || o.images_per_strip < 0 ||
+      ((o.num_strips > 0 || o.images_per_strip > 0) && o.pattern != Pattern::kBlock))
+    return core::Status::invalid_argument("scenario '" + o.name + "': num_strips = " + core::to_text(o.num_strips) +
+                                          " and images_per_strip = " + core::to_text(o.images_per_strip) +
+                                          " must be >= 0 (0: from the area) and are for Pattern::kBlock only");
   if (o.speed_variation_mps >= o.speed_mps)
     return core::Status::invalid_argument("scenario '" + o.name + "': speed variation " +
                                           core::to_text(o.speed_variation_mps) + " m/s >= speed");
@@ -266,20 +359,8 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   }
   const bool generic_camera = o.camera.has_value();
   // image format over principal distance (footprint per flying height) along camera x and y
-  double fov_x = o.width_mm / c, fov_y = o.height_mm / c;
-  if (generic_camera) {
-    const std::size_t n = cam.io.size();
-    if (cam.model == method::CameraModel::kThesisBrown) {
-      fov_x = cam.width_mm / cam.io[0];
-      fov_y = cam.height_mm / cam.io[0];
-    } else if (cam.model == method::CameraModel::kBal) {
-      fov_x = cam.width_px / cam.io[0];
-      fov_y = cam.height_px / cam.io[0];
-    } else {
-      fov_x = cam.width_px / cam.io[n - 4];
-      fov_y = cam.height_px / cam.io[n - 3];
-    }
-  }
+  const Eigen::Vector2d fov = detail::format_over_focal(o);
+  const double fov_x = fov.x(), fov_y = fov.y();
   sim.truth.cameras.push_back(cam);
   sim.block.cameras.push_back(cam);
   method::SystemCalibration sys;
@@ -301,14 +382,17 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     int n_lines = 1;
     if (o.pattern == Pattern::kCorridorDouble) n_lines = 2;
     if (o.pattern == Pattern::kBlock || o.pattern == Pattern::kBlockWithCrossStrips)
-      n_lines = std::max(2, static_cast<int>(std::ceil(o.area_width_m / spacing)) + 1);
+      n_lines = o.num_strips > 0 ? o.num_strips : std::max(2, static_cast<int>(std::ceil(o.area_width_m / spacing)) + 1);
     const double y0 = -0.5 * spacing * (n_lines - 1);
+    // images_per_strip > 0: the strip is exactly K - 1 bases long (base as in the exposure loop below)
+    const double length = o.images_per_strip > 0 ? (o.images_per_strip - 1) * fov_x * h * (1 - o.forward_overlap)
+                                                 : o.area_length_m;
     for (int l = 0; l < n_lines; ++l) {
       const bool reverse = l % 2 == 1;
       detail::Strip s;
       s.dir = Eigen::Vector3d(reverse ? -1 : 1, 0, 0);
-      s.start = Eigen::Vector3d(reverse ? 0.5 * o.area_length_m : -0.5 * o.area_length_m, y0 + l * spacing, h);
-      s.length = o.area_length_m;
+      s.start = Eigen::Vector3d(reverse ? 0.5 * length : -0.5 * length, y0 + l * spacing, h);
+      s.length = length;
       s.speed = o.speed_mps + o.speed_variation_mps * uni(rng);
       // along-track acceleration, alternating in sign, bounded so the speed changes by <= 30 %
       s.accel = std::min(o.acceleration_mps2, 0.3 * s.speed * s.speed / s.length) * (l % 2 == 0 ? 1 : -1);
@@ -347,7 +431,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   for (const auto& s : strips) {
     const double h = s.start.z();
     const double base = fov_x * h * (1 - o.forward_overlap);
-    const int n = static_cast<int>(std::floor(s.length / base)) + 1;
+    const int n = o.images_per_strip > 0 ? o.images_per_strip : static_cast<int>(std::floor(s.length / base)) + 1;
     // time of the k-th exposure: solve along(tau) = k * base
     for (int k = 0; k < n; ++k) {
       const double along = k * base;
@@ -506,10 +590,55 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
   const camera::distortion::Brown<> brown;
   std::mt19937_64 match_rng(o.seed ^ 0x5851f42d4c957f2dULL);  // tie_measurement_rate draws (own stream)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Candidate points per image from a horizontal grid of point buckets (thesis camera): a point is
+  // measured only if its ideal image point lies inside the format, i.e. its ray is at most
+  // theta_max = atan(|half format + principal point offset| / c) off the optical axis and at most
+  // theta_max + tilt off the nadir, so its horizontal distance from X0 is at most
+  // (Z0 - lowest point) tan(theta_max + tilt). The candidates of an image are visited in index order,
+  // so the result is the same as testing every point (the tie_measurement_rate draws included);
+  // without it a 5000-image block would project 10^9 point-image pairs. Generic camera models (their
+  // own projection, possibly a fisheye) test every point.
+  const std::size_t num_points = sim.truth.points.size();
+  double z_low = std::numeric_limits<double>::infinity();
+  for (const auto& q : sim.truth.points) z_low = std::min(z_low, q.x_in_m.z());
+  const double cell = std::max(o.tie_spacing_m, 0.25 * fov_y * o.height_m);
+  const int grid_nx = std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell)));
+  const int grid_ny = std::max(1, static_cast<int>(std::ceil((ymax - ymin) / cell)));
+  auto cell_of = [&](double v, double v0, int n) { return std::clamp(static_cast<int>(std::floor((v - v0) / cell)), 0, n - 1); };
+  std::vector<std::vector<int>> buckets;
+  if (!generic_camera) {
+    buckets.resize(static_cast<std::size_t>(grid_nx) * static_cast<std::size_t>(grid_ny));
+    for (std::size_t p = 0; p < num_points; ++p) {
+      const Eigen::Vector3d& x = sim.truth.points[p].x_in_m;
+      buckets[static_cast<std::size_t>(cell_of(x.y(), ymin, grid_ny)) * static_cast<std::size_t>(grid_nx) +
+              static_cast<std::size_t>(cell_of(x.x(), xmin, grid_nx))]
+          .push_back(static_cast<int>(p));
+    }
+  }
+  const double theta_max = std::atan(std::hypot(0.5 * o.width_mm + std::abs(o.io[1]), 0.5 * o.height_mm + std::abs(o.io[2])) / c);
+  std::vector<int> candidates;
   for (std::size_t i = 0; i < sim.truth.images.size(); ++i) {
     const auto& im = sim.truth.images[i];
     const Eigen::Matrix3d R = detail::rot(im.w_m_from_c);
-    for (std::size_t p = 0; p < sim.truth.points.size(); ++p) {
+    candidates.clear();
+    const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));  // of the optical axis -R e_z from the nadir -e_z
+    const double cone = theta_max + tilt;
+    if (generic_camera || !(theta_max > 0) || !(cone < 1.5) || !std::isfinite(z_low)) {  // 1.5 rad: 86 deg
+      candidates.resize(num_points);
+      for (std::size_t p = 0; p < num_points; ++p) candidates[p] = static_cast<int>(p);
+    } else {
+      const double reach = std::max(0.0, im.x0_in_m.z() - z_low) * std::tan(cone) + 1.0;  // + 1 m of slack
+      const int cx0 = cell_of(im.x0_in_m.x() - reach, xmin, grid_nx), cx1 = cell_of(im.x0_in_m.x() + reach, xmin, grid_nx);
+      const int cy0 = cell_of(im.x0_in_m.y() - reach, ymin, grid_ny), cy1 = cell_of(im.x0_in_m.y() + reach, ymin, grid_ny);
+      for (int gy = cy0; gy <= cy1; ++gy)
+        for (int gx = cx0; gx <= cx1; ++gx) {
+          const auto& b = buckets[static_cast<std::size_t>(gy) * static_cast<std::size_t>(grid_nx) + static_cast<std::size_t>(gx)];
+          candidates.insert(candidates.end(), b.begin(), b.end());
+        }
+      std::sort(candidates.begin(), candidates.end());
+    }
+    for (const int pi : candidates) {
+      const std::size_t p = static_cast<std::size_t>(pi);
       const Eigen::Vector3d n = R.transpose() * (sim.truth.points[p].x_in_m - im.x0_in_m);
       if (n.z() >= 0) continue;
       if (generic_camera) {  // the model's own projection (observation with measured = 0: r = prediction)
@@ -551,6 +680,28 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       m.sigma = sigma_mm;
       sim.truth.measurements.push_back(m);
     }
+  }
+
+  if (o.min_tie_rays > 1) {  // drop the tie points with too few rays, renumber the rest
+    std::vector<int> rays(sim.truth.points.size(), 0), new_index(sim.truth.points.size(), -1);
+    for (const auto& m : sim.truth.measurements) ++rays[static_cast<std::size_t>(m.point)];
+    std::size_t kept = 0;
+    for (std::size_t p = 0; p < sim.truth.points.size(); ++p) {
+      if (sim.truth.points[p].role == method::PointRole::kTie && rays[p] < o.min_tie_rays) continue;
+      new_index[p] = static_cast<int>(kept);
+      if (kept != p) sim.truth.points[kept] = std::move(sim.truth.points[p]);
+      ++kept;
+    }
+    sim.truth.points.resize(kept);
+    std::size_t k = 0;
+    for (const auto& m : sim.truth.measurements) {
+      const int q = new_index[static_cast<std::size_t>(m.point)];
+      if (q < 0) continue;
+      sim.truth.measurements[k] = m;
+      sim.truth.measurements[k].point = q;
+      ++k;
+    }
+    sim.truth.measurements.resize(k);
   }
 
   // The observed block: noise on measurements and aerial observations, approximate EO from GNSS/IMU.

@@ -1,0 +1,45 @@
+# CTest driver: iso_simulate writes the scale scenario block (STRIPS x IMAGES), iso_adjust adjusts it
+# (the project's method iso_full_aerial_control) and writes its JSON report. The simulator's line
+# must name STRIPS x IMAGES images; the report must have sigma0 in [0.85, 1.15], all check points
+# (10 + images / 50) intersected, and their RMS below the ground sampling distance (3.6 cm at 120 m)
+# in X and Y and below two GSD in Z.
+# Variables: SIMULATE, ADJUST (programs), STRIPS, IMAGES, OUT (work folder).
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${SIMULATE}" --scenario block --strips "${STRIPS}" --images-per-strip "${IMAGES}"
+                        --out "${OUT}/project"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "iso_simulate failed (${rc}):\n${so}${se}")
+endif()
+message(STATUS "${so}")
+math(EXPR n "${STRIPS} * ${IMAGES}")
+if(NOT so MATCHES "scenario block, seed 1: ${n} images, ")
+  message(FATAL_ERROR "iso_simulate did not report ${n} images")
+endif()
+execute_process(COMMAND "${ADJUST}" "${OUT}/project/project.json" --quiet --json "${OUT}/report.json"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE ao ERROR_VARIABLE ae)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "iso_adjust failed (${rc}):\n${ao}${ae}")
+endif()
+file(READ "${OUT}/report.json" json)
+string(JSON sigma0 GET "${json}" sigma0)
+string(JSON count GET "${json}" checkpoints count)
+math(EXPR expected_check "10 + ${n} / 50")
+message(STATUS "block ${STRIPS} x ${IMAGES}: sigma0 ${sigma0}, ${count} check points")
+if(sigma0 LESS 0.85 OR sigma0 GREATER 1.15)
+  message(FATAL_ERROR "sigma0 ${sigma0} not near 1")
+endif()
+if(NOT count EQUAL expected_check)
+  message(FATAL_ERROR "${count} check points intersected, expected ${expected_check}")
+endif()
+foreach(axis 0 1 2)
+  string(JSON r GET "${json}" checkpoints rms_m ${axis})
+  set(limit 0.036)
+  if(axis EQUAL 2)
+    set(limit 0.072)
+  endif()
+  message(STATUS "check-point RMS axis ${axis}: ${r} m (limit ${limit} m)")
+  if(r GREATER limit OR r LESS 0.001)
+    message(FATAL_ERROR "check-point RMS ${r} m on axis ${axis} outside [0.001, ${limit}] m")
+  endif()
+endforeach()
