@@ -19,14 +19,20 @@
 #   -w        work directory for the projects and reports (default a fresh one under /tmp, removed
 #             at the end unless -w is given)
 #   -o        output prefix (default docs/scale of this tree: docs/scale.md, docs/scale.svg)
+#   -r        render only: the table and the plot from the rows.tsv (+ rows.tsv.meta) that a run
+#             left in its work directory (-w), e.g. to merge runs: cat a/rows.tsv b/rows.tsv
+# Everything is in functions called from the last line, so editing the script while it runs does
+# not break the running instance.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$here/../build/dev"
 timeout_s=600
 work=""
 out="$here/../docs/scale"
-while getopts "b:t:w:o:h" opt; do
+render_only=""
+while getopts "b:t:w:o:r:h" opt; do
   case "$opt" in
+    r) render_only="$OPTARG" ;;
     b) build="$OPTARG" ;;
     t) timeout_s="$OPTARG" ;;
     w) work="$OPTARG" ;;
@@ -39,129 +45,139 @@ shift $((OPTIND - 1))
 sizes=("$@")
 [[ ${#sizes[@]} -gt 0 ]] || sizes=(500 1000 2000 5000)
 [[ "$timeout_s" =~ ^[0-9]+$ && "$timeout_s" -gt 0 ]] || { echo "scale_table.sh: -t: '$timeout_s' is not a positive number of seconds" >&2; exit 1; }
-simulate="$build/examples/simulation/iso_simulate"
-adjust="$build/examples/adjust/iso_adjust"
-for exe in "$simulate" "$adjust"; do
-  [[ -x "$exe" ]] || { echo "scale_table.sh: $exe not built (targets iso_simulate iso_adjust)" >&2; exit 1; }
-done
-[[ -x /usr/bin/time ]] || { echo "scale_table.sh: /usr/bin/time is missing (GNU time)" >&2; exit 1; }
-keep_work=1
-if [[ -z "$work" ]]; then work="$(mktemp -d /tmp/iso_scale.XXXXXX)"; keep_work=0; fi
-mkdir -p "$work"
-
-# The dimensions iso_adjust offers.
-help="$("$adjust" --help)"
-backends=(default lm-schur-sparse)
-grep -q "lm-schur-sparse" <<<"$help" || backends=(default)
-dims_note="Backends: the project's (lm-schur-dense) and --backend lm-schur-sparse"
-if grep -q -- "ceres" <<<"$help"; then backends+=(ceres); dims_note+=", --backend ceres"; else dims_note+="; no Ceres backend in iso_adjust"; fi
-if grep -q -- "--threads" <<<"$help"; then
-  dims_note+="; iso_adjust has --threads, but this script runs 1 thread only"
-else
-  dims_note+="; iso_adjust has no thread option: every run is single-threaded (SolverOptions::num_threads = 1)"
-fi
-
-# N -> "S K"
-shape() {
-  local n="$1"
-  if [[ "$n" =~ ^([0-9]+)x([0-9]+)$ ]]; then echo "${BASH_REMATCH[1]} ${BASH_REMATCH[2]}"; return; fi
-  [[ "$n" =~ ^[0-9]+$ && "$n" -ge 6 ]] || { echo "scale_table.sh: size '$n' is neither a number of images >= 6 nor SxK" >&2; exit 1; }
-  local s; s=$(awk -v n="$n" 'BEGIN { s = int(sqrt(n / 2) + 0.5); if (s < 2) s = 2; print s }')
-  local t
-  for ((t = s; t >= 2; --t)); do
-    if ((n % t == 0 && n / t >= 3)); then echo "$t $((n / t))"; return; fi
+# measure: simulates and adjusts every size, writes $rows (one line per run) and $rows.meta
+measure() {
+  : >"$rows"
+  local load_before load_after
+  simulate="$build/examples/simulation/iso_simulate"
+  adjust="$build/examples/adjust/iso_adjust"
+  for exe in "$simulate" "$adjust"; do
+    [[ -x "$exe" ]] || { echo "scale_table.sh: $exe not built (targets iso_simulate iso_adjust)" >&2; exit 1; }
   done
-  echo "$s $(((n + s / 2) / s))"
+  [[ -x /usr/bin/time ]] || { echo "scale_table.sh: /usr/bin/time is missing (GNU time)" >&2; exit 1; }
+
+  # The dimensions iso_adjust offers.
+  help="$("$adjust" --help)"
+  backends=(default lm-schur-sparse)
+  grep -q "lm-schur-sparse" <<<"$help" || backends=(default)
+  dims_note="Backends: the project's (lm-schur-dense) and --backend lm-schur-sparse"
+  if grep -q -- "ceres" <<<"$help"; then backends+=(ceres); dims_note+=", --backend ceres"; else dims_note+="; no Ceres backend in iso_adjust"; fi
+  if grep -q -- "--threads" <<<"$help"; then
+    dims_note+="; iso_adjust has --threads, but this script runs 1 thread only"
+  else
+    dims_note+="; iso_adjust has no thread option: every run is single-threaded (SolverOptions::num_threads = 1)"
+  fi
+
+  # N -> "S K"
+  shape() {
+    local n="$1"
+    if [[ "$n" =~ ^([0-9]+)x([0-9]+)$ ]]; then echo "${BASH_REMATCH[1]} ${BASH_REMATCH[2]}"; return; fi
+    [[ "$n" =~ ^[0-9]+$ && "$n" -ge 6 ]] || { echo "scale_table.sh: size '$n' is neither a number of images >= 6 nor SxK" >&2; exit 1; }
+    local s; s=$(awk -v n="$n" 'BEGIN { s = int(sqrt(n / 2) + 0.5); if (s < 2) s = 2; print s }')
+    local t
+    for ((t = s; t >= 2; --t)); do
+      if ((n % t == 0 && n / t >= 3)); then echo "$t $((n / t))"; return; fi
+    done
+    echo "$s $(((n + s / 2) / s))"
+  }
+  # value of a top-level numeric/string JSON key (first occurrence)
+  jkey() { python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print("" if v is None else v)' "$1" "$2"; }
+
+  # images S K backend status total_s rss_mb read_s solve_s after_solve_s unknowns observations iterations sigma0 sim_s sim_mb cpu_s points image_obs
+  load_before=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
+  for n in "${sizes[@]}"; do
+    read -r S K < <(shape "$n")
+    images=$((S * K))
+    proj="$work/block_${S}x${K}"
+    rm -rf "$proj"
+    /usr/bin/time -f "%e %M" -o "$work/sim.time" "$simulate" --scenario block --strips "$S" --images-per-strip "$K" \
+      --out "$proj" >"$work/sim.log" 2>&1 || { echo "scale_table.sh: iso_simulate ${S}x${K} failed:" >&2; cat "$work/sim.log" >&2; exit 1; }
+    read -r sim_s sim_kb <"$work/sim.time"
+    sim_mb=$(awk -v k="$sim_kb" 'BEGIN { printf "%.0f", k / 1024 }')
+    points=$(sed -nE 's/.* ([0-9]+) points, ([0-9]+) image observations.*/\1/p' "$work/sim.log" | head -n 1)
+    image_obs=$(sed -nE 's/.* ([0-9]+) points, ([0-9]+) image observations.*/\2/p' "$work/sim.log" | head -n 1)
+    echo "scale_table.sh: ${S} x ${K} = $images images simulated in $sim_s s ($sim_mb MB): $(head -n 1 "$work/sim.log" | sed 's/^iso_simulate: //')" >&2
+    for b in "${backends[@]}"; do
+      args=("$proj/project.json" --json "$work/report.json" --quiet)
+      [[ "$b" == default ]] || args+=(--backend "$b")
+      rm -f "$work/report.json"
+      set +e
+      /usr/bin/time -f "%e %M %U %S" -o "$work/adjust.time" timeout "$timeout_s" "$adjust" "${args[@]}" >"$work/adjust.out" 2>"$work/adjust.err"
+      rc=$?
+      set -e
+      read -r total_s rss_kb user_s sys_s < <(tail -n 1 "$work/adjust.time")
+      cpu_s=$(awk -v u="$user_s" -v s="$sys_s" 'BEGIN { printf "%.2f", u + s }')
+      rss_mb=$(awk -v k="$rss_kb" 'BEGIN { printf "%.0f", k / 1024 }')
+      # stderr of iso_adjust: "[1/5] read ... (X s)", iteration lines "(Y s)" since the start of the
+      # solver, "sigma0 ..., (Z s)" after orient() (seconds since the program start)
+      read_s=$(sed -nE 's/^\[1\/5\] read .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
+      solve_s=$(sed -nE 's/^ +iteration .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
+      orient_end=$(sed -nE 's/^ +sigma0 .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
+      after=""
+      [[ -n "$orient_end" && -n "$solve_s" && -n "$read_s" ]] && after=$(awk -v z="$orient_end" -v y="$solve_s" -v x="$read_s" 'BEGIN { printf "%.2f", z - x - y }')
+      if [[ $rc -eq 124 ]]; then status="timeout (${timeout_s} s)"
+      elif [[ $rc -ne 0 ]]; then status="failed (exit $rc: $(grep -m 1 'iso_adjust:' "$work/adjust.err" | cut -c1-80 || true))"
+      else status="ok"; fi
+      unknowns="" observations="" iterations="" sigma0=""
+      if [[ -s "$work/report.json" ]]; then
+        unknowns=$(jkey "$work/report.json" num_unknowns); observations=$(jkey "$work/report.json" num_observations)
+        iterations=$(jkey "$work/report.json" iterations); sigma0=$(jkey "$work/report.json" sigma0)
+      fi
+      name="$b"; [[ "$b" == default ]] && name="$(sed -nE 's/.*backend ([a-z-]+),.*/\1/p' "$work/sim.log" | head -n 1) (project)"
+      printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$images" "$S" "$K" "$name" "$status" "$total_s" \
+        "$rss_mb" "$read_s" "$solve_s" "$after" "$unknowns" "$observations" "$iterations" "$sigma0" "$sim_s" "$sim_mb" "$cpu_s" "$points" "$image_obs" >>"$rows"
+      echo "scale_table.sh:   $name: $status, $total_s s ($cpu_s s CPU), $rss_mb MB (solver $solve_s s, rest of orient $after s)" >&2
+    done
+  done
+  load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
+  printf '%s\n' "$(nproc)" "$load_before" "$load_after" "$dims_note" "$timeout_s" "$(date -u +%Y-%m-%d)" >"$rows.meta"
 }
-# value of a top-level numeric/string JSON key (first occurrence)
-jkey() { python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print("" if v is None else v)' "$1" "$2"; }
 
-rows="$work/rows.tsv"  # images S K backend status total_s rss_mb read_s solve_s after_solve_s unknowns observations iterations sigma0 sim_s sim_mb cpu_s
-: >"$rows"
-load_before=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
-for n in "${sizes[@]}"; do
-  read -r S K < <(shape "$n")
-  images=$((S * K))
-  proj="$work/block_${S}x${K}"
-  rm -rf "$proj"
-  /usr/bin/time -f "%e %M" -o "$work/sim.time" "$simulate" --scenario block --strips "$S" --images-per-strip "$K" \
-    --out "$proj" >"$work/sim.log" 2>&1 || { echo "scale_table.sh: iso_simulate ${S}x${K} failed:" >&2; cat "$work/sim.log" >&2; exit 1; }
-  read -r sim_s sim_kb <"$work/sim.time"
-  sim_mb=$(awk -v k="$sim_kb" 'BEGIN { printf "%.0f", k / 1024 }')
-  echo "scale_table.sh: ${S} x ${K} = $images images simulated in $sim_s s ($sim_mb MB): $(head -n 1 "$work/sim.log" | sed 's/^iso_simulate: //')" >&2
-  for b in "${backends[@]}"; do
-    args=("$proj/project.json" --json "$work/report.json" --quiet)
-    [[ "$b" == default ]] || args+=(--backend "$b")
-    rm -f "$work/report.json"
-    set +e
-    /usr/bin/time -f "%e %M %U %S" -o "$work/adjust.time" timeout "$timeout_s" "$adjust" "${args[@]}" >"$work/adjust.out" 2>"$work/adjust.err"
-    rc=$?
-    set -e
-    read -r total_s rss_kb user_s sys_s < <(tail -n 1 "$work/adjust.time")
-    cpu_s=$(awk -v u="$user_s" -v s="$sys_s" 'BEGIN { printf "%.2f", u + s }')
-    rss_mb=$(awk -v k="$rss_kb" 'BEGIN { printf "%.0f", k / 1024 }')
-    # stderr of iso_adjust: "[1/5] read ... (X s)", iteration lines "(Y s)" since the start of the
-    # solver, "sigma0 ..., (Z s)" after orient() (seconds since the program start)
-    read_s=$(sed -nE 's/^\[1\/5\] read .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
-    solve_s=$(sed -nE 's/^ +iteration .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
-    orient_end=$(sed -nE 's/^ +sigma0 .*\(([0-9.]+) s\)$/\1/p' "$work/adjust.err" | tail -n 1)
-    after=""
-    [[ -n "$orient_end" && -n "$solve_s" && -n "$read_s" ]] && after=$(awk -v z="$orient_end" -v y="$solve_s" -v x="$read_s" 'BEGIN { printf "%.2f", z - x - y }')
-    if [[ $rc -eq 124 ]]; then status="timeout (${timeout_s} s)"
-    elif [[ $rc -ne 0 ]]; then status="failed (exit $rc: $(grep -m 1 'iso_adjust:' "$work/adjust.err" | cut -c1-80 || true))"
-    else status="ok"; fi
-    unknowns="" observations="" iterations="" sigma0=""
-    if [[ -s "$work/report.json" ]]; then
-      unknowns=$(jkey "$work/report.json" num_unknowns); observations=$(jkey "$work/report.json" num_observations)
-      iterations=$(jkey "$work/report.json" iterations); sigma0=$(jkey "$work/report.json" sigma0)
-    fi
-    name="$b"; [[ "$b" == default ]] && name="$(sed -nE 's/.*backend ([a-z-]+),.*/\1/p' "$work/sim.log" | head -n 1) (project)"
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$images" "$S" "$K" "$name" "$status" "$total_s" \
-      "$rss_mb" "$read_s" "$solve_s" "$after" "$unknowns" "$observations" "$iterations" "$sigma0" "$sim_s" "$sim_mb" "$cpu_s" >>"$rows"
-    echo "scale_table.sh:   $name: $status, $total_s s ($cpu_s s CPU), $rss_mb MB (solver $solve_s s, after the solver $after s)" >&2
-  done
-done
-load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
+# render: docs/scale.md (the text after "<!-- notes -->" of an existing file is kept) and the SVG from $rows
+render() {
+  local md notes cpu mem commit meta=()
+  [[ -s "$rows" ]] || { echo "scale_table.sh: no rows in '$rows'" >&2; exit 1; }
+  [[ -f "$rows.meta" ]] && mapfile -t meta <"$rows.meta"
+  md="$out.md"
+  notes=""
+  [[ -f "$md" ]] && notes="$(awk 'f; /^<!-- notes -->$/ { f = 1 }' "$md")"
+  cpu="$(sed -nE 's/^model name[^:]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)"
+  mem="$(awk '/MemTotal/ { printf "%.0f GB", $2 / 1048576 }' /proc/meminfo 2>/dev/null)"
+  commit="$(git -C "$here/.." rev-parse --short HEAD 2>/dev/null || echo "?")"
+  {
+    echo "# Scale: the simulated block from 500 to 5000 images"
+    echo
+    echo "Written by \`bench/scale_table.sh\` (run it again to refresh; the notes at the end are kept)."
+    echo "Block: \`iso_simulate --scenario block --strips S --images-per-strip K\` (\`simulation::block_preset\`:"
+    echo "thesis camera at 120 m, 80 % / 60 % overlap, GNSS/IMU on every image, 4 corner GCPs, about 190 tie"
+    echo "points per image), adjusted by \`iso_adjust PROJECT --json F --quiet\` (method"
+    echo "iso_full_aerial_control with a-posteriori covariances, as iso_simulate writes the project)."
+    echo
+    echo "Machine: ${meta[0]:-?} cores ($cpu), $mem; commit $commit; ${meta[5]:-?}; load average before ${meta[1]:-?},"
+    echo "after ${meta[2]:-?}. ${meta[3]:-}. Timeout ${meta[4]:-?} s per run."
+    echo
+    echo "Columns: *total* is the wall time of iso_adjust (\`/usr/bin/time\` %e: read, checks, adjustment,"
+    echo "covariances, report), *CPU* its user + system time (the machine is shared: wall time grows with the"
+    echo "load, CPU time much less), *solver* the last iteration's time since the start of the solver (iso_adjust's"
+    echo "log), *orient - solver* the rest of orient() (its end in the log minus the read time minus the solver:"
+    echo "set-up, i.e. data checks, tie-point intersection, problem; then the a-posteriori covariances, the datum"
+    echo "check, the statistics), *peak RSS* \`%M\` of iso_adjust."
+    echo "*points / image obs.* and *simulate* (seconds, peak RSS) are iso_simulate's: the project it wrote, and"
+  echo "its time and memory; *unknowns* and *observations* (scalar) are iso_adjust's JSON report."
+    echo
+    echo "| images | S x K | points / image obs. | unknowns | observations | backend | status | iterations | sigma0 | total s | CPU s | solver s | orient - solver s | peak RSS MB | simulate s / MB |"
+    echo "|---:|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+    awk -F'\t' '{ printf "| %s | %s x %s | %s / %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s |\n", $1, $2, $3, $18, $19, ($11 == "" ? "-" : $11), ($12 == "" ? "-" : $12), $4, $5, ($13 == "" ? "-" : $13), ($14 == "" ? "-" : sprintf("%.3f", $14)), $6, $17, ($9 == "" ? "-" : $9), ($10 == "" ? "-" : $10), $7, $15, $16 }' "$rows"
+    echo
+    echo "![time and peak memory against the number of images]($(basename "$out").svg)"
+    echo
+    echo "<!-- notes -->"
+    if [[ -n "$notes" ]]; then echo "$notes"; fi
+  } >"$md.tmp"
+  mv "$md.tmp" "$md"
 
-# Markdown
-md="$out.md"
-notes=""
-[[ -f "$md" ]] && notes="$(awk 'f; /^<!-- notes -->$/ { f = 1 }' "$md")"
-cpu="$(sed -nE 's/^model name[^:]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)"
-mem="$(awk '/MemTotal/ { printf "%.0f GB", $2 / 1048576 }' /proc/meminfo 2>/dev/null)"
-commit="$(git -C "$here/.." rev-parse --short HEAD 2>/dev/null || echo "?")"
-{
-  echo "# Scale: the simulated block from 500 to 5000 images"
-  echo
-  echo "Written by \`bench/scale_table.sh\` (run it again to refresh; the notes at the end are kept)."
-  echo "Block: \`iso_simulate --scenario block --strips S --images-per-strip K\` (\`simulation::block_preset\`:"
-  echo "thesis camera at 120 m, 80 % / 60 % overlap, GNSS/IMU on every image, 4 corner GCPs, about 190 tie"
-  echo "points per image), adjusted by \`iso_adjust PROJECT --json F --quiet\` (method"
-  echo "iso_full_aerial_control with a-posteriori covariances, as iso_simulate writes the project)."
-  echo
-  echo "Machine: $(nproc) cores ($cpu), $mem; commit $commit; $(date -u +%Y-%m-%d); load average before $load_before,"
-  echo "after $load_after. $dims_note. Timeout $timeout_s s per run."
-  echo
-  echo "Columns: *total* is the wall time of iso_adjust (\`/usr/bin/time\` %e: read, checks, adjustment,"
-  echo "covariances, report), *CPU* its user + system time (the machine is shared: wall time grows with the"
-  echo "load, CPU time much less), *solver* the last iteration's time since the start of the solver (iso_adjust's"
-  echo "log), *after solver* what orient() spends after the solver (the a-posteriori covariances, the datum"
-  echo "check, the statistics; orient's end minus the read time minus the solver), *peak RSS* \`%M\`."
-  echo "*simulate* is iso_simulate writing the project (seconds, peak RSS)."
-  echo
-  echo "| images | S x K | unknowns | observations | backend | status | iterations | sigma0 | total s | CPU s | solver s | after solver s | peak RSS MB | simulate s / MB |"
-  echo "|---:|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
-  awk -F'\t' '{ printf "| %s | %s x %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s |\n", $1, $2, $3, ($11 == "" ? "-" : $11), ($12 == "" ? "-" : $12), $4, $5, ($13 == "" ? "-" : $13), ($14 == "" ? "-" : sprintf("%.3f", $14)), $6, $17, ($9 == "" ? "-" : $9), ($10 == "" ? "-" : $10), $7, $15, $16 }' "$rows"
-  echo
-  echo "![time and peak memory against the number of images]($(basename "$out").svg)"
-  echo
-  echo "<!-- notes -->"
-  [[ -n "$notes" ]] && echo "$notes"
-} >"$md.tmp"
-mv "$md.tmp" "$md"
-
-# SVG: two panels, wall time (s) and peak RSS (MB) against images, one line per backend
-python3 - "$rows" "$out.svg" <<'PY'
+    # SVG: two panels, wall time (s) and peak RSS (MB) against images, one line per backend
+  python3 - "$rows" "$out.svg" <<'PY'
 import sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 series = {}
@@ -205,5 +221,18 @@ out.append('<text x="%d" y="%d" font-size="11" fill="#555">open circles: timeout
 out.append("</svg>")
 open(sys.argv[2], "w").write("\n".join(out) + "\n")
 PY
-echo "scale_table.sh: wrote $md and $out.svg" >&2
+  echo "scale_table.sh: wrote $md and $out.svg" >&2
+}
+
+if [[ -n "$render_only" ]]; then
+  rows="$render_only"
+  render
+  exit 0
+fi
+keep_work=1
+if [[ -z "$work" ]]; then work="$(mktemp -d /tmp/iso_scale.XXXXXX)"; keep_work=0; fi
+mkdir -p "$work"
+rows="$work/rows.tsv"
+measure
+render
 [[ $keep_work -eq 1 ]] || rm -rf "$work"
