@@ -130,7 +130,8 @@ measure() {
     done
   done
   load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
-  printf '%s\n' "$(nproc)" "$load_before" "$load_after" "$dims_note" "$timeout_s" "$(date -u +%Y-%m-%d)" >"$rows.meta"
+  printf '%s\n' "$(nproc)" "$load_before" "$load_after" "$dims_note" "$timeout_s" "$(date -u +%Y-%m-%d)" \
+    "$(git -C "$here/.." rev-parse --short HEAD 2>/dev/null || echo "?")" >"$rows.meta"
 }
 
 # render: docs/scale.md (the text after "<!-- notes -->" of an existing file is kept) and the SVG from $rows
@@ -143,7 +144,7 @@ render() {
   [[ -f "$md" ]] && notes="$(awk 'f; /^<!-- notes -->$/ { f = 1 }' "$md")"
   cpu="$(sed -nE 's/^model name[^:]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)"
   mem="$(awk '/MemTotal/ { printf "%.0f GB", $2 / 1048576 }' /proc/meminfo 2>/dev/null)"
-  commit="$(git -C "$here/.." rev-parse --short HEAD 2>/dev/null || echo "?")"
+  commit="${meta[6]:-?}"  # of the measured run
   {
     echo "# Scale: the simulated block from 500 to 5000 images"
     echo
