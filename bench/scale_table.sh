@@ -150,7 +150,7 @@ render() {
     echo
     echo "Written by \`bench/scale_table.sh\` (run it again to refresh; the notes at the end are kept)."
     echo "Block: \`iso_simulate --scenario block --strips S --images-per-strip K\` (\`simulation::block_preset\`:"
-    echo "thesis camera at 120 m, 80 % / 60 % overlap, GNSS/IMU on every image, 4 corner GCPs, about 190 tie"
+    echo "thesis camera at 120 m, 80 % / 60 % overlap, GNSS/IMU on every image, 4 corner GCPs, about 180 tie"
     echo "points per image), adjusted by \`iso_adjust PROJECT --json F --quiet\` (method"
     echo "iso_full_aerial_control with a-posteriori covariances, as iso_simulate writes the project)."
     echo

@@ -32,7 +32,7 @@
 // --scenario block (the scale scenario, iso::simulation::block_preset): a nadir block of S parallel
 // strips (--strips, 2 ..) with K images each (--images-per-strip, 3 ..; S x K <= 20000), 80 % forward
 // and 60 % side overlap from the camera's footprint at 120 m, GNSS/IMU on every image, GCPs at the
-// four block corners, check points inside, about 190 tie points per image. --strips and
+// four block corners, check points inside, about 180 tie points per image. --strips and
 // --images-per-strip are required with block and rejected with the other scenarios.
 // Every bad argument prints one line naming the option and the value and exits with code 1.
 

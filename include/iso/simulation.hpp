@@ -5,7 +5,7 @@
 /// observations, approximate EO) and the truth; `preset("cr1" | "fw1" | "fw2" | "fw1-corridor")`
 /// gives options mirroring the thesis data sets (Tab. 6.1) at reduced size;
 /// `block_preset(strips, images_per_strip)` the scale scenario, a nadir block of any size (2 .. 20000
-/// images, 80 % / 60 % overlap, GNSS/IMU on every image, corner GCPs, ~190 tie points per image). With
+/// images, 80 % / 60 % overlap, GNSS/IMU on every image, corner GCPs, ~180 tie points per image). With
 /// `navigation_rate_hz > 0` the result also holds the navigation solution (`navigation`, samples for
 /// `trajectory::Trajectory`) to re-interpolate the events at t_mark + dt (delay calibration).
 /// Terrain: plane, analytic hills, or a DEM (`Terrain::kGrid` with `terrain_grid`, a

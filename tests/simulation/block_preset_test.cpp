@@ -157,7 +157,7 @@ TEST_CASE("simulation block preset: S x K images in S strips, 80 % / 60 % footpr
   CHECK(check == 10 + S * K / 50);
 }
 
-TEST_CASE("simulation block preset: each image measures about 100-300 tie points, each tie point about 7 rays") {
+TEST_CASE("simulation block preset: each image measures about 100-300 tie points, each tie point about 6-7 rays") {
   auto o = sim::block_preset(6, 30);
   REQUIRE(o.ok());
   auto s = sim::simulate(*o);

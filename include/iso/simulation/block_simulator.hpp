@@ -228,7 +228,7 @@ inline Eigen::Vector2d nadir_footprint_m(const ScenarioOptions& o) { return deta
 /// the other presets, ground control points at the four block corners (the outer projection
 /// centres), check points inside (10 + images / 50), tie points on an 8 m grid of which each image
 /// measures 60 % of those it sees (`tie_measurement_rate`, tie points with fewer than 2 rays
-/// dropped: `min_tie_rays`), typically about 190 per image and 7 rays per tie point. Sizes: 500
+/// dropped: `min_tie_rays`), typically about 180 per image (fewer at the block edges) and 6-7 rays per tie point. Sizes: 500
 /// images about 14k points and 90k image observations, 5000 images 133k and 0.93M.
 /// Errors (invalid_argument): strips < 2, images_per_strip < 3, more than kMaxBlockImages images.
 inline core::Result<ScenarioOptions> block_preset(int strips, int images_per_strip) {
