@@ -76,7 +76,7 @@ TEST_CASE("registry: lookup by name, parameter names, evaluation") {
   auto unknown = find_model("fisheye624");
   CHECK(unknown.status().code() == StatusCode::kNotFound);
   CHECK(unknown.status().message().find("opencv") != std::string::npos);
-  CHECK(registered_models().size() == 7);
+  CHECK(registered_models().size() == 9);
   for (const auto& m : registered_models()) CHECK((m.project != nullptr && m.unproject != nullptr));
 }
 }  // namespace iso_tests_camera_camera_test

@@ -159,6 +159,25 @@ void check_round_trip(const S& stage, const double* in, const double* params, do
   }
 }
 
+/// For 2->2 stages whose unproject takes Jacobians (distortion stages): d_in_d_out (2x2) and
+/// d_in_d_params (2 x kNumParams) of unproject vs central differences.
+template <class S>
+void check_unproject_jacobians_2d(const S& s, const double* y, const double* p, double tol = 1e-6) {
+  constexpr int kP = S::kNumParams;
+  double x[2]{}, ji[4]{}, jp[2 * kP]{};
+  auto st = s.unproject(y, p, x, ji, jp);
+  REQUIRE_MESSAGE(st.ok(), st.to_string());
+  std::vector<double> pv(p, p + kP);
+  std::vector<double> noise_in, noise_p;
+  auto fd_in = scaled_central_diff([&](const double* a, double* o) { s.unproject(a, pv.data(), o).ignore(); },
+                                   std::vector<double>(y, y + 2), 2, ji, &noise_in);
+  auto fd_p = scaled_central_diff([&](const double* q, double* o) { s.unproject(y, q, o).ignore(); }, pv, 2, jp, &noise_p);
+  const double e_in = max_col_rel_diff(ji, fd_in.data(), 2, 2, noise_in, tol);
+  const double e_p = max_col_rel_diff(jp, fd_p.data(), 2, kP, noise_p, tol);
+  CHECK_MESSAGE(e_in < tol, S::kName, ": unproject d_in_d_out mismatch ", e_in);
+  CHECK_MESSAGE(e_p < tol, S::kName, ": unproject d_in_d_params mismatch ", e_p);
+}
+
 /// All four checks on one sample.
 template <class S>
 void check_stage(const S& stage, const double* in, const double* params, double jac_tol = 1e-6) {

@@ -238,7 +238,8 @@ TEST_CASE("tables: camera file errors name the key path") {
   };
   CHECK(msg(R"({"cameras": [{"id": "a", "model": "browm", "parameters": {"c_mm": 35}}]})") ==
         "cameras.json: field 'cameras[0].model': camera model 'browm' is not registered (valid: photogrammetric_brown, "
-        "photogrammetric_australis, photogrammetric_pinhole, opencv, pinhole, kannala_brandt, bal); 'brown' is an alias "
+        "photogrammetric_australis, photogrammetric_pinhole, opencv, pinhole, kannala_brandt, bal, fov, "
+        "thin_prism_fisheye); 'brown' is an alias "
         "of photogrammetric_brown (value 'browm')");
   CHECK(msg(R"({"cameras": [{"id": "a", "model": "brown", "parameters": {"c_mm": 35, "k1": 0}}]})") ==
         "cameras.json: field 'cameras[0].parameters.k1': unknown parameter of model 'brown' (valid: c_mm, x0_mm, y0_mm, "

@@ -11,12 +11,17 @@
 /// - `PinholeCamera`: Perspective -> FocalCentre.
 /// - `KannalaBrandtCamera`: Equidistant -> KannalaBrandt(k1..k4) -> FocalCentre (cv::fisheye).
 /// - `BalCamera`: projection::Bal (f, k1, k2), pixels relative to the image centre, y up.
+/// - `FovCamera`: Perspective -> Fov(omega) -> FocalCentre (COLMAP FOV, Devernay-Faugeras).
+/// - `ThinPrismFisheyeCamera`: Equidistant -> ThinPrismFisheye(k1 k2 p1 p2 k3 k4 sx1 sy1) ->
+///   FocalCentre (COLMAP THIN_PRISM_FISHEYE).
 
 #include "iso/camera/chain.hpp"
 #include "iso/camera/distortion/australis.hpp"
 #include "iso/camera/distortion/brown.hpp"
+#include "iso/camera/distortion/fov.hpp"
 #include "iso/camera/distortion/kannala_brandt.hpp"
 #include "iso/camera/distortion/open_cv.hpp"
+#include "iso/camera/distortion/thin_prism_fisheye.hpp"
 #include "iso/camera/intrinsics/focal_centre.hpp"
 #include "iso/camera/intrinsics/principal_point.hpp"
 #include "iso/camera/projection/bal.hpp"
@@ -37,6 +42,9 @@ using OpenCvCamera = Chain<projection::Perspective, distortion::OpenCv, intrinsi
 using PinholeCamera = Chain<projection::Perspective, intrinsics::FocalCentre>;
 using KannalaBrandtCamera = Chain<projection::Equidistant, distortion::KannalaBrandt, intrinsics::FocalCentre>;
 using BalCamera = projection::Bal;
+using FovCamera = Chain<projection::Perspective, distortion::Fov, intrinsics::FocalCentre>;
+using ThinPrismFisheyeCamera =
+    Chain<projection::Equidistant, distortion::ThinPrismFisheye, intrinsics::FocalCentre>;
 
 /// A photogrammetric Brown camera on a given sensor.
 inline PhotogrammetricBrown make_photogrammetric_brown(const Sensor& sensor) {

@@ -4,7 +4,7 @@
 /// writers of camera files look up a model by name, learn its parameter names and can evaluate it
 /// (double, value only). Kernels and solvers use the compile-time types of `iso/camera/models.hpp`.
 /// Names: "photogrammetric_brown", "photogrammetric_australis", "photogrammetric_pinhole",
-/// "opencv", "pinhole", "kannala_brandt", "bal".
+/// "opencv", "pinhole", "kannala_brandt", "bal", "fov", "thin_prism_fisheye".
 
 #include <array>
 #include <string>
@@ -68,8 +68,8 @@ inline ModelInfo make_info(std::string_view name, std::string_view description) 
 }  // namespace detail
 
 /// All registered models.
-inline const std::array<ModelInfo, 7>& registered_models() {
-  static const std::array<ModelInfo, 7> kModels{
+inline const std::array<ModelInfo, 9>& registered_models() {
+  static const std::array<ModelInfo, 9> kModels{
       detail::make_info<PhotogrammetricBrown, true>(
           "photogrammetric_brown", "collinearity (-z) + thesis Brown eq 4.3.1 (corrects the measurement) + sensor; mm"),
       detail::make_info<PhotogrammetricAustralis, true>(
@@ -79,6 +79,9 @@ inline const std::array<ModelInfo, 7>& registered_models() {
       detail::make_info<PinholeCamera, false>("pinhole", "perspective (+z) + fx fy cx cy; px"),
       detail::make_info<KannalaBrandtCamera, false>("kannala_brandt", "equidistant (+z) + Kannala-Brandt k1..k4 + fx fy cx cy; px"),
       detail::make_info<BalCamera, false>("bal", "BAL/Bundler: -z, f k1 k2, pixels from the image centre, y up"),
+      detail::make_info<FovCamera, false>("fov", "perspective (+z) + FOV omega (Devernay-Faugeras, COLMAP FOV) + fx fy cx cy; px"),
+      detail::make_info<ThinPrismFisheyeCamera, false>(
+          "thin_prism_fisheye", "equidistant (+z) + COLMAP thin-prism fisheye k1 k2 p1 p2 k3 k4 sx1 sy1 + fx fy cx cy; px"),
   };
   return kModels;
 }
