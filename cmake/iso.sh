@@ -8,8 +8,10 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
+# colmap: only its command-line program, for the io tests that let COLMAP 3.8 read iso's models
+# (tests/io/colmap_program_test.cpp; skipped without it).
 PACKAGES=(build-essential cmake ninja-build libeigen3-dev libgeographiclib-dev libceres-dev
-          doctest-dev libbenchmark-dev nlohmann-json3-dev)
+          doctest-dev libbenchmark-dev nlohmann-json3-dev colmap)
 
 ensure_packages() {
   local missing=()

@@ -75,6 +75,17 @@ foreach(m core lie camera geodesy solve trajectory frames observation method imu
   iso_add_module_tests(${m})
 endforeach()
 
+# COLMAP's own program (Debian: apt-get install colmap) for the io tests that let it read iso's models
+# and read what it writes (tests/io/colmap_program_test.cpp); those tests report SKIPPED without it.
+find_program(ISO_COLMAP_EXECUTABLE colmap DOC "COLMAP command-line program for the io interoperability tests")
+if(TARGET iso_io_tests)
+  if(ISO_COLMAP_EXECUTABLE)
+    target_compile_definitions(iso_io_tests PRIVATE "ISO_COLMAP_EXECUTABLE=\"${ISO_COLMAP_EXECUTABLE}\"")
+  else()
+    message(STATUS "iso: colmap not found, the COLMAP interoperability tests will be skipped")
+  endif()
+endif()
+
 # ---- Module boundaries ----------------------------------------------------------------------------
 add_executable(iso_layering_check support/layering_check.cpp)
 add_test(NAME "layering: module DAG, detail/ privacy and third-party includes"

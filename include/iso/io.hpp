@@ -3,7 +3,8 @@
 /// Module `io`: iso's own text formats, the project file, and importers/exporters of foreign formats
 /// (thesis §4.11, the TopoBun data flow of Fig. 4.5). docs/formats.md is the user reference.
 ///
-/// Contents (foreign formats, io-foreign): BAL (bal.hpp), COLMAP text model (colmap.hpp), MicMac/IGN (micmac.hpp), OpenSfM
+/// Contents (foreign formats, io-foreign): BAL (bal.hpp), COLMAP text and binary models (colmap.hpp,
+/// colmap_binary.hpp, colmap_model.hpp), MicMac/IGN (micmac.hpp), OpenSfM
 /// gcp_list.txt (opensfm_gcp.hpp), AICON flat files (aicon.hpp).
 ///
 /// Contents (iso formats)
@@ -40,6 +41,8 @@
 #include "iso/io/aicon.hpp"
 #include "iso/io/bal.hpp"
 #include "iso/io/colmap.hpp"
+#include "iso/io/colmap_binary.hpp"
+#include "iso/io/colmap_model.hpp"
 #include "iso/io/camera_file.hpp"
 #include "iso/io/control_points.hpp"
 #include "iso/io/elevation_grid.hpp"

@@ -145,6 +145,42 @@ TEST_CASE("COLMAP camera models map onto the iso registry types") {
   CHECK(pin->model == "pinhole");
   CHECK(pin->params == std::vector<double>{500, 500, 50, 40});
   CHECK(to_iso_camera({4, "FOV", 100, 80, {1, 2, 3, 4, 5}, 1}).status().code() == iso::core::StatusCode::kUnsupported);
+  // The fisheye models with fewer coefficients are Kannala-Brandt with the others 0.
+  auto srf = to_iso_camera({5, "SIMPLE_RADIAL_FISHEYE", 100, 80, {500, 50.5, 40.5, 0.02}, 1});
+  REQUIRE(srf.ok());
+  CHECK(srf->model == "kannala_brandt");
+  CHECK(srf->params == std::vector<double>{0.02, 0, 0, 0, 500, 500, 50.5, 40.5});
+  auto rf = to_iso_camera({6, "RADIAL_FISHEYE", 100, 80, {500, 50.5, 40.5, 0.02, -0.003}, 1});
+  REQUIRE(rf.ok());
+  CHECK(rf->params == std::vector<double>{0.02, -0.003, 0, 0, 500, 500, 50.5, 40.5});
+  // FOV and THIN_PRISM_FISHEYE: iso cameras of the registry, but no block models.
+  const ColmapCamera fov{7, "FOV", 100, 80, {500, 510, 50.5, 40.5, 0.9}, 1};
+  const ColmapCamera tp{8, "THIN_PRISM_FISHEYE", 100, 80, {500, 510, 50.5, 40.5, 1, 2, 3, 4, 5, 6, 7, 8}, 1};
+  auto st = to_iso_camera(fov).status();
+  CHECK(st.code() == iso::core::StatusCode::kUnsupported);
+  CHECK(st.message().find("COLMAP model 'FOV' of camera 7 is unsupported for adjustment") != std::string::npos);
+  CHECK(to_iso_camera(tp).status().message().find("'THIN_PRISM_FISHEYE' of camera 8 is unsupported for adjustment") !=
+        std::string::npos);
+  auto rfov = to_iso_registry_camera(fov);
+  REQUIRE(rfov.ok());
+  CHECK(rfov->model == "fov");
+  CHECK(rfov->params == std::vector<double>{0.9, 500, 510, 50.5, 40.5});
+  auto rtp = to_iso_registry_camera(tp);
+  REQUIRE(rtp.ok());
+  CHECK(rtp->params == std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 500, 510, 50.5, 40.5});
+  CHECK(to_iso_registry_camera({9, "EUCM", 100, 80, {1, 2, 3, 4, 5, 6}, 1}).status().code() ==
+        iso::core::StatusCode::kUnsupported);
+  // ... and the block conversion stops there, naming the model.
+  ColmapModel m1;
+  m1.cameras.push_back(fov);
+  ColmapBlockOptions px;
+  px.units = ColmapUnits::kPixel;
+  CHECK(from_colmap(m1, px).status().message().find("'FOV'") != std::string::npos);
+  // A block of a RADIAL_FISHEYE camera reads in pixels as kannala_brandt.
+  m1.cameras[0] = {1, "RADIAL_FISHEYE", 100, 80, {500, 50.5, 40.5, 0.02, -0.003}, 1};
+  auto b = from_colmap(m1, px);
+  REQUIRE(b.ok());
+  CHECK(b->cameras[0].model == iso::method::CameraModel::kKannalaBrandt);
 }
 
 TEST_CASE("COLMAP errors: cameras.txt") {
@@ -173,7 +209,8 @@ TEST_CASE("COLMAP errors: points3D.txt and cross-file consistency") {
   auto msg = [](const std::string& t) { return parse_colmap_points3d(t, "points3D.txt").status().message(); };
   CHECK(msg("1 0 0 0 255 0 0 0.5 1\n").find("points3D.txt:1:") != std::string::npos);
   CHECK(msg("1 0 0 0 256 0 0 0.5\n").find("field 'R'") != std::string::npos);
-  CHECK(msg("1 0 0 0 0 0 0 -1\n").find("field 'ERROR'") != std::string::npos);
+  CHECK(msg("1 0 0 0 0 0 0 -2\n").find("field 'ERROR'") != std::string::npos);
+  CHECK(parse_colmap_points3d("1 0 0 0 0 0 0 -1\n", "p").ok());  // -1: error not computed (COLMAP's default)
   CHECK(msg("1 0 nan 0 0 0 0 0\n").find("points3D.txt:1:5: field 'Y'") != std::string::npos);
   ColmapModel m;
   m.cameras.push_back({1, "PINHOLE", 10, 10, {1, 1, 5, 5}, 1});

@@ -1,15 +1,23 @@
 #pragma once
 /// \file
-/// COLMAP text model (colmap.github.io/format.html): `cameras.txt`, `images.txt`, `points3D.txt`,
-/// reader and writer, the camera models mapped onto iso camera types, and the conversion to and from
-/// a `method::ImageBlock`.
+/// COLMAP sparse models (colmap.github.io/format.html): the text files `cameras.txt`, `images.txt`,
+/// `points3D.txt` (reader and writer here), the binary files `cameras.bin`, `images.bin`,
+/// `points3D.bin` (io/colmap_binary.hpp), a model folder in either format (`read_colmap_model`,
+/// `write_colmap_model`), the camera models mapped onto iso cameras, and the conversion to and from a
+/// `method::ImageBlock`. The model in memory and its consistency check: io/colmap_model.hpp.
 ///
-/// **Files.** Lines starting with '#' are comments.
+/// **Text files.** Lines starting with '#' are comments.
 ///   cameras.txt  : CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]
 ///   images.txt   : two lines per image: IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME
 ///                                       POINTS2D[] as (X Y POINT3D_ID), POINT3D_ID = -1 when none
 ///                  (the second line may be empty, it is always read).
 ///   points3D.txt : POINT3D_ID X Y Z R G B ERROR TRACK[] as (IMAGE_ID POINT2D_IDX)
+/// Numbers are written in their shortest round-trip form (exact); names with white space cannot be
+/// written as text (binary can hold them).
+///
+/// **Folders.** `read_colmap_model(dir)` reads the binary files when all three .bin exist, else the
+/// three .txt (COLMAP's own rule); `ColmapFormat::kText` / `kBinary` choose explicitly.
+/// `write_colmap_model(dir, model, format)` writes text (the default) or binary.
 ///
 /// **Pose convention.** (QW, QX, QY, QZ) is a unit Hamilton quaternion, scalar first, of the rotation
 /// R_cam_from_world; T is t_cam_from_world: x_cam = R X_world + t. The COLMAP camera frame is the
@@ -19,8 +27,11 @@
 /// R_cam_from_world = diag(1, -1, -1) (R_c^m)^T.
 ///
 /// **Pixels.** Origin at the upper-left corner of the upper-left pixel (its centre is (0.5, 0.5)),
-/// x right, y down. The parameters are kept as COLMAP writes them; `to_iso_camera` maps them onto
-/// the registry models (camera/registry.hpp), whose FocalCentre stage is u = fx x + cx:
+/// x right, y down. The parameters are kept as COLMAP writes them, cx and cy in this convention;
+/// the iso cameras below use u = fx x + cx with the same cx, so image points in COLMAP's pixels
+/// are exact with them (no half-pixel shift anywhere; an iso table in the integer-centre
+/// convention needs cx - 0.5, cy - 0.5). `to_iso_registry_camera` maps every model of COLMAP 3.8
+/// onto a camera of the registry (camera/registry.hpp), exactly:
 ///   SIMPLE_PINHOLE f cx cy           -> "pinhole" (fx = fy = f)
 ///   PINHOLE fx fy cx cy              -> "pinhole"
 ///   SIMPLE_RADIAL f cx cy k          -> "opencv" (k1 = k, fx = fy = f)
@@ -28,9 +39,17 @@
 ///   OPENCV fx fy cx cy k1 k2 p1 p2   -> "opencv" (k1, k2, p1, p2)
 ///   FULL_OPENCV fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 -> "opencv"
 ///   OPENCV_FISHEYE fx fy cx cy k1 k2 k3 k4 -> "kannala_brandt"
-/// (COLMAP's radial and OpenCV distortions are the OpenCV formulas on the normalised plane; the
-/// other OpenCV coefficients are 0). Other COLMAP models are read and written unchanged but
-/// `to_iso_camera` reports them as unsupported.
+///   SIMPLE_RADIAL_FISHEYE f cx cy k  -> "kannala_brandt" (k1 = k, fx = fy = f)
+///   RADIAL_FISHEYE f cx cy k1 k2     -> "kannala_brandt" (k1, k2)
+///   FOV fx fy cx cy omega            -> "fov" (camera::FovCamera, distortion/fov.hpp)
+///   THIN_PRISM_FISHEYE fx fy cx cy k1 k2 p1 p2 k3 k4 sx1 sy1 -> "thin_prism_fisheye"
+/// (COLMAP's radial and OpenCV distortions are the OpenCV formulas on the normalised plane, its
+/// fisheye models act on the equidistant plane theta (x, y)/r; the other coefficients are 0).
+/// The fisheye cameras are exact where COLMAP projects (points in front of the camera, theta < 90°);
+/// FOV differs from COLMAP for |omega| < 0.01, where COLMAP uses a wrong series (distortion/fov.hpp).
+/// `to_iso_camera` gives the block models (method/camera_model.hpp) and reports FOV and
+/// THIN_PRISM_FISHEYE as unsupported for adjustment. The models added after COLMAP 3.8 (ids 11..16)
+/// are read and written unchanged, and unsupported by both.
 ///
 /// **ImageBlock conversion, `ColmapUnits::kPixel`** (exact): every camera becomes the block camera of
 /// its `to_iso_camera` model in pixels (opencv, pinhole, kannala_brandt: distortion kept), image
@@ -54,9 +73,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -64,6 +85,8 @@
 #include "iso/core/input_error.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
+#include "iso/io/colmap_binary.hpp"
+#include "iso/io/colmap_model.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/lie/quaternion.hpp"
 #include "iso/lie/so3.hpp"
@@ -71,86 +94,21 @@
 
 namespace iso::io {
 
-struct ColmapCamera {
-  long long id = 0;
-  std::string model;
-  long long width = 0, height = 0;
-  std::vector<double> params;
-  int line = 0;
-};
-
-struct ColmapPoint2D {
-  double x = 0, y = 0;      ///< pixels (see the file comment)
-  long long point3d_id = -1;  ///< -1: not triangulated
-};
-
-struct ColmapImage {
-  long long id = 0;
-  Eigen::Vector4d qvec{1, 0, 0, 0};  ///< R_cam_from_world, Hamilton, (w, x, y, z)
-  Eigen::Vector3d tvec = Eigen::Vector3d::Zero();  ///< t_cam_from_world
-  long long camera_id = 0;
-  std::string name;
-  std::vector<ColmapPoint2D> points2d;
-  int line = 0;
-
-  /// R_cam_from_world (row-major convention of Eigen's operator()).
-  Eigen::Matrix3d cam_from_world_rotation() const {
-    double q[4] = {qvec[0], qvec[1], qvec[2], qvec[3]};
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (double& v : q) v /= n;
-    double r[9];
-    lie::quaternion_to_rotation(q, r);
-    Eigen::Matrix3d R;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) R(i, j) = r[3 * i + j];
-    return R;
-  }
-  /// Projection centre C = -R^T t (world frame).
-  Eigen::Vector3d projection_centre() const { return -cam_from_world_rotation().transpose() * tvec; }
-};
-
-struct ColmapTrackElement {
-  long long image_id = 0;
-  long long point2d_idx = 0;
-};
-
-struct ColmapPoint3D {
-  long long id = 0;
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
-  std::array<int, 3> rgb{0, 0, 0};
-  double error = 0;
-  std::vector<ColmapTrackElement> track;
-  int line = 0;
-};
-
-struct ColmapModel {
-  std::vector<ColmapCamera> cameras;
-  std::vector<ColmapImage> images;
-  std::vector<ColmapPoint3D> points;
-};
-
-/// Number of parameters of a COLMAP camera model, -1 when unknown (all models of COLMAP 3.x).
-template <class Lazy = void>
-int colmap_num_params(std::string_view model) {
-  static const std::pair<const char*, int> kModels[] = {
-      {"SIMPLE_PINHOLE", 3}, {"PINHOLE", 4},  {"SIMPLE_RADIAL", 4},      {"RADIAL", 5},
-      {"OPENCV", 8},         {"OPENCV_FISHEYE", 8}, {"FULL_OPENCV", 12}, {"FOV", 5},
-      {"SIMPLE_RADIAL_FISHEYE", 4}, {"RADIAL_FISHEYE", 5}, {"THIN_PRISM_FISHEYE", 12}};
-  for (const auto& m : kModels)
-    if (model == m.first) return m.second;
-  return -1;
-}
-
-/// A COLMAP camera as an iso registry model: `model` is "pinhole" (fx fy cx cy), "opencv"
-/// (k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 fx fy cx cy) or "kannala_brandt" (k1 k2 k3 k4 fx fy cx cy),
-/// parameters in that order (the block models of the same names, `method/camera_model.hpp`).
+/// A COLMAP camera as an iso camera of the registry (camera/registry.hpp): `model` is its name,
+/// `params` its parameters in the registry model's order:
+///   "pinhole" fx fy cx cy;  "opencv" k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 fx fy cx cy;
+///   "kannala_brandt" k1 k2 k3 k4 fx fy cx cy;  "fov" omega fx fy cx cy;
+///   "thin_prism_fisheye" k1 k2 p1 p2 k3 k4 sx1 sy1 fx fy cx cy.
 struct IsoCameraModel {
   std::string model;
   std::vector<double> params;
 };
 
+/// The registry camera of a COLMAP camera, exact (the same function of the camera-frame point;
+/// see the file comment), for the 11 models of COLMAP 3.8. unsupported for COLMAP's later models,
+/// invalid_argument for a wrong parameter count.
 template <class Lazy = void>
-core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
+core::Result<IsoCameraModel> to_iso_registry_camera(const ColmapCamera& c) {
   const auto& p = c.params;
   if (static_cast<int>(p.size()) != colmap_num_params(c.model))
     return core::Status::invalid_argument("to_iso_camera: camera " + core::to_text(c.id) + " model '" + c.model +
@@ -172,18 +130,36 @@ core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
     return m;
   }
   if (c.model == "OPENCV_FISHEYE") return IsoCameraModel{"kannala_brandt", {p[4], p[5], p[6], p[7], p[0], p[1], p[2], p[3]}};
+  if (c.model == "SIMPLE_RADIAL_FISHEYE") return IsoCameraModel{"kannala_brandt", {p[3], 0, 0, 0, p[0], p[0], p[1], p[2]}};
+  if (c.model == "RADIAL_FISHEYE") return IsoCameraModel{"kannala_brandt", {p[3], p[4], 0, 0, p[0], p[0], p[1], p[2]}};
+  if (c.model == "FOV") return IsoCameraModel{"fov", {p[4], p[0], p[1], p[2], p[3]}};
+  if (c.model == "THIN_PRISM_FISHEYE")
+    return IsoCameraModel{"thin_prism_fisheye", {p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[0], p[1], p[2], p[3]}};
   return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + core::to_text(c.id) +
-                                   " has no iso counterpart (supported: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, "
-                                   "OPENCV, FULL_OPENCV, OPENCV_FISHEYE)");
+                                   " has no iso counterpart (read and written unchanged; iso cameras exist for "
+                                   "the 11 models of COLMAP 3.8)");
+}
+
+/// The block camera (`method/camera_model.hpp`: "pinhole", "opencv", "kannala_brandt") of a COLMAP
+/// camera, parameters in the block model's order: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL,
+/// OPENCV, FULL_OPENCV, OPENCV_FISHEYE, SIMPLE_RADIAL_FISHEYE, RADIAL_FISHEYE. FOV and
+/// THIN_PRISM_FISHEYE are unsupported for adjustment (their iso cameras, camera::FovCamera and
+/// camera::ThinPrismFisheyeCamera, are no block models; `to_iso_registry_camera` gives them), and
+/// so are COLMAP's later models; the message names the model and the camera.
+template <class Lazy = void>
+core::Result<IsoCameraModel> to_iso_camera(const ColmapCamera& c) {
+  auto m = to_iso_registry_camera(c);
+  if (!m.ok()) return m.status();
+  if (m->model == "fov" || m->model == "thin_prism_fisheye")
+    return core::Status::unsupported("to_iso_camera: COLMAP model '" + c.model + "' of camera " + core::to_text(c.id) +
+                                     " is unsupported for adjustment: iso evaluates it (camera registry model '" +
+                                     m->model + "', to_iso_registry_camera) but it is no block camera model "
+                                     "(adjustable: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV, FULL_OPENCV, "
+                                     "OPENCV_FISHEYE, SIMPLE_RADIAL_FISHEYE, RADIAL_FISHEYE)");
+  return m;
 }
 
 namespace colmap_detail {
-template <class Lazy = void>
-core::Status err(const std::string& source, int line, int col, const std::string& field, std::string_view value,
-                        const std::string& what) {
-  return core::input_error(source, line, col, field, std::string(value), what).to_status();
-}
-constexpr long long kMaxId = 2147483647LL;
 template <class Lazy = void>
 bool skip(const std::vector<core::Field>& f) { return f.empty() || f[0].text[0] == '#'; }
 }  // namespace colmap_detail
@@ -317,8 +293,8 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
                    "expected an integer in [0, 255]");
       p.rgb[static_cast<std::size_t>(k)] = static_cast<int>(c);
     }
-    if (!detail::number(f[7].text, &p.error) || p.error < 0)
-      return err(source, n, f[7].column, "ERROR", f[7].text, "expected a finite number >= 0");
+    if (!detail::number(f[7].text, &p.error) || (p.error < 0 && p.error != -1.0))
+      return err(source, n, f[7].column, "ERROR", f[7].text, "expected a finite number >= 0, or -1 (not computed)");
     for (std::size_t k = 8; k < f.size(); k += 2) {
       ColmapTrackElement e;
       const std::string at = "TRACK[" + core::to_text((k - 8) / 2) + "]";
@@ -339,64 +315,67 @@ core::Result<std::vector<ColmapPoint3D>> parse_colmap_points3d(std::string_view 
   return out;
 }
 
-/// Cross-file consistency: image cameras exist, 2D points refer to existing 3D points whose track
-/// lists them, tracks refer to existing images and 2D points. Messages name file:line.
+
+/// File format of a COLMAP model folder.
+enum class ColmapFormat {
+  kAuto,    ///< read: binary when cameras.bin, images.bin and points3D.bin all exist, else text
+  kText,    ///< cameras.txt, images.txt, points3D.txt
+  kBinary,  ///< cameras.bin, images.bin, points3D.bin
+};
+
+/// Reads a COLMAP model folder and checks its consistency. kAuto (the default) takes the binary
+/// files when all three .bin exist, else the three .txt (COLMAP's own rule, Reconstruction::Read);
+/// a folder with neither complete set is an io_error listing the files found.
 template <class Lazy = void>
-core::Status check_colmap_model(const ColmapModel& m, const std::string& images_source,
-                                       const std::string& points_source) {
-  using colmap_detail::err;
-  std::map<long long, const ColmapCamera*> cams;
-  for (const auto& c : m.cameras) cams[c.id] = &c;
-  std::map<long long, const ColmapImage*> ims;
-  for (const auto& im : m.images) {
-    if (cams.count(im.camera_id) == 0)
-      return err(images_source, im.line, 0, "CAMERA_ID", core::to_text(im.camera_id), "no such camera in cameras.txt");
-    ims[im.id] = &im;
-  }
-  std::map<long long, const ColmapPoint3D*> pts;
-  for (const auto& p : m.points) {
-    pts[p.id] = &p;
-    for (std::size_t k = 0; k < p.track.size(); ++k) {
-      const auto& e = p.track[k];
-      auto it = ims.find(e.image_id);
-      const std::string at = "TRACK[" + core::to_text(k) + "]";
-      if (it == ims.end()) return err(points_source, p.line, 0, at + ".IMAGE_ID", core::to_text(e.image_id), "no such image in images.txt");
-      const auto& p2 = it->second->points2d;
-      if (e.point2d_idx >= static_cast<long long>(p2.size()) || p2[static_cast<std::size_t>(e.point2d_idx)].point3d_id != p.id)
-        return err(points_source, p.line, 0, at + ".POINT2D_IDX", core::to_text(e.point2d_idx),
-                   "image " + core::to_text(e.image_id) + " has no 2D point of this index referring to point " +
-                       core::to_text(p.id));
+core::Result<ColmapModel> read_colmap_model(const std::string& dir, ColmapFormat format = ColmapFormat::kAuto) {
+  namespace fs = std::filesystem;
+  static constexpr const char* kStem[3] = {"/cameras", "/images", "/points3D"};
+  auto complete = [&](const char* ext) {
+    for (const char* stem : kStem)
+      if (!fs::is_regular_file(fs::path(dir + stem + ext))) return false;
+    return true;
+  };
+  if (format == ColmapFormat::kAuto) {
+    if (complete(".bin")) format = ColmapFormat::kBinary;
+    else if (complete(".txt")) format = ColmapFormat::kText;
+    else {
+      std::string found;
+      for (const char* ext : {".bin", ".txt"})
+        for (const char* stem : kStem)
+          if (fs::exists(fs::path(dir + stem + ext))) found += std::string(found.empty() ? "" : ", ") + (stem + 1) + ext;
+      return core::Status::io_error(dir + ": no COLMAP model (needs cameras, images and points3D, all .bin or all .txt; found: " +
+                                    (found.empty() ? std::string("none") : found) + ")");
     }
   }
-  for (const auto& im : m.images)
-    for (std::size_t k = 0; k < im.points2d.size(); ++k)
-      if (im.points2d[k].point3d_id > 0 && pts.count(im.points2d[k].point3d_id) == 0)
-        return err(images_source, im.line + 1, 0, "POINTS2D[" + core::to_text(k) + "].POINT3D_ID",
-                   core::to_text(im.points2d[k].point3d_id), "no such point in points3D.txt");
-  return {};
-}
-
-/// Reads `dir/cameras.txt`, `dir/images.txt`, `dir/points3D.txt` and checks their consistency.
-template <class Lazy = void>
-core::Result<ColmapModel> read_colmap_model(const std::string& dir) {
+  const std::string fc = dir + "/cameras", fi = dir + "/images", fp = dir + "/points3D";
+  if (format == ColmapFormat::kBinary) {
+    ColmapBinary bytes, names{fc + ".bin", fi + ".bin", fp + ".bin"};
+    for (auto [file, out, what] : {std::tuple{&names.cameras, &bytes.cameras, "COLMAP cameras file"},
+                                   std::tuple{&names.images, &bytes.images, "COLMAP images file"},
+                                   std::tuple{&names.points3d, &bytes.points3d, "COLMAP points file"}}) {
+      auto t = core::read_file(*file, what);
+      if (!t.ok()) return t.status();
+      *out = std::move(*t);
+    }
+    return parse_colmap_binary(bytes, names);
+  }
   ColmapModel m;
-  const std::string fc = dir + "/cameras.txt", fi = dir + "/images.txt", fp = dir + "/points3D.txt";
-  auto tc = core::read_file(fc, "COLMAP cameras file");
+  auto tc = core::read_file(fc + ".txt", "COLMAP cameras file");
   if (!tc.ok()) return tc.status();
-  auto c = parse_colmap_cameras(*tc, fc);
+  auto c = parse_colmap_cameras(*tc, fc + ".txt");
   if (!c.ok()) return c.status();
-  auto ti = core::read_file(fi, "COLMAP images file");
+  auto ti = core::read_file(fi + ".txt", "COLMAP images file");
   if (!ti.ok()) return ti.status();
-  auto i = parse_colmap_images(*ti, fi);
+  auto i = parse_colmap_images(*ti, fi + ".txt");
   if (!i.ok()) return i.status();
-  auto tp = core::read_file(fp, "COLMAP points file");
+  auto tp = core::read_file(fp + ".txt", "COLMAP points file");
   if (!tp.ok()) return tp.status();
-  auto p = parse_colmap_points3d(*tp, fp);
+  auto p = parse_colmap_points3d(*tp, fp + ".txt");
   if (!p.ok()) return p.status();
   m.cameras = std::move(*c);
   m.images = std::move(*i);
   m.points = std::move(*p);
-  if (auto s = check_colmap_model(m, fi, fp); !s.ok()) return s;
+  if (auto s = check_colmap_model(m, fi + ".txt", fp + ".txt"); !s.ok()) return s;
   return m;
 }
 
@@ -440,9 +419,22 @@ ColmapText to_colmap_text(const ColmapModel& m) {
   return t;
 }
 
-/// Writes the three files into `dir` (which must exist).
+/// Writes the three files into `dir` (which must exist): text (the default) or binary (kAuto is
+/// binary, COLMAP's own default). Text refuses image names with white space (the text format
+/// cannot hold them); binary refuses what `to_colmap_binary` refuses.
 template <class Lazy = void>
-core::Status write_colmap_model(const std::string& dir, const ColmapModel& m) {
+core::Status write_colmap_model(const std::string& dir, const ColmapModel& m, ColmapFormat format = ColmapFormat::kText) {
+  if (format != ColmapFormat::kText) {
+    auto b = to_colmap_binary(m);
+    if (!b.ok()) return b.status();
+    if (auto s = core::write_file(dir + "/cameras.bin", b->cameras, "COLMAP cameras file"); !s.ok()) return s;
+    if (auto s = core::write_file(dir + "/images.bin", b->images, "COLMAP images file"); !s.ok()) return s;
+    return core::write_file(dir + "/points3D.bin", b->points3d, "COLMAP points file");
+  }
+  for (const auto& im : m.images)
+    if (im.name.empty() || im.name.find_first_of(" \t\r\n") != std::string::npos)
+      return core::Status::invalid_argument("write_colmap_model: image " + core::to_text(im.id) + " name '" + im.name +
+                                            "' is empty or contains white space (not representable in images.txt)");
   const ColmapText t = to_colmap_text(m);
   if (auto s = core::write_file(dir + "/cameras.txt", t.cameras, "COLMAP cameras file"); !s.ok()) return s;
   if (auto s = core::write_file(dir + "/images.txt", t.images, "COLMAP images file"); !s.ok()) return s;
