@@ -26,6 +26,13 @@ if(ISO_BUILD_TESTS)
   add_test(NAME "example: iso_adjust names an unknown backend" COMMAND iso_adjust "${_demo}" --backend nope)
   set_tests_properties("example: iso_adjust names an unknown backend" PROPERTIES
     PASS_REGULAR_EXPRESSION "unknown backend 'nope'")
+  add_test(NAME "example: iso_adjust rejects --threads 0" COMMAND iso_adjust "${_demo}" --threads 0)
+  set_tests_properties("example: iso_adjust rejects --threads 0" PROPERTIES
+    PASS_REGULAR_EXPRESSION "--threads: '0' is not a whole number from 1 to 256")
+  add_test(NAME "example: iso_adjust on the demo project with 2 threads"
+    COMMAND iso_adjust "${_demo}" --threads 2 --quiet --json "${_out}/report_2_threads.json")
+  set_tests_properties("example: iso_adjust on the demo project with 2 threads" PROPERTIES
+    PASS_REGULAR_EXPRESSION "2 threads")
   add_test(NAME "example: iso_adjust without arguments prints its usage" COMMAND iso_adjust)
   set_tests_properties("example: iso_adjust without arguments prints its usage" PROPERTIES
     PASS_REGULAR_EXPRESSION "usage: iso_adjust")

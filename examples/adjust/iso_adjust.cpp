@@ -1,7 +1,8 @@
 // iso_adjust: the whole chain on a project file (docs/formats.md): read, check, approximate values,
 // adjust, data snooping, report.
 //
-//   iso_adjust PROJECT [--json FILE] [--report FILE] [--svg DIR] [--ply FILE] [--backend NAME] [--quiet]
+//   iso_adjust PROJECT [--json FILE] [--report FILE] [--svg DIR] [--ply FILE] [--backend NAME] [--threads N]
+//              [--quiet]
 //
 // Estimated / fixed / observations: as the project's method preset and overrides say (EO, points,
 // and the free IO subset, lever-arm, boresight, dt, GNSS shift per strip). Backend: the project's
@@ -14,6 +15,7 @@
 // output that cannot be written); 2 numerical failure (no datum, rank defect, divergence).
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -35,7 +37,7 @@ constexpr int kOk = 0, kInputError = 1, kNumericalFailure = 2;
 void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: iso_adjust PROJECT [--json FILE] [--report FILE] [--svg DIR] [--ply FILE] [--backend NAME] "
-               "[--quiet]\n"
+               "[--threads N] [--quiet]\n"
                "  PROJECT    project file (JSON with comments, docs/formats.md)\n"
                "  --json     write the JSON report (keys in docs/report.md)\n"
                "  --report   write the Markdown report\n"
@@ -43,6 +45,8 @@ void usage(std::FILE* f) {
                "  --ply      write cameras, points and error ellipsoids (PLY)\n"
                "  --backend  override the project's backend (lm-schur-dense, lm-schur-sparse, lm-schur-pcg,\n"
                "             gn-schur-dense, lm-sparse-cholesky, lm-dense)\n"
+               "  --threads  threads of the solver and the stochastic output (1 to 256, default 1; results are\n"
+               "             bit-identical for a fixed count and agree to rounding across counts)\n"
                "  --quiet    no report on stdout\n"
                "exit codes: 0 ok, 1 input error, 2 numerical failure\n");
 }
@@ -59,7 +63,7 @@ bool numerical(iso::core::StatusCode c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string project_path, json, md, svg, ply, backend;
+  std::string project_path, json, md, svg, ply, backend, threads_text;
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
     else if (a == "--svg") ok = value(svg);
     else if (a == "--ply") ok = value(ply);
     else if (a == "--backend") ok = value(backend);
+    else if (a == "--threads") ok = value(threads_text);
     else if (a == "--quiet") quiet = true;
     else if (a == "-h" || a == "--help") {
       usage(stdout);
@@ -96,6 +101,16 @@ int main(int argc, char** argv) {
   if (project_path.empty()) {
     usage(stderr);
     return kInputError;
+  }
+  int threads = 1;
+  if (!threads_text.empty()) {
+    char* end = nullptr;
+    const long t = std::strtol(threads_text.c_str(), &end, 10);
+    if (end == threads_text.c_str() || *end != '\0' || t < 1 || t > 256) {
+      std::fprintf(stderr, "iso_adjust: --threads: '%s' is not a whole number from 1 to 256\n", threads_text.c_str());
+      return kInputError;
+    }
+    threads = static_cast<int>(t);
   }
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -149,13 +164,14 @@ int main(int argc, char** argv) {
 
   // 4. Adjust (+ data snooping when configured).
   iso::solve::SolverOptions options;
+  options.num_threads = threads;
   options.iteration_callback = [](const iso::solve::IterationLog& l) {
     std::fprintf(stderr, "      iteration %3d  cost %.6e  max|dx| %.3e  %s (%.2f s)\n", l.iteration, l.cost,
                  l.max_correction, l.iteration == 0 ? "initial" : (l.step_accepted ? "accepted" : "rejected"),
                  l.seconds_total);
   };
-  std::fprintf(stderr, "[4/5] adjust: %s with %s%s\n", p.config.name.c_str(), p.backend.c_str(),
-               p.config.data_snooping ? " and data snooping" : "");
+  std::fprintf(stderr, "[4/5] adjust: %s with %s, %d thread%s%s\n", p.config.name.c_str(), p.backend.c_str(), threads,
+               threads == 1 ? "" : "s", p.config.data_snooping ? " and data snooping" : "");
   auto result = iso_examples::orient(p.backend, blk, p.config, options);
   if (!result.ok()) {
     std::fprintf(stderr, "iso_adjust: %s\n", result.status().to_string().c_str());

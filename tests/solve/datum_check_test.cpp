@@ -5,7 +5,9 @@
 // disconnected free networks 7 k; the dense eigendecomposition is the oracle of the subspace method.
 #include <doctest/doctest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <set>
 #include <string>
 #include <vector>
@@ -85,6 +87,68 @@ TEST_CASE("datum check: a regular network passes on its pivots, a free one is ca
     CHECK(ds.code() == iso::core::StatusCode::kRankDeficient);
     CHECK(defect_of(ds.message()) == 7);
     CHECK_FALSE(blocks.empty());
+  }
+}
+
+namespace {
+double scaled_lambda_min(const Reduced& r) {
+  Eigen::MatrixXd S = r.rs->dense_s();
+  Eigen::VectorXd d = S.diagonal().cwiseSqrt().cwiseInverse();
+  S = d.asDiagonal() * S * d.asDiagonal();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+}
+// A prior of sigma `sigma` on every camera coordinate: a free network becomes regular with tiny
+// eigenvalues in the 7 datum directions (a near defect).
+struct CameraPrior {
+  static constexpr int kNumResiduals = 9;
+  using Blocks = std::tuple<iso::core::Block<9>>;
+  std::array<double, 9> x0{};
+  double sigma = 1.0;
+  template <class T>
+  bool operator()(const T* c, T* r) const {
+    for (int k = 0; k < 9; ++k) r[k] = (c[k] - T(x0[static_cast<std::size_t>(k)])) / T(sigma);
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("datum check: the inverse-iteration estimate bounds the smallest eigenvalue and catches near defects") {
+  for (const bool dense : {true, false}) {
+    CAPTURE(dense);
+    Networks fixed(1, 6, 40, true);
+    Reduced r(fixed.problem, dense);
+    const double truth = scaled_lambda_min(r);
+    REQUIRE(r.rs->factorize().ok());
+    const double est = r.rs->min_scaled_eigenvalue_estimate();
+    CHECK(est >= truth * (1 - 1e-9));
+    CHECK(est <= 10 * truth);
+    // a BAL network with free focal lengths and distortion is weak (λ_min ~ 7e-8 < the threshold):
+    // the rank analysis runs and finds it regular
+    r.build();
+    CHECK(sd::factorize_with_datum_check(fixed.problem, r.st, *r.rs, [&] { r.build(); }).ok());
+  }
+  // near defects: weak priors on the cameras of a free network; sigma 1 leaves it regular (the
+  // check passes), sigma 1e3 puts the datum eigenvalues under 1e-10 λ_max (the analysis names it)
+  for (const double sigma : {1.0, 1e3}) {
+    CAPTURE(sigma);
+    Networks free(1, 6, 40);
+    for (int c = 0; c < 6; ++c) {
+      CameraPrior pr;
+      for (int k = 0; k < 9; ++k) pr.x0[static_cast<std::size_t>(k)] = free.data[0].cameras[static_cast<std::size_t>(9 * c + k)];
+      pr.sigma = sigma;
+      REQUIRE(free.problem.add_residual_block(pr, free.data[0].cameras.data() + 9 * c).ok());
+    }
+    Reduced r(free.problem, true);
+    const double truth = scaled_lambda_min(r);
+    const iso::core::Status s = sd::factorize_with_datum_check(free.problem, r.st, *r.rs, [&] { r.build(); });
+    if (sigma < 1e2) {
+      CHECK(truth > 1e-10 * 4);
+      CHECK(s.ok());
+    } else {
+      CHECK(truth < 1e-10);
+      CHECK(s.code() == iso::core::StatusCode::kRankDeficient);
+      CHECK(defect_of(s.message()) == 7);
+    }
   }
 }
 

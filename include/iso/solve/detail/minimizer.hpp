@@ -85,9 +85,12 @@ class StateT {
 /// 1/(λ + τ)), then Rayleigh-Ritz on XᵀS̃X; the sparse factor of S̃ + τ I costs what the solver's
 /// factorisation costs. A defect of m or more is reported as "at least m".
 inline constexpr Idx kDatumEigenLimit = 1500;
-/// The datum check after a factorisation: relative pivots (ReducedSystem::min_relative_pivot)
-/// below this start the rank analysis (a defect gives ~1e-13; the rank analysis decides).
-inline constexpr double kDatumPivotSuspect = 1e-8;
+/// The datum check after a factorisation: a relative pivot (ReducedSystem::min_relative_pivot) or
+/// an estimate of the smallest eigenvalue of the scaled S (min_scaled_eigenvalue_estimate, never
+/// below the true one) under this starts the rank analysis, which decides with 1e-10 λ_max (a
+/// defect gives ~1e-13; a near defect such as the roll of a single straight strip ~1e-10; the
+/// weakest regular test blocks ~1e-6 and the FW1-type blocks ~5e-5).
+inline constexpr double kDatumPivotSuspect = 1e-7;
 
 enum class NullSpaceMethod { kAuto, kEigen, kSubspace };
 
@@ -228,19 +231,21 @@ core::Status datum_status(const Problem& p, const Structure& st, const ReducedSy
 }
 
 /// Factorises the built S and checks the datum on the way, without an eigendecomposition for a
-/// regular system: the factorisation's relative pivots (ReducedSystem::min_relative_pivot) all at
-/// or above kDatumPivotSuspect mean regular (the smallest eigenvalue of the scaled S is at most the
-/// smallest relative pivot, and a defect drives a pivot to rounding level); otherwise, or when the
-/// factorisation fails, `rebuild()` restores S (a dense factorisation overwrote it) and
-/// datum_status decides and names the free blocks. A regular but ill-conditioned S is factorised
-/// again and accepted.
+/// regular system: the factorisation's relative pivots (ReducedSystem::min_relative_pivot) and
+/// three steps of block inverse iteration with the factor (min_scaled_eigenvalue_estimate) all at
+/// or above kDatumPivotSuspect mean regular (both bound the smallest eigenvalue of the scaled S
+/// from above); otherwise, when the factorisation fails, or for PCG (no factor), `rebuild()`
+/// restores S (a dense factorisation overwrote it) and datum_status decides and names the free
+/// blocks. A regular but ill-conditioned S is factorised again and accepted.
 template <class Lazy, class Rebuild>
 core::Status factorize_with_datum_check(const Problem& p, const Structure& st, ReducedSystemT<Lazy>& rs, Rebuild&& rebuild,
                                         std::vector<int>* free_blocks = nullptr) {
   if (free_blocks != nullptr) free_blocks->clear();
   if (rs.bad_e_block() >= 0) return datum_status(p, st, rs, free_blocks);
   core::Status fs = rs.factorize();
-  if (fs.ok() && rs.min_relative_pivot() >= kDatumPivotSuspect) return {};
+  if (fs.ok() && st.nf_dim > 0 && rs.solver() != linear::ReducedSolver::kPcg && rs.min_relative_pivot() >= kDatumPivotSuspect &&
+      rs.min_scaled_eigenvalue_estimate() >= kDatumPivotSuspect)
+    return {};
   const bool rebuilt = !rs.has_s();
   if (rebuilt) rebuild();
   core::Status d = datum_status(p, st, rs, free_blocks);

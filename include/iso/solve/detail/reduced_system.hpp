@@ -3,6 +3,8 @@
 // reduced system S solved dense, sparse or by PCG. Private to module solve.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #ifdef ISO_HAVE_CHOLMOD
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -233,6 +236,47 @@ class ReducedSystemT {
   /// smallest eigenvalue of the scaled S from above, so a rank defect shows as ρ_min ~ 1e-13; a
   /// healthy network has ρ_min well above 1e-8 (the datum check runs its rank analysis only below).
   double min_relative_pivot() const noexcept { return min_rel_pivot_; }
+  /// An upper bound of the smallest eigenvalue of the Jacobi-scaled S̃ = D⁻½ S D⁻½ (D = diag S of
+  /// the last factorize()), by block inverse iteration with the factor: X (n x 4, a fixed
+  /// pseudo-random start) orthonormalised, X <- S̃⁻¹ X three times, then 1 / λ_max(Xᵀ S̃⁻¹ X) (a
+  /// Rayleigh quotient of S̃⁻¹, so never below λ_min; a direction with eigenvalue λ grows by 1/λ
+  /// per step, so a near-null one dominates after the first). The pivots alone miss near defects
+  /// whose null vector barely touches the unknowns eliminated last (a pivot is λ_min / v_k²).
+  /// Cost: 16 solves with the factor, in blocks of 4. Precondition: a successful factorize();
+  /// PCG (no factor): 1.
+  double min_scaled_eigenvalue_estimate() const {
+    const Idx n = st_.nf_dim;
+    if (n == 0 || solver_ == linear::ReducedSolver::kPcg || sdiag_.size() != n) return 1.0;
+    const Idx m = std::min<Idx>(n, 4);
+    const Vec sq = sdiag_.cwiseMax(0.0).cwiseSqrt();  // S̃⁻¹ x = D^½ S⁻¹ D^½ x
+    Eigen::MatrixXd X(n, m);
+    std::mt19937 rng(0x15053u);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Idx c = 0; c < m; ++c)
+      for (Idx i = 0; i < n; ++i) X(i, c) = u(rng);
+    auto apply = [&](const Eigen::MatrixXd& A) -> Eigen::MatrixXd {
+      Eigen::MatrixXd B = sq.asDiagonal() * A;
+      B = solve_reduced(B);
+      return sq.asDiagonal() * B;
+    };
+    auto orthonormalise = [&](Eigen::MatrixXd& A) {
+      Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
+      A = qr.householderQ() * Eigen::MatrixXd::Identity(n, m);
+    };
+    orthonormalise(X);
+    for (int it = 0; it < 3; ++it) {
+      X = apply(X);
+      if (!X.allFinite()) return 0.0;
+      orthonormalise(X);
+    }
+    const Eigen::MatrixXd Y = apply(X);
+    const Eigen::MatrixXd H = X.transpose() * Y;
+    const double top = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (H + H.transpose()), Eigen::EigenvaluesOnly)
+                           .eigenvalues()
+                           .maxCoeff();
+    return top > 0 && std::isfinite(top) ? 1.0 / top : 0.0;
+  }
+
   /// Unknown (reduced-system coordinate) of min_relative_pivot(), -1 when none.
   Idx min_relative_pivot_index() const noexcept { return min_rel_pivot_index_; }
 
@@ -517,6 +561,7 @@ class ReducedSystemT {
   }
   const Vec& gradient_f() const noexcept { return g_f_; }
   Eigen::Map<const Vec> gradient_e() const { return {ge_.data(), static_cast<Idx>(ge_.size())}; }
+  linear::ReducedSolver solver() const noexcept { return solver_; }
   /// False after a dense factorize(), which overwrites S with its factor, until the next build.
   bool has_s() const noexcept { return !s_factored_; }
   /// S as a dense symmetric matrix (for rank analysis; copies). Precondition: has_s().
