@@ -1,16 +1,13 @@
 #!/usr/bin/env bash
 # The scale table: simulates the nadir block of the scale scenario (iso_simulate --scenario block,
-# simulation::block_preset) for each size and adjusts it with iso_adjust, once with the project's
-# backend (lm-schur-dense, as iso_simulate writes it) and once with --backend lm-schur-sparse,
+# simulation::block_preset) for each size and adjusts it with iso_adjust, with the project's
+# backend (auto, as iso_simulate writes it) and each backend of -B, for each thread count of -n,
 # each run under /usr/bin/time (wall seconds, peak RSS) and a timeout. Writes the Markdown table
 # OUT.md and the plot OUT.svg (time and peak memory against images); the text after the line
-# "<!-- notes -->" of an existing OUT.md is kept.
+# "<!-- notes -->" of an existing OUT.md is kept. iso_adjust has no Ceres backend (the Ceres
+# comparison of an aerial block is bench/aerial_bench.cpp, FW1 size).
 #
-# iso_adjust has no thread option (SolverOptions::num_threads stays 1) and no Ceres backend
-# (`iso_adjust --help`: lm-schur-dense, lm-schur-sparse, gn-schur-dense are compiled in), so the
-# table has neither a thread nor a Ceres dimension; the script checks --help and says so.
-#
-# usage: bench/scale_table.sh [-b BUILD_DIR] [-t TIMEOUT_S] [-w WORK_DIR] [-o OUT] [SIZE ...]
+# usage: bench/scale_table.sh [-b BUILD_DIR] [-t TIMEOUT_S] [-w WORK_DIR] [-o OUT] [-n "1 2"] [-B "lm-schur-dense"] [SIZE ...]
 #   SIZE      number of images N (the block is S strips x K images, S the divisor of N nearest to
 #             sqrt(N / 2) from below, K = N / S) or S x K written SxK; default 500 1000 2000 5000
 #   -b        build directory with examples/simulation/iso_simulate and examples/adjust/iso_adjust
@@ -19,6 +16,8 @@
 #   -w        work directory for the projects and reports (default a fresh one under /tmp, removed
 #             at the end unless -w is given)
 #   -o        output prefix (default docs/scale of this tree: docs/scale.md, docs/scale.svg)
+#   -n        thread counts (iso_adjust --threads), default "1 2"
+#   -B        backends besides the project's (auto), default "lm-schur-dense" ("" for none)
 #   -r        render only: the table and the plot from the rows.tsv (+ rows.tsv.meta) that a run
 #             left in its work directory (-w), e.g. to merge runs: cat a/rows.tsv b/rows.tsv
 # Everything is in functions called from the last line, so editing the script while it runs does
@@ -30,8 +29,12 @@ timeout_s=600
 work=""
 out="$here/../docs/scale"
 render_only=""
-while getopts "b:t:w:o:r:h" opt; do
+thread_list="1 2"
+extra_backends="lm-schur-dense"
+while getopts "b:t:w:o:r:n:B:h" opt; do
   case "$opt" in
+    n) thread_list="$OPTARG" ;;
+    B) extra_backends="$OPTARG" ;;
     r) render_only="$OPTARG" ;;
     b) build="$OPTARG" ;;
     t) timeout_s="$OPTARG" ;;
@@ -58,15 +61,15 @@ measure() {
 
   # The dimensions iso_adjust offers.
   help="$("$adjust" --help)"
-  backends=(default lm-schur-sparse)
-  grep -q "lm-schur-sparse" <<<"$help" || backends=(default)
-  dims_note="Backends: the project's (lm-schur-dense) and --backend lm-schur-sparse"
-  if grep -q -- "ceres" <<<"$help"; then backends+=(ceres); dims_note+=", --backend ceres"; else dims_note+="; no Ceres backend in iso_adjust"; fi
-  if grep -q -- "--threads" <<<"$help"; then
-    dims_note+="; iso_adjust has --threads, but this script runs 1 thread only"
-  else
-    dims_note+="; iso_adjust has no thread option: every run is single-threaded (SolverOptions::num_threads = 1)"
-  fi
+  backends=(default)
+  dims_note="Backends: the project's (auto)"
+  for b in $extra_backends; do
+    grep -q -- "$b" <<<"$help" || { echo "scale_table.sh: -B: backend '$b' is not compiled into iso_adjust" >&2; exit 1; }
+    backends+=("$b"); dims_note+=", --backend $b"
+  done
+  grep -q -- "--threads" <<<"$help" || { echo "scale_table.sh: iso_adjust has no --threads option" >&2; exit 1; }
+  for t in $thread_list; do [[ "$t" =~ ^[0-9]+$ && "$t" -ge 1 ]] || { echo "scale_table.sh: -n: '$t' is not a thread count" >&2; exit 1; }; done
+  dims_note+="; threads: $thread_list (iso_adjust --threads)"
 
   # N -> "S K"
   shape() {
@@ -98,7 +101,8 @@ measure() {
     image_obs=$(sed -nE 's/.* ([0-9]+) points, ([0-9]+) image observations.*/\2/p' "$work/sim.log" | head -n 1)
     echo "scale_table.sh: ${S} x ${K} = $images images simulated in $sim_s s ($sim_mb MB): $(head -n 1 "$work/sim.log" | sed 's/^iso_simulate: //')" >&2
     for b in "${backends[@]}"; do
-      args=("$proj/project.json" --json "$work/report.json" --quiet)
+     for nt in $thread_list; do
+      args=("$proj/project.json" --json "$work/report.json" --quiet --threads "$nt")
       [[ "$b" == default ]] || args+=(--backend "$b")
       rm -f "$work/report.json"
       set +e
@@ -118,15 +122,18 @@ measure() {
       if [[ $rc -eq 124 ]]; then status="timeout (${timeout_s} s)"
       elif [[ $rc -ne 0 ]]; then status="failed (exit $rc: $(grep -m 1 'iso_adjust:' "$work/adjust.err" | cut -c1-80 || true))"
       else status="ok"; fi
-      unknowns="" observations="" iterations="" sigma0=""
+      unknowns="" observations="" iterations="" sigma0="" j_solve="" j_stoch=""
       if [[ -s "$work/report.json" ]]; then
         unknowns=$(jkey "$work/report.json" num_unknowns); observations=$(jkey "$work/report.json" num_observations)
         iterations=$(jkey "$work/report.json" iterations); sigma0=$(jkey "$work/report.json" sigma0)
+        j_solve=$(jkey "$work/report.json" seconds_solve); j_stoch=$(jkey "$work/report.json" seconds_stochastic)
       fi
       name="$b"; [[ "$b" == default ]] && name="$(sed -nE 's/.*backend ([a-z-]+),.*/\1/p' "$work/sim.log" | head -n 1) (project)"
-      printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$images" "$S" "$K" "$name" "$status" "$total_s" \
-        "$rss_mb" "$read_s" "$solve_s" "$after" "$unknowns" "$observations" "$iterations" "$sigma0" "$sim_s" "$sim_mb" "$cpu_s" "$points" "$image_obs" >>"$rows"
-      echo "scale_table.sh:   $name: $status, $total_s s ($cpu_s s CPU), $rss_mb MB (solver $solve_s s, rest of orient $after s)" >&2
+      printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$images" "$S" "$K" "$name" "$status" "$total_s" \
+        "$rss_mb" "$read_s" "$solve_s" "$after" "$unknowns" "$observations" "$iterations" "$sigma0" "$sim_s" "$sim_mb" "$cpu_s" "$points" "$image_obs" \
+        "$nt" "$j_solve" "$j_stoch" >>"$rows"
+      echo "scale_table.sh:   $name, $nt thread(s): $status, $total_s s ($cpu_s s CPU), $rss_mb MB (solve $j_solve s, stochastic $j_stoch s)" >&2
+     done
     done
   done
   load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
@@ -159,16 +166,16 @@ render() {
     echo
     echo "Columns: *total* is the wall time of iso_adjust (\`/usr/bin/time\` %e: read, checks, adjustment,"
     echo "covariances, report), *CPU* its user + system time (the machine is shared: wall time grows with the"
-    echo "load, CPU time much less), *solver* the last iteration's time since the start of the solver (iso_adjust's"
-    echo "log), *orient - solver* the rest of orient() (its end in the log minus the read time minus the solver:"
-    echo "set-up, i.e. data checks, tie-point intersection, problem; then the a-posteriori covariances, the datum"
-    echo "check, the statistics), *peak RSS* \`%M\` of iso_adjust."
+    echo "load, CPU time much less), *solve* and *stochastic* the JSON report's \`seconds_solve\` (building the"
+    echo "problem, the datum check, the iterations) and \`seconds_stochastic\` (redundancy numbers and the"
+    echo "covariances of every EO, point and named parameter), *total / solve* their ratio with the whole run,"
+    echo "*peak RSS* \`%M\` of iso_adjust."
     echo "*points / image obs.* and *simulate* (seconds, peak RSS) are iso_simulate's: the project it wrote, and"
   echo "its time and memory; *unknowns* and *observations* (scalar) are iso_adjust's JSON report."
     echo
-    echo "| images | S x K | points / image obs. | unknowns | observations | backend | status | iterations | sigma0 | total s | CPU s | solver s | orient - solver s | peak RSS MB | simulate s / MB |"
-    echo "|---:|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
-    awk -F'\t' '{ printf "| %s | %s x %s | %s / %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s |\n", $1, $2, $3, $18, $19, ($11 == "" ? "-" : $11), ($12 == "" ? "-" : $12), $4, $5, ($13 == "" ? "-" : $13), ($14 == "" ? "-" : sprintf("%.3f", $14)), $6, $17, ($9 == "" ? "-" : $9), ($10 == "" ? "-" : $10), $7, $15, $16 }' "$rows"
+    echo "| images | S x K | points / image obs. | unknowns | observations | backend | threads | status | iterations | sigma0 | total s | CPU s | solve s | stochastic s | total / solve | peak RSS MB | simulate s / MB |"
+    echo "|---:|---|---:|---:|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    awk -F'\t' '{ printf "| %s | %s x %s | %s / %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s |\n", $1, $2, $3, $18, $19, ($11 == "" ? "-" : $11), ($12 == "" ? "-" : $12), $4, ($20 == "" ? "1" : $20), $5, ($13 == "" ? "-" : $13), ($14 == "" ? "-" : sprintf("%.3f", $14)), $6, $17, ($21 == "" ? "-" : sprintf("%.2f", $21)), ($22 == "" ? "-" : sprintf("%.2f", $22)), (($21 == "" || $21 == 0) ? "-" : sprintf("%.1f", $6 / $21)), $7, $15, $16 }' "$rows"
     echo
     echo "![time and peak memory against the number of images]($(basename "$out").svg)"
     echo
@@ -183,7 +190,8 @@ import sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 series = {}
 for r in rows:
-    series.setdefault(r[3], []).append((int(r[0]), float(r[5]), float(r[6]), r[4] == "ok"))
+    key = r[3] + (", %s thr" % r[19] if len(r) > 19 and r[19] else "")
+    series.setdefault(key, []).append((int(r[0]), float(r[5]), float(r[6]), r[4] == "ok"))
 colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"]
 W, H, M = 900, 380, 60
 pw = (W - 3 * M) / 2

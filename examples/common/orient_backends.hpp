@@ -19,13 +19,15 @@
 namespace iso_examples {
 
 /// Backend names, as in the project file's "backend" key (docs/formats.md, io::kBackendNames).
-/// Compiled in (each ~90 s of compile time, so the three that matter for blocks):
+/// Compiled in (each ~90 s of compile time, so the four that matter for blocks):
+///   auto             Levenberg-Marquardt, Schur complement, the reduced camera system dense or sparse by its
+///                    size and fill (solve::linear::SchurAuto; the default of projects and iso_adjust)
 ///   lm-schur-dense   Levenberg-Marquardt, Schur complement on the points, reduced camera system dense LDLT
 ///   lm-schur-sparse  the same with a sparse Cholesky of the reduced system (large blocks)
 ///   gn-schur-dense   Gauss-Newton (thesis §4.10 iteration) with the dense reduced system; checks the datum
 /// The other names io accepts (lm-schur-pcg, lm-sparse-cholesky, lm-dense) are library backends an
 /// integrator instantiates directly; here they are an error naming the compiled ones.
-inline constexpr std::array<const char*, 3> kOrientBackends{"lm-schur-dense", "lm-schur-sparse", "gn-schur-dense"};
+inline constexpr std::array<const char*, 4> kOrientBackends{"auto", "lm-schur-dense", "lm-schur-sparse", "gn-schur-dense"};
 
 /// `method::orient` with the named backend; an unknown name is an invalid_argument listing the names.
 iso::core::Result<iso::method::OrientationResult> orient(const std::string& backend, const iso::method::ImageBlock& block,
@@ -33,6 +35,9 @@ iso::core::Result<iso::method::OrientationResult> orient(const std::string& back
                                                          const iso::solve::SolverOptions& options = {});
 
 // One per backend (one translation unit each).
+iso::core::Result<iso::method::OrientationResult> orient_lm_schur_auto(const iso::method::ImageBlock&,
+                                                                       const iso::method::OrientationConfig&,
+                                                                       const iso::solve::SolverOptions&);
 iso::core::Result<iso::method::OrientationResult> orient_lm_schur_dense(const iso::method::ImageBlock&,
                                                                         const iso::method::OrientationConfig&,
                                                                         const iso::solve::SolverOptions&);

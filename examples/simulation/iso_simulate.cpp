@@ -244,7 +244,7 @@ int main(int argc, char** argv) {
   p.block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;  // measured lever-arm (§6.2), fixed
   p.config = delay_ms ? iso::method::OrientationConfig::spatio_temporal()
                       : iso::method::OrientationConfig::iso_full_aerial_control();
-  p.backend = "lm-schur-dense";
+  p.backend = "auto";
   p.name = "simulated " + *scenario + (block ? " " + strips_text + " x " + images_text : std::string()) + " (seed " +
            std::to_string(o.seed) + ")";
   if (auto s = iso::io::write_project(*out, p); !s.ok()) fail("writing the project to '" + *out + "': " + s.to_string());

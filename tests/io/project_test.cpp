@@ -331,7 +331,7 @@ TEST_CASE("project: errors name the project file and the key path") {
   CHECK(load("{" + base + ", " + obs + R"(, "method": {"overrides": {"position": "abs"}}})") ==
         pj + ": field 'method.overrides.position': expected none, absolute or relative (value 'abs')");
   CHECK(load("{" + base + ", " + obs + R"(, "backend": "lm-schur"})") ==
-        pj + ": field 'backend': unknown backend 'lm-schur' (valid: lm-schur-dense, lm-schur-sparse, lm-schur-pcg, "
+        pj + ": field 'backend': unknown backend 'lm-schur' (valid: auto, lm-schur-dense, lm-schur-sparse, lm-schur-pcg, "
              "gn-schur-dense, lm-sparse-cholesky, lm-dense) (value 'lm-schur')");
   CHECK(load("{" + base + ", " + obs + R"(, "system": {"boresight_per_set": [[0, 0, 0], [1, 2]]}})") ==
         pj + ": field 'system.boresight_per_set[1]': expected an array of three numbers (navigation set 2) (value '[1,2]')");
@@ -373,7 +373,7 @@ TEST_CASE("project: errors name the project file and the key path") {
 }
 
 TEST_CASE("project: backend names") {
-  for (const char* n : {"lm-schur-dense", "lm-schur-sparse", "lm-schur-pcg", "gn-schur-dense", "lm-sparse-cholesky", "lm-dense"}) {
+  for (const char* n : {"auto", "lm-schur-dense", "lm-schur-sparse", "lm-schur-pcg", "gn-schur-dense", "lm-sparse-cholesky", "lm-dense"}) {
     auto b = io::backend_name_check(n);
     REQUIRE(b.ok());
     CHECK(*b == n);

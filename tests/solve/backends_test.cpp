@@ -42,7 +42,8 @@ SolverOptions options(int threads = 1) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("LM with every linear policy reaches the simulated minimum", L, linear::DenseLdlt,
-                   linear::SparseCholesky, linear::SchurDense, linear::SchurSparse, linear::SchurPcg) {
+                   linear::SparseCholesky, linear::SchurDense, linear::SchurSparse, linear::SchurPcg,
+                   linear::SchurAuto) {
   Block b(false);
   const Summary s = solve(b.problem, LevenbergMarquardt<L>{options()});
   CAPTURE(s.message);
@@ -59,7 +60,7 @@ TEST_CASE_TEMPLATE("LM with every linear policy reaches the simulated minimum", 
 
 TEST_CASE_TEMPLATE("Gauss-Newton with minimal constraints converges with every linear policy", L,
                    linear::DenseLdlt, linear::SparseCholesky, linear::SchurDense, linear::SchurSparse,
-                   linear::SchurPcg) {
+                   linear::SchurPcg, linear::SchurAuto) {
   Block b(true);
   const Summary s = solve(b.problem, GaussNewton<L>{options()});
   CAPTURE(s.message);

@@ -75,10 +75,12 @@ namespace iso::io {
 /// kLmSchurDense -> solve::LevenbergMarquardt<solve::linear::SchurDense>, kLmSchurSparse ->
 /// LevenbergMarquardt<SchurSparse>, kLmSchurPcg -> LevenbergMarquardt<SchurPcg>, kGnSchurDense ->
 /// GaussNewton<SchurDense>, kLmSparseCholesky -> LevenbergMarquardt<SparseCholesky>, kLmDense ->
-/// LevenbergMarquardt<DenseLdlt>.
-enum class BackendKind { kLmSchurDense, kLmSchurSparse, kLmSchurPcg, kGnSchurDense, kLmSparseCholesky, kLmDense };
+/// LevenbergMarquardt<DenseLdlt>, kAuto (the default) -> LevenbergMarquardt<SchurAuto> (dense or
+/// sparse reduced camera system by its size and fill, solve/linear.hpp).
+enum class BackendKind { kLmSchurDense, kLmSchurSparse, kLmSchurPcg, kGnSchurDense, kLmSparseCholesky, kLmDense, kAuto };
 
-inline constexpr std::array<std::pair<const char*, BackendKind>, 6> kBackendNames{{
+inline constexpr std::array<std::pair<const char*, BackendKind>, 7> kBackendNames{{
+    {"auto", BackendKind::kAuto},
     {"lm-schur-dense", BackendKind::kLmSchurDense},
     {"lm-schur-sparse", BackendKind::kLmSchurSparse},
     {"lm-schur-pcg", BackendKind::kLmSchurPcg},
@@ -148,7 +150,7 @@ struct Project {
   std::filesystem::path file, dir;  ///< the project file and its folder (tables are relative to it)
   method::ImageBlock block;
   method::OrientationConfig config;
-  std::string backend = "lm-schur-dense";
+  std::string backend = "auto";  ///< io::kBackendNames; "auto": dense or sparse reduced system by size
   /// Output paths as written in the project file: relative ones are relative to `dir` (see
   /// `resolve`). Empty: not wanted.
   struct Outputs {

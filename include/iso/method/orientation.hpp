@@ -1157,6 +1157,24 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
     if (problem.block_id(X[p].data()) >= 0)
       (void)problem.set_elimination(X[p].data(), context.keeps_point(X[p].data()) ? solve::Elimination::kKeep
                                                                                    : solve::Elimination::kEliminate);
+  // Only object points are eliminated: the solver's greedy choice would also eliminate a block
+  // whose residuals have no point, such as the boresight of the attitude observations, and its
+  // Schur complement couples every image with every other (a dense reduced camera system: at
+  // 1000 images the sparse factorisation took 3 s instead of 0.3 s, and the joint covariance of
+  // the boresight needed a solve per camera coordinate).
+  auto keep = [&](const double* b) {
+    if (problem.block_id(b) >= 0) (void)problem.set_elimination(b, solve::Elimination::kKeep);
+  };
+  for (std::size_t i = 0; i < ni; ++i) {
+    keep(x0[i].data());
+    keep(w[i].data());
+  }
+  for (const auto& c : io) keep(c.data());
+  keep(lever.data());
+  for (const auto& bj : bore) keep(bj.data());
+  keep(dt.data());
+  for (const auto& v : shift) keep(v.data());
+  for (const auto& v : drift) keep(v.data());
 
   if (config.before_solve)
     if (core::Status s = config.before_solve(problem, context); !s.ok()) return s.with_context("orient(" + config.name + "): before_solve");
