@@ -32,9 +32,12 @@ struct CovarianceOptions {
   /// Reduced system solved sparse above this size (dense below).
   int dense_limit = 2000;
   /// Also dense up to 2 dense_limit when the block pattern of S fills at least this fraction of
-  /// the matrix (aerial blocks with long tie-point tracks over two flying heights: S of FW1 is 39 %
-  /// full and its sparse factor 75 %, so a sparse factorisation gains nothing).
-  double dense_fill = 0.25;
+  /// the matrix (aerial blocks with long tie-point tracks over two flying heights: S of FW1 is
+  /// about 14 % full with only the points eliminated, and its sparse factor about 75 %, so a
+  /// sparse factorisation gains nothing; a nadir block of 500 images with 80 %/60 % overlap fills
+  /// about 5 % and is faster sparse). Was 0.25 while orient() let the solver eliminate the
+  /// boresight, whose Schur complement added every pair of attitude blocks to the pattern.
+  double dense_fill = 0.10;
 };
 
 /// Joint cofactor matrix of the requested blocks, in request order.
@@ -450,7 +453,7 @@ template <class Lazy = void>
 DatumReport datum_report(const Problem& problem, int threads = 1) {
   DatumReport rep;
   detail::Structure st;
-  rep.status = detail::build_structure<Lazy>(problem, true, detail::DenseChoice{2000, 0.25}, st);
+  rep.status = detail::build_structure<Lazy>(problem, true, detail::DenseChoice{2000, 0.10}, st);
   if (!rep.status.ok()) return rep;
   if (st.n_dim == 0) return rep;
   detail::LinearizationT<Lazy> lin(problem, st);

@@ -9,8 +9,8 @@
 ///   is solved dense (Cholesky), sparse (SimplicialLDLT) or by preconditioned conjugate gradients
 ///   with the block-Jacobi preconditioner of S (Schur-Jacobi); then δx_e = N_ee⁻¹ (n_e - N_ef δx_f).
 /// - `SchurAuto`: dense or sparse by the structure, decided once per solve from the block pattern
-///   of S (solve::detail::DenseChoice{2000, 0.25}, as the covariances decide): dense up to 2000
-///   unknowns, or up to 4000 when the pattern fills at least a quarter of S (aerial blocks at two
+///   of S (solve::detail::DenseChoice{2000, 0.10}, as the covariances decide): dense up to 2000
+///   unknowns, or up to 4000 when the pattern fills at least a tenth of S (aerial blocks at two
 ///   flying heights), sparse above. Measured on the simulated blocks (docs/scale.md): the 287-image
 ///   fw1 block (2733 unknowns in S, 39 % full) solves 5x faster dense, the 500-image nadir block
 ///   (3000 unknowns, sparse pattern) 1.8x faster sparse.

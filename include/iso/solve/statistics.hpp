@@ -196,7 +196,7 @@ core::Result<Statistics> statistics(const Problem& problem, const StatisticsOpti
 struct StochasticOptions {
   int num_threads = 1;
   int dense_limit = 2000;   ///< see CovarianceOptions
-  double dense_fill = 0.25; ///< see CovarianceOptions
+  double dense_fill = 0.10; ///< see CovarianceOptions
   bool redundancy_numbers = true;
 };
 struct Stochastic {

@@ -281,7 +281,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   const int threads = std::max(1, o.num_threads);
   Structure st;
   const bool automatic = solver == linear::ReducedSolver::kAuto;
-  core::Status s = automatic ? build_structure<Lazy>(problem, schur, DenseChoice{2000, 0.25}, st)
+  core::Status s = automatic ? build_structure<Lazy>(problem, schur, DenseChoice{2000, 0.10}, st)
                              : build_structure<Lazy>(problem, schur, solver == linear::ReducedSolver::kDense, st);
   if (automatic) solver = st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse;
   if (!s.ok()) {
