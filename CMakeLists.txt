@@ -89,20 +89,32 @@ if(ISO_WITH_CHOLMOD AND TARGET iso_solve)
 endif()
 message(STATUS "iso: CHOLMOD for the sparse reduced system: ${ISO_HAVE_CHOLMOD}")
 
-# ---- The engine compiled once for iso's own programs (include/iso/solve/instantiate.hpp). ----------
-# Tests, examples and benchmarks link iso_solve_instances: their TUs see `extern template`
-# declarations of the engine (ISO_SOLVE_EXTERN_TEMPLATES) instead of compiling it in every TU that
-# calls solve() or covariance(); see docs/engineering.md for the measured effect. The installed
-# library stays header-only; integrators can do the same with one TU of their own.
-option(ISO_SOLVE_EXTERN_TEMPLATES "Compile the engine once for iso's tests, examples and benchmarks" ON)
-if(ISO_SOLVE_EXTERN_TEMPLATES AND (ISO_BUILD_TESTS OR ISO_BUILD_EXAMPLES OR ISO_BUILD_BENCH))
-  file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/iso_solve_instances.cpp"
-       CONTENT "// generated: the one explicit instantiation of the engine\n#include <iso/solve/instantiate.hpp>\n")
-  add_library(iso_solve_instances STATIC "${PROJECT_BINARY_DIR}/iso_solve_instances.cpp")
-  target_link_libraries(iso_solve_instances PUBLIC iso::solve)
-  target_compile_definitions(iso_solve_instances PUBLIC ISO_SOLVE_EXTERN_TEMPLATES)
+# ---- The engines compiled once (include/iso/method/instantiate.hpp, which includes solve's). ------
+# iso_instances holds the explicit instantiations of the solve engine (iteration loop, Schur
+# elimination, factorisations, covariances, statistics, snooping, datum) and of the method layer's
+# adjustment engine (every observation type of every camera model, the stochastic output, the
+# reports; one for all backends through method::AnyBackend). Everything that links it sees
+# `extern template` declarations (ISO_SOLVE_EXTERN_TEMPLATES, ISO_METHOD_EXTERN_TEMPLATES) and
+# does not compile them again: iso's tests, examples and benchmarks, and, installed as the opt-in
+# component iso::instances, an integrator's program (docs/engineering.md has the measured times).
+# The header-only targets are unchanged: without iso::instances every TU instantiates what it calls.
+option(ISO_EXTERN_TEMPLATES "Compile the engines once (library iso_instances) for iso's programs and the install" ON)
+if(ISO_EXTERN_TEMPLATES AND (ISO_BUILD_TESTS OR ISO_BUILD_EXAMPLES OR ISO_BUILD_BENCH OR ISO_INSTALL))
+  file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/iso_instances.cpp"
+       CONTENT "// generated: the one explicit instantiation of the engines\n#include <iso/method/instantiate.hpp>\n")
+  add_library(iso_instances STATIC "${PROJECT_BINARY_DIR}/iso_instances.cpp")
+  add_library(iso::instances ALIAS iso_instances)
+  set_target_properties(iso_instances PROPERTIES EXPORT_NAME instances POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(iso_instances PUBLIC iso::method)
+  target_compile_definitions(iso_instances PUBLIC ISO_SOLVE_EXTERN_TEMPLATES ISO_METHOD_EXTERN_TEMPLATES)
+  if(ISO_HAVE_CHOLMOD)
+    # the installed library was compiled with CHOLMOD: its users see the same declarations and link it
+    target_compile_definitions(iso_instances INTERFACE "$<INSTALL_INTERFACE:ISO_HAVE_CHOLMOD=1>")
+    target_include_directories(iso_instances SYSTEM INTERFACE "$<INSTALL_INTERFACE:${ISO_CHOLMOD_INCLUDE_DIR}>")
+    target_link_libraries(iso_instances PUBLIC "$<INSTALL_INTERFACE:${ISO_CHOLMOD_LIBRARY}>")
+  endif()
 else()
-  add_library(iso_solve_instances INTERFACE)
+  add_library(iso_instances INTERFACE)
 endif()
 
 # Umbrella target iso::iso (every module but the optional ceres backend) and its header iso/iso.hpp.
@@ -131,6 +143,11 @@ if(ISO_INSTALL)
   install(TARGETS ${_core_targets} EXPORT isoTargets FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILE_SET instances DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT isoTargets NAMESPACE iso:: DESTINATION ${ISO_CMAKE_DIR})
+  if(ISO_EXTERN_TEMPLATES)
+    # opt-in component: find_package(iso COMPONENTS instances), link iso::instances
+    install(TARGETS iso_instances EXPORT isoInstancesTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(EXPORT isoInstancesTargets NAMESPACE iso:: DESTINATION ${ISO_CMAKE_DIR})
+  endif()
   if(ISO_HAVE_CERES AND TARGET iso_ceres)
     install(TARGETS iso_ceres EXPORT isoCeresTargets FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
     install(EXPORT isoCeresTargets NAMESPACE iso:: DESTINATION ${ISO_CMAKE_DIR})

@@ -3,7 +3,7 @@
 # in the same run (see README, Performance).
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
 add_executable(iso_bench ${bench_sources})
-target_link_libraries(iso_bench PRIVATE iso::iso iso_solve_instances benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(iso_bench PRIVATE iso::iso iso_instances benchmark::benchmark benchmark::benchmark_main)
 if(ISO_HAVE_CERES)
   target_link_libraries(iso_bench PRIVATE Ceres::ceres)
   target_compile_definitions(iso_bench PRIVATE ISO_BENCH_HAVE_CERES=1)

@@ -4,7 +4,9 @@
 // AutoDiffCostFunction does) and through solve's own forward-mode dual number (what solve did for
 // it before the analytic path), for the OpenCV and the Kannala-Brandt camera; the fused thesis
 // kernel (ImagePointBrown) for reference. Inputs rotate over 64 points and are consumed with
-// DoNotOptimize. Ratio = Jet ns / analytic ns in the same run.
+// DoNotOptimize. Ratio = Jet ns / analytic ns in the same run. The rolling-shutter image point
+// (observation/rolling_shutter_image_point.hpp: three more blocks, velocity, angular rate, readout)
+// with all seven Jacobians against the global-shutter one in the same run (issue target: <= 2x).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -12,6 +14,7 @@
 
 #include <iso/camera.hpp>
 #include <iso/observation/image_point.hpp>
+#include <iso/observation/rolling_shutter_image_point.hpp>
 #include <iso/solve/observation.hpp>
 
 #ifdef ISO_BENCH_HAVE_CERES
@@ -137,6 +140,35 @@ void BM_ImagePointKannalaBrandt_Jet(benchmark::State& s) { run_jet<camera::Kanna
 BENCHMARK(BM_ImagePointOpenCv_Jet);
 BENCHMARK(BM_ImagePointKannalaBrandt_Jet);
 #endif
+
+// The rolling-shutter image point with all seven Jacobians (X0, w, X, params, V, omega, tau).
+template <class Model>
+void run_rolling_shutter(benchmark::State& state, int which) {
+  observation::RollingShutterImagePoint<Model> o;
+  o.measured = {2400.0, 1600.0};
+  o.row_fraction = 0.23;
+  const auto pts = ground_points();
+  const auto par = params_of(which);
+  const double v[3] = {9.0, 1.5, -0.2}, rate[3] = {0.02, -0.05, 0.3}, tau[1] = {0.033};
+  int i = 0;
+  for (auto _ : state) {
+    double r[2], j0[6], j1[6], j2[6], j3[2 * Model::kNumParams], j4[6], j5[6], j6[2];
+    const bool ok = o.evaluate(kX0, kW, pts[static_cast<std::size_t>(i)].data(), par.data(), v, rate, tau, r, j0, j1, j2,
+                               j3, j4, j5, j6);
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(j1);
+    benchmark::DoNotOptimize(j3);
+    benchmark::DoNotOptimize(j5);
+    benchmark::DoNotOptimize(j6);
+    benchmark::ClobberMemory();
+    i = (i + 1) & (kNumPts - 1);
+  }
+}
+void BM_ImagePointOpenCv_RollingShutter(benchmark::State& s) { run_rolling_shutter<camera::OpenCvCamera>(s, 0); }
+void BM_ImagePointKannalaBrandt_RollingShutter(benchmark::State& s) { run_rolling_shutter<camera::KannalaBrandtCamera>(s, 1); }
+BENCHMARK(BM_ImagePointOpenCv_RollingShutter);
+BENCHMARK(BM_ImagePointKannalaBrandt_RollingShutter);
 
 // The fused thesis kernel with all four Jacobians (mm), for reference.
 void BM_ImagePointBrownFused_Analytic(benchmark::State& state) {

@@ -26,7 +26,7 @@ function(iso_add_module name)
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS "${root}/iso/${name}/*.hpp")
   # Explicit-instantiation headers (instantiate.hpp) go to the file set "instances": installed like
   # the others but not compiled alone by the header check, because the build compiles each of them
-  # anyway (iso_solve_instances) and compiling the engine twice costs minutes.
+  # anyway (iso_instances) and compiling the engine twice costs minutes.
   set(instances ${headers})
   list(FILTER headers EXCLUDE REGEX "/instantiate\\.hpp$")
   list(FILTER instances INCLUDE REGEX "/instantiate\\.hpp$")

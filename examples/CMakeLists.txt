@@ -3,7 +3,7 @@
 function(iso_add_example name source)
   cmake_parse_arguments(E "" "" "LIBS;ARGS" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${E_LIBS} iso_solve_instances)  # engine compiled once
+  target_link_libraries(${name} PRIVATE ${E_LIBS} iso_instances)  # engine compiled once
   if(ISO_BUILD_TESTS)
     add_test(NAME "example: ${name}" COMMAND ${name} ${E_ARGS})
   endif()

@@ -21,10 +21,10 @@ endif()
 # compiling the same backend a second time.
 if(ISO_BUILD_EXAMPLES)
   add_library(iso_test_orient STATIC support/orient_from_examples.cpp)
-  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_example_orient iso_solve_instances)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_example_orient iso_instances)
 else()
   add_library(iso_test_orient STATIC support/orient.cpp)
-  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_solve_instances)
+  target_link_libraries(iso_test_orient PUBLIC iso::method iso_test_support iso_instances)
 endif()
 
 option(ISO_TEST_PCH "Precompile doctest, Eigen and the module facade for each test executable" ON)
@@ -45,8 +45,8 @@ function(iso_add_module_tests m)
     # aligned_malloc/free (heap-buffer-overflow in ReducedSystemT::build; see docs/engineering.md).
     target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support)
   else()
-    # The engine compiled once (iso_solve_instances) and the one orient instantiation.
-    target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient iso_solve_instances)
+    # The engine compiled once (iso_instances) and the one orient instantiation.
+    target_link_libraries(iso_${m}_tests PRIVATE iso::iso iso::${m} iso_test_support iso_test_orient iso_instances)
   endif()
   if(ISO_TEST_PCH AND NOT m STREQUAL "ceres")
     # Precompiled: doctest, Eigen and the module's facade. Every test TU of the module includes
@@ -136,6 +136,14 @@ if(ISO_INSTALL)
               -DISO_CONSUMER_WITH_CERES=ON --test-command iso_consumer)
     set_tests_properties("install: consumer builds with find_package(iso COMPONENTS ceres)" PROPERTIES
       FIXTURES_REQUIRED iso_installed PASS_REGULAR_EXPRESSION "iso consumer ok \\(ceres\\)" COST 4000)
+  endif()
+  if(ISO_EXTERN_TEMPLATES)
+    add_test(NAME "install: one-TU orient consumer with iso::instances (compile time printed)"
+      COMMAND "${CMAKE_COMMAND}" "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/install" "-DBIN=${CMAKE_CURRENT_BINARY_DIR}/consumer-orient"
+              "-DPREFIX=${_prefix}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DFLAGS=${CMAKE_CXX_FLAGS}" "-DGENERATOR=${CMAKE_GENERATOR}"
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/install/timed_consumer.cmake")
+    set_tests_properties("install: one-TU orient consumer with iso::instances (compile time printed)" PROPERTIES
+      FIXTURES_REQUIRED iso_installed PASS_REGULAR_EXPRESSION "iso orient consumer ok" COST 4000)
   endif()
   add_test(NAME "install: consumer builds with add_subdirectory(iso)"
     COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/install"

@@ -7,10 +7,13 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "fw2";
-  e.calibrated_boresight = true;
-  e.config = iso::method::OrientationConfig::fast_at();
-  e.config.check_points_as_ties = true;
-  return iso_examples::run(e);
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"fw2", {}, true, /*calibrated_boresight=*/true});
+  if (!sim) return 1;
+  m::group::ImagePoints images;
+  images.tie_points = false;           // Fast AT: no tie points
+  images.check_points_as_ties = true;  // still reported as check points
+  m::Adjustment adj(sim->block, "fast_at");
+  adj.add(images).add(m::group::GroundControl{}).add(m::group::GnssPosition{}).add(m::group::ImuAttitude{});
+  return iso_examples::solve_and_print(adj, *sim);
 }

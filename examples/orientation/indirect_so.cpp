@@ -5,9 +5,11 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "cr1";
-  e.calibrated_lever_arm = false;  // no GNSS: the lever-arm plays no role
-  e.config = iso::method::OrientationConfig::indirect_so();
-  return iso_examples::run(e);
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"cr1", {}, /*calibrated_lever_arm=*/false});  // no GNSS: no lever-arm
+  if (!sim) return 1;
+  m::Adjustment adj(sim->block, "indirect_so");
+  adj.add(m::group::ImagePoints{})    // collinearity of tie and control points
+      .add(m::group::GroundControl{});  // the GCPs' surveyed coordinates
+  return iso_examples::solve_and_print(adj, *sim);
 }

@@ -4,9 +4,13 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "cr1";
-  e.scenario = [](iso::simulation::ScenarioOptions& o) { o.num_control = 0; };
-  e.config = iso::method::OrientationConfig::iso_absolute_position();
-  return iso_examples::run(e);
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"cr1", [](iso::simulation::ScenarioOptions& o) { o.num_control = 0; }});
+  if (!sim) return 1;
+  m::Adjustment adj(sim->block, "iso_absolute_position");
+  m::group::ImagePoints images;
+  images.control_points = false;  // no GCP in this block: the GNSS positions give the datum
+  adj.add(images)
+      .add(m::group::GnssPosition{});  // eq 4.5.1: antenna = X0 + R_c^m A^c
+  return iso_examples::solve_and_print(adj, *sim);
 }

@@ -7,14 +7,19 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "fw2";
-  e.config = iso::method::OrientationConfig::iso_full_aerial_control();
-  e.report = [](const iso::simulation::SimulatedBlock& sim, const iso::method::OrientationResult& r) {
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"fw2"});
+  if (!sim) return 1;
+  m::Adjustment adj(sim->block, "iso_full_aerial_control");
+  adj.add(m::group::ImagePoints{})
+      .add(m::group::GroundControl{})
+      .add(m::group::GnssPosition{})   // eq 4.5.1 with the lever-arm
+      .add(m::group::ImuAttitude{});   // eq 4.5.2 with the boresight
+  adj.unknowns().free_boresight = true;
+  return iso_examples::solve_and_print(adj, *sim, [&](const m::OrientationResult& r) {
     const Eigen::Vector3d b = r.adjusted.system.boresight_delta * (180.0 / 3.141592653589793);
-    const Eigen::Vector3d t = sim.truth.system.boresight_delta * (180.0 / 3.141592653589793);
+    const Eigen::Vector3d t = sim->truth.system.boresight_delta * (180.0 / 3.141592653589793);
     std::printf("  boresight misalignment [deg]: estimated %.4f %.4f %.4f, true %.4f %.4f %.4f\n", b.x(), b.y(),
                 b.z(), t.x(), t.y(), t.z());
-  };
-  return iso_examples::run(e);
+  });
 }

@@ -5,10 +5,14 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "fw2";
-  e.config = iso::method::OrientationConfig::iso_relative_attitude();
-  e.config.gyro.angle_random_walk_rad_per_sqrt_s = 1e-4;
-  e.config.gyro.residual_drift_rad_per_s = 5e-5;
-  return iso_examples::run(e);
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"fw2"});
+  if (!sim) return 1;
+  m::group::ImuAttitude relative;
+  relative.mode = m::ControlMode::kRelative;
+  relative.gyro.angle_random_walk_rad_per_sqrt_s = 1e-4;  // eq 4.9.2
+  relative.gyro.residual_drift_rad_per_s = 5e-5;
+  m::Adjustment adj(sim->block, "iso_relative_attitude");
+  adj.add(m::group::ImagePoints{}).add(m::group::GroundControl{}).add(m::group::GnssPosition{}).add(relative);
+  return iso_examples::solve_and_print(adj, *sim);
 }

@@ -5,12 +5,15 @@
 #include "example_runner.hpp"
 
 int main() {
-  iso_examples::OrientationExample e;
-  e.preset = "cr1";
-  e.scenario = [](iso::simulation::ScenarioOptions& o) {
-    o.num_control = 3;
-    o.gnss_bias_m = Eigen::Vector3d(0.3, -0.2, 0.5);
-  };
-  e.config = iso::method::OrientationConfig::iso_relative_position();
-  return iso_examples::run(e);
+  namespace m = iso::method;
+  auto sim = iso_examples::simulate({"cr1", [](iso::simulation::ScenarioOptions& o) {
+                                       o.num_control = 3;
+                                       o.gnss_bias_m = Eigen::Vector3d(0.3, -0.2, 0.5);
+                                     }});
+  if (!sim) return 1;
+  m::Adjustment adj(sim->block, "iso_relative_position");
+  m::group::GnssPosition relative;
+  relative.mode = m::ControlMode::kRelative;  // eq 4.6.1 between consecutive images of a strip
+  adj.add(m::group::ImagePoints{}).add(m::group::GroundControl{}).add(relative);
+  return iso_examples::solve_and_print(adj, *sim);
 }

@@ -41,8 +41,13 @@ int main() {
   if (auto s = cam.free_only({"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2"}); !s.ok()) return 1;
 
   block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;  // measured by tachymetry (§6.2)
-  auto config = m::OrientationConfig::iso_full_aerial_control();
-  auto r = iso_examples::orient("lm-schur-dense", block, config);
+  m::Adjustment adj(block, "iso_full_aerial_control");
+  adj.add(m::group::ImagePoints{})  // in px: the OpenCV model's image unit
+      .add(m::group::GroundControl{})
+      .add(m::group::GnssPosition{})
+      .add(m::group::ImuAttitude{});
+  adj.unknowns().free_boresight = true;
+  auto r = adj.solve(*iso_examples::backend("lm-schur-dense"));
   if (!r.ok()) {
     std::fprintf(stderr, "orient: %s\n", r.status().to_string().c_str());
     return 2;

@@ -1,13 +1,13 @@
 // user_group_distance: an adjustment composed with a user-defined observation group: a taped
 // distance between two tie points (observation::Distance, eq: |X_b - X_a| - s) added to indirect
-// SO through OrientationConfig::user_groups and reported by its name like the built-in groups
+// SO as one more group of the builder (method::Adjustment::add) and reported by its name like the built-in groups
 // (residual RMS, redundancy, data snooping). Estimated: EO, tie points. Fixed: camera IO.
 // Observations: image points, GCPs, one distance (sigma 2 mm). Backend: iso LM + dense Schur. Data:
 // simulated 'cr1' block; the distance is the true one, so the adjusted distance moves towards it.
 #include <cstdio>
 #include <string>
 
-#include <iso/method/orientation.hpp>
+#include <iso/method/adjustment.hpp>
 #include <iso/observation/distance.hpp>
 #include <iso/simulation/block_simulator.hpp>
 
@@ -31,14 +31,16 @@ int main() {
   if (b < 0) return 1;
   const double taped_m = (pts[static_cast<std::size_t>(b)].x_in_m - pts[static_cast<std::size_t>(a)].x_in_m).norm();
 
-  auto config = m::OrientationConfig::indirect_so();
-  const auto without = iso_examples::orient("lm-schur-dense", sim->block, config);
-  config.user_groups.push_back({"taped distance", [=](m::UserGroupContext& ctx) {
-                                  iso::observation::Distance d;
-                                  d.observed_m = taped_m;
-                                  return ctx.add(d, Eigen::Matrix<double, 1, 1>::Constant(0.002), ctx.point(a), ctx.point(b));
-                                }});
-  const auto with = iso_examples::orient("lm-schur-dense", sim->block, config);
+  // indirect SO, then the same composition with one more group: the taped distance
+  m::Adjustment plain(sim->block, m::presets::indirect_so());
+  const auto without = plain.solve(*iso_examples::backend("lm-schur-dense"));
+  m::Adjustment taped(sim->block, m::presets::indirect_so());
+  taped.add(m::UserGroup{"taped distance", [=](m::UserGroupContext& ctx) {
+              iso::observation::Distance d;
+              d.observed_m = taped_m;
+              return ctx.add(d, Eigen::Matrix<double, 1, 1>::Constant(0.002), ctx.point(a), ctx.point(b));
+            }});
+  const auto with = taped.solve(*iso_examples::backend("lm-schur-dense"));
   if (!without.ok() || !with.ok()) {
     std::fprintf(stderr, "orient: %s\n", (!with.ok() ? with.status() : without.status()).to_string().c_str());
     return 2;

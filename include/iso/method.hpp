@@ -10,12 +10,20 @@
 ///   intersection, resection and start values model-generic. One camera frame c for every model
 ///   (x right, y up, looking along -z); the computer-vision models' frame is c rotated 180 deg about x.
 /// - `intersect_point` (`intersection.hpp`): forward intersection from known EO/IO.
-/// - `orient(block, config, backend)` (`orientation.hpp`): indirect SO, ISO with absolute/relative
-///   position and attitude control, Fast AT (§7.4) and spatio-temporal ISO as `OrientationConfig`
-///   presets, with any `solve` backend chosen at compile time; user-defined observation groups
-///   (`UserGroup`, reported by name) and the problem before solving (`before_solve`); the datum
-///   from the normal equations; settings that would be ignored are errors; check-point statistics
-///   as in the thesis tables.
+/// - `Adjustment` (`adjustment.hpp`): the composable adjustment. A block, a list of observation
+///   groups (`group::ImagePoints`, `GroundControl`, `GnssPosition`, `ImuAttitude`, `UserGroup`), the
+///   calibration `Unknowns` and the `StochasticOutput`; `build()` composes the `solve::Problem`,
+///   `problem()` gives it to the caller before the solve, `solve(backend)` runs any backend through
+///   `AnyBackend` (the engine is compiled once for all of them; method/instantiate.hpp). The
+///   thesis' methods are `presets::` compositions (indirect SO, ISO with absolute/relative position
+///   and attitude control, Fast AT §7.4, spatio-temporal ISO); the datum from the normal equations;
+///   settings that would be ignored are errors; check-point statistics as in the thesis tables.
+/// - `orient(block, config, backend)` (`orientation.hpp`): the same engine with the composition
+///   flattened into `OrientationConfig` (the project file's form; `OrientationConfig::X()` =
+///   `presets::X().to_config()`).
+/// - `align_to_positions` / `apply_alignment` (`alignment.hpp`): a block in a model's arbitrary
+///   similarity frame (COLMAP, OpenSfM) moved into the mapping frame by a robust 7-parameter
+///   similarity to its GNSS positions and GCPs (RANSAC + least squares, residuals and outliers).
 /// - `direct_georeferencing` (`direct.hpp`): DiSO, EO from GNSS/IMU and the system calibration.
 /// - System calibration (ch. 6, §7.3.2, §7.5), each taking the adjustment as a callable
 ///   `orient(block, config) -> Result<OrientationResult>` (never instantiating `orient` itself):
@@ -33,12 +41,15 @@
 ///
 /// Example:
 /// \code
+///   namespace m = iso::method;
 ///   auto sim = iso::simulation::simulate(*iso::simulation::preset("fw2"));
-///   auto r = iso::method::orient(sim->block, iso::method::OrientationConfig::iso_full_aerial_control(),
-///                                iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{});
+///   m::Adjustment adj(sim->block, m::presets::iso_full_aerial_control());  // or add groups one by one
+///   auto r = adj.solve(iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{});
 ///   if (r.ok()) std::printf("ChP RMS Z %.3f m\n", r->checkpoints.rms_m.z());
 /// \endcode
 
+#include "iso/method/adjustment.hpp"
+#include "iso/method/alignment.hpp"
 #include "iso/method/boresight_calibration.hpp"
 #include "iso/method/calibration_comparison.hpp"
 #include "iso/method/camera_model.hpp"

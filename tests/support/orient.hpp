@@ -1,6 +1,6 @@
 #pragma once
-// Test support: method::orient with Levenberg-Marquardt + dense Schur complement, instantiated once
-// for all test programs (tests/support/orient.cpp, library iso_test_orient). A test TU that calls
+// Test support: method::orient with Levenberg-Marquardt + dense Schur complement (the engine itself is
+// compiled once in iso_instances; tests/support/orient.cpp, library iso_test_orient). A test TU that calls
 // method::orient<Backend> itself costs ~90 s at -O2 and ~200 s under ASan; tests that need another
 // backend (the backend comparisons) still instantiate it themselves.
 #include "iso/core/status.hpp"

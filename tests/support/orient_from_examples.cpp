@@ -7,7 +7,7 @@ namespace iso::test {
 
 core::Result<method::OrientationResult> orient_lm(const method::ImageBlock& block, const method::OrientationConfig& config,
                                                   const solve::SolverOptions& options) {
-  return iso_examples::orient_lm_schur_dense(block, config, options);
+  return iso_examples::orient("lm-schur-dense", block, config, options);
 }
 
 }  // namespace iso::test

@@ -55,6 +55,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <type_traits>
@@ -163,58 +164,18 @@ struct OrientationConfig {
   double snooping_critical_value = 3.29;  ///< |w| above this is rejected (alpha 0.001, two-sided)
   bool snooping_multiple = false;    ///< reject all above the critical value per cycle (else the largest)
 
-  static OrientationConfig indirect_so() {
-    OrientationConfig c;
-    c.name = "indirect_so";
-    return c;
-  }
-  static OrientationConfig iso_absolute_position() {
-    OrientationConfig c;
-    c.name = "iso_absolute_position";
-    c.position = ControlMode::kAbsolute;
-    return c;
-  }
-  static OrientationConfig iso_relative_position() {
-    OrientationConfig c;
-    c.name = "iso_relative_position";
-    c.position = ControlMode::kRelative;
-    return c;
-  }
-  static OrientationConfig iso_full_aerial_control() {
-    OrientationConfig c;
-    c.name = "iso_full_aerial_control";
-    c.position = ControlMode::kAbsolute;
-    c.attitude = ControlMode::kAbsolute;
-    c.free_boresight = true;
-    return c;
-  }
-  static OrientationConfig iso_relative_attitude() {
-    OrientationConfig c;
-    c.name = "iso_relative_attitude";
-    c.position = ControlMode::kAbsolute;
-    c.attitude = ControlMode::kRelative;
-    return c;
-  }
+  // The presets of Tab. 4.1 and ch. 7: the compositions of adjustment.hpp flattened
+  // (`presets::X().to_config()`; defined there).
+  static OrientationConfig indirect_so();
+  static OrientationConfig iso_absolute_position();
+  static OrientationConfig iso_relative_position();
+  static OrientationConfig iso_full_aerial_control();
+  static OrientationConfig iso_relative_attitude();
   /// Fast AT (§7.4): no tie points; the image observations of the GCPs (and, with
   /// check_points_as_ties, of the check points) with absolute GNSS/IMU control; the boresight is
   /// known (calibrated beforehand, fixed at the block's value).
-  static OrientationConfig fast_at() {
-    OrientationConfig c;
-    c.name = "fast_at";
-    c.use_tie_points = false;
-    c.position = ControlMode::kAbsolute;
-    c.attitude = ControlMode::kAbsolute;
-    return c;
-  }
-  static OrientationConfig spatio_temporal() {
-    OrientationConfig c;
-    c.name = "spatio_temporal";
-    c.position = ControlMode::kAbsolute;
-    c.attitude = ControlMode::kAbsolute;
-    c.free_boresight = true;
-    c.estimate_delay = true;
-    return c;
-  }
+  static OrientationConfig fast_at();
+  static OrientationConfig spatio_temporal();
 };
 
 /// Check-point statistics of a block whose EO/IO are final: each check point measured in >= 2 images
@@ -515,6 +476,30 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
 }
 }  // namespace detail
 
+/// Any solve backend behind one type: the method layer's type erasure. `orient`, the builder
+/// (`Adjustment`, adjustment.hpp) and the calibration methods run their adjustment engine against
+/// it, so the engine (every observation type of every camera model, the reports) is compiled once
+/// per program whatever the number of backends, and once per *installation* with the instance
+/// library (method/instantiate.hpp). Built implicitly from any backend (a type with
+/// `solve::Summary run(solve::Problem&) const`, `solve::kIsBackend`), which it copies; the solver
+/// threads (`options.num_threads` of iso's backends, `options().solver.num_threads` of the Ceres
+/// backend, else 1) are also used for the covariances.
+class AnyBackend {
+ public:
+  template <class B, class = std::enable_if_t<solve::kIsBackend<B> && !std::is_same<B, AnyBackend>::value>>
+  AnyBackend(B backend)  // NOLINT(google-explicit-constructor): any backend converts, on purpose
+      : threads_(detail::backend_threads(backend)),
+        run_([b = std::move(backend)](solve::Problem& problem) { return b.run(problem); }) {}
+  /// Adjusts `problem` with the wrapped backend.
+  solve::Summary run(solve::Problem& problem) const { return run_(problem); }
+  /// The backend's solver threads (>= 1).
+  int num_threads() const { return threads_; }
+
+ private:
+  int threads_ = 1;
+  std::function<solve::Summary(solve::Problem&)> run_;
+};
+
 /// What a user-defined group (`UserGroup`) and the `before_solve` hook see: the problem, the block
 /// (its indices), and the parameter blocks of the unknowns (nullptr when that unknown is not part
 /// of this adjustment, e.g. a check point, or the boresight of a set without attitude). `add`
@@ -677,353 +662,404 @@ core::Status check_combinations(const ImageBlock& block, const OrientationConfig
 }
 }  // namespace detail
 
-/// Runs the configured adjustment. Errors (never a silent result): invalid block, a combination of
-/// settings that would be ignored, no datum (the free unknowns named), images without approximate
-/// EO, a free parameter no observation reaches, solver failure.
-template <class Backend>
-core::Result<OrientationResult> orient(const ImageBlock& input, const OrientationConfig& config, const Backend& backend) {
-  using detail::V3;
-  const auto t_start = std::chrono::steady_clock::now();
-  if (core::Status s = input.validate(); !s.ok()) return s.with_context("orient(" + config.name + ")");
-  {
-    const std::pair<const char*, double> sigmas[] = {{"lever_arm_prior_sigma_m", config.lever_arm_prior_sigma_m},
-                                                     {"boresight_prior_sigma_rad", config.boresight_prior_sigma_rad},
-                                                     {"delay_prior_sigma_s", config.delay_prior_sigma_s},
-                                                     {"max_pair_separation_s", config.max_pair_separation_s},
-                                                     {"correlation_threshold", config.correlation_threshold},
-                                                     {"snooping_critical_value", config.snooping_critical_value}};
+namespace detail {
+
+/// The adjustment engine behind `orient` and `Adjustment` (adjustment.hpp): `build` composes the
+/// problem from the block and the configuration's groups, `solve` runs the datum check, the
+/// backend, the stochastic output and the write-back. Not templated on the backend (AnyBackend),
+/// so one instantiation serves every backend; `Lazy` only defers the instantiation to the TUs
+/// that use it (method/instantiate.hpp compiles it once). The problem holds pointers into the
+/// engine's members: the engine is neither copied nor moved.
+template <class Lazy = void>
+class OrientationEngineT {
+ public:
+  OrientationEngineT() = default;
+  OrientationEngineT(const OrientationEngineT&) = delete;
+  OrientationEngineT& operator=(const OrientationEngineT&) = delete;
+
+  /// Validation, the data checks (§4.11.1), approximate points, the unknowns, every group's
+  /// observations (image points, GCPs, absolute and relative aerial control, spatio-temporal
+  /// models, priors, user groups), fixed parameters and the elimination order.
+  core::Status build(const ImageBlock& input, const OrientationConfig& config);
+
+  solve::Problem& problem() { return problem_; }
+  const solve::Problem& problem() const { return problem_; }
+  UserGroupContext& context() { return *context_; }
+  const OrientationConfig& config() const { return config_; }
+  const ImageBlock& block() const { return block_; }
+  bool built() const { return built_; }
+
+  /// The before_solve hook, the datum check (by the rank of the normal equations when the control
+  /// does not fix it for sure), the solve (with data snooping when configured), the stochastic
+  /// output and the write-back. `problem_touched`: the caller changed the problem after `build`
+  /// (it may have added the datum itself). Runs once.
+  core::Result<OrientationResult> solve(const AnyBackend& backend, bool problem_touched = false);
+
+ private:
+  using Sig2 = Eigen::Matrix<double, 2, 1>;
+  using Sig3 = Eigen::Matrix<double, 3, 1>;
+
+  std::string where() const { return "orient(" + config_.name + ")"; }
+  ControlMode pos_mode(const AerialObservation& a) const { return effective_control(a.position_control, config_.position); }
+  ControlMode att_mode(const AerialObservation& a) const { return effective_control(a.attitude_control, config_.attitude); }
+  // Which measurements enter: ties (optional) and control points; check points only as ties.
+  bool used_point(const ObjectPoint& p) const {
+    if (p.role == PointRole::kCheck) return config_.check_points_as_ties;  // then estimated like a tie point
+    if (p.role == PointRole::kTie) return config_.use_tie_points;
+    return config_.use_control_points;
+  }
+
+  core::Status validate(const ImageBlock& input) {
+    if (core::Status s = input.validate(); !s.ok()) return s.with_context(where());
+    const std::pair<const char*, double> sigmas[] = {{"lever_arm_prior_sigma_m", config_.lever_arm_prior_sigma_m},
+                                                     {"boresight_prior_sigma_rad", config_.boresight_prior_sigma_rad},
+                                                     {"delay_prior_sigma_s", config_.delay_prior_sigma_s},
+                                                     {"max_pair_separation_s", config_.max_pair_separation_s},
+                                                     {"correlation_threshold", config_.correlation_threshold},
+                                                     {"snooping_critical_value", config_.snooping_critical_value}};
     for (const auto& [name, v] : sigmas)
       if (!(v >= 0) || !std::isfinite(v))
-        return core::Status::invalid_argument("orient(" + config.name + "): config." + name + " = " + core::to_text(v) +
+        return core::Status::invalid_argument(where() + ": config." + name + " = " + core::to_text(v) +
                                               " must be finite and >= 0");
-  }
-  if (core::Status s = detail::check_combinations(input, config); !s.ok()) return s;
-  std::vector<std::size_t> eo_named;  // config.correlated_images as image indices (first occurrence)
-  if (!config.correlated_images.empty() && !config.covariance)
-    return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images (" +
-                                          core::to_text(config.correlated_images.size()) +
-                                          " images) needs config.covariance = true");
-  for (const std::string& id : config.correlated_images) {
-    std::size_t i = 0;
-    while (i < input.images.size() && input.images[i].id != id) ++i;
-    if (i == input.images.size())
-      return core::Status::invalid_argument("orient(" + config.name + "): config.correlated_images: no image with id '" + id +
-                                            "' among the block's " + core::to_text(input.images.size()) + " images");
-    if (std::find(eo_named.begin(), eo_named.end(), i) == eo_named.end()) eo_named.push_back(i);
-  }
-  OrientationResult res;
-  res.method = config.name;
-  ImageBlock block = input;
-  const std::size_t ni = block.images.size(), np = block.points.size();
-  for (const auto& im : block.images)
-    if (!im.has_eo)
-      return core::Status::invalid_argument("orient(" + config.name + "): image '" + im.id +
-                                            "' has no approximate EO (run a resection or give GNSS/IMU)");
-
-  // Which measurements enter: ties (optional) and control points; never check points.
-  auto used_point = [&](const ObjectPoint& p) {
-    if (p.role == PointRole::kCheck) return config.check_points_as_ties;  // then estimated like a tie point
-    if (p.role == PointRole::kTie) return config.use_tie_points;
-    return config.use_control_points;
-  };
-  // Data checks (§4.11.1): a point needs >= 2 rays; iterate with images needing >= 3 points.
-  std::vector<int> rays(np, 0), per_image(ni, 0);
-  std::vector<bool> meas_on(block.measurements.size(), false);
-  for (std::size_t k = 0; k < block.measurements.size(); ++k)
-    meas_on[k] = used_point(block.points[static_cast<std::size_t>(block.measurements[k].point)]);
-  for (int pass = 0; pass < 5; ++pass) {
-    std::fill(rays.begin(), rays.end(), 0);
-    std::fill(per_image.begin(), per_image.end(), 0);
-    for (std::size_t k = 0; k < block.measurements.size(); ++k)
-      if (meas_on[k]) {
-        ++rays[static_cast<std::size_t>(block.measurements[k].point)];
-        ++per_image[static_cast<std::size_t>(block.measurements[k].image)];
-      }
-    bool changed = false;
-    for (std::size_t k = 0; k < block.measurements.size(); ++k) {
-      if (!meas_on[k]) continue;
-      const auto& m = block.measurements[k];
-      const bool weak_point = rays[static_cast<std::size_t>(m.point)] < 2 &&
-                              block.points[static_cast<std::size_t>(m.point)].role != PointRole::kControl;
-      const bool weak_image = per_image[static_cast<std::size_t>(m.image)] < 3 && config.use_tie_points;
-      if (weak_point || weak_image) {
-        meas_on[k] = false;
-        changed = true;
-      }
+    if (core::Status s = check_combinations(input, config_); !s.ok()) return s;
+    if (!config_.correlated_images.empty() && !config_.covariance)
+      return core::Status::invalid_argument(where() + ": config.correlated_images (" +
+                                            core::to_text(config_.correlated_images.size()) +
+                                            " images) needs config.covariance = true");
+    for (const std::string& id : config_.correlated_images) {
+      std::size_t i = 0;
+      while (i < input.images.size() && input.images[i].id != id) ++i;
+      if (i == input.images.size())
+        return core::Status::invalid_argument(where() + ": config.correlated_images: no image with id '" + id +
+                                              "' among the block's " + core::to_text(input.images.size()) + " images");
+      if (std::find(eo_named_.begin(), eo_named_.end(), i) == eo_named_.end()) eo_named_.push_back(i);
     }
-    if (!changed) break;
+    for (const auto& im : input.images)
+      if (!im.has_eo)
+        return core::Status::invalid_argument(where() + ": image '" + im.id +
+                                              "' has no approximate EO (run a resection or give GNSS/IMU)");
+    for (std::size_t g = 0; g < config_.user_groups.size(); ++g)
+      if (config_.user_groups[g].name.empty() || !config_.user_groups[g].add)
+        return core::Status::invalid_argument(where() + ": user group " + core::to_text(g) +
+                                              " needs a name and an add function");
+    return {};
   }
-  int removed_points = 0, weak_images = 0;
-  for (std::size_t p = 0; p < np; ++p)
-    if (used_point(block.points[p]) && block.points[p].role != PointRole::kControl && rays[p] < 2) ++removed_points;
-  for (std::size_t i = 0; i < ni; ++i)
-    if (per_image[i] < 3 && config.use_tie_points) ++weak_images;
-  if (removed_points > 0)
-    res.notes.push_back(core::to_text(removed_points) + " tie points with fewer than 2 rays excluded (§4.11.1)");
-  if (weak_images > 0)
-    res.notes.push_back(core::to_text(weak_images) + " images with fewer than 3 points: their image observations excluded");
 
-  // Datum.
-  int gcp_usable = 0;
-  for (std::size_t p = 0; p < np; ++p)
-    if (block.points[p].role == PointRole::kControl && config.use_control_points) ++gcp_usable;
-  auto pos_mode = [&](const AerialObservation& a) { return detail::effective_control(a.position_control, config.position); };
-  auto att_mode = [&](const AerialObservation& a) { return detail::effective_control(a.attitude_control, config.attitude); };
-  int abs_pos = 0;
-  for (const auto& a : block.aerial) abs_pos += a.has_position && pos_mode(a) == ControlMode::kAbsolute ? 1 : 0;
+  // Data checks (§4.11.1): a point needs >= 2 rays; iterate with images needing >= 3 points.
+  void select_measurements() {
+    std::vector<int> rays(np_, 0), per_image(ni_, 0);
+    meas_on_.assign(block_.measurements.size(), false);
+    for (std::size_t k = 0; k < block_.measurements.size(); ++k)
+      meas_on_[k] = used_point(block_.points[static_cast<std::size_t>(block_.measurements[k].point)]);
+    for (int pass = 0; pass < 5; ++pass) {
+      std::fill(rays.begin(), rays.end(), 0);
+      std::fill(per_image.begin(), per_image.end(), 0);
+      for (std::size_t k = 0; k < block_.measurements.size(); ++k)
+        if (meas_on_[k]) {
+          ++rays[static_cast<std::size_t>(block_.measurements[k].point)];
+          ++per_image[static_cast<std::size_t>(block_.measurements[k].image)];
+        }
+      bool changed = false;
+      for (std::size_t k = 0; k < block_.measurements.size(); ++k) {
+        if (!meas_on_[k]) continue;
+        const auto& m = block_.measurements[k];
+        const bool weak_point = rays[static_cast<std::size_t>(m.point)] < 2 &&
+                                block_.points[static_cast<std::size_t>(m.point)].role != PointRole::kControl;
+        const bool weak_image = per_image[static_cast<std::size_t>(m.image)] < 3 && config_.use_tie_points;
+        if (weak_point || weak_image) {
+          meas_on_[k] = false;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    int removed_points = 0, weak_images = 0;
+    for (std::size_t p = 0; p < np_; ++p)
+      if (used_point(block_.points[p]) && block_.points[p].role != PointRole::kControl && rays[p] < 2) ++removed_points;
+    for (std::size_t i = 0; i < ni_; ++i)
+      if (per_image[i] < 3 && config_.use_tie_points) ++weak_images;
+    if (removed_points > 0)
+      res_.notes.push_back(core::to_text(removed_points) + " tie points with fewer than 2 rays excluded (§4.11.1)");
+    if (weak_images > 0)
+      res_.notes.push_back(core::to_text(weak_images) + " images with fewer than 3 points: their image observations excluded");
+  }
+
   // The datum: >= 3 GCPs or >= 3 absolute GNSS positions define it in every practical geometry; any
   // other configuration (relative position control with 1 GCP, Tab. 7.8; user groups) is decided by
   // the rank of the normal equations before solving (solve::datum_report), which names what is free.
-  // Without any GCP, absolute position or user group the translations are free for sure.
-  const bool datum_sure = gcp_usable >= 3 || abs_pos >= 3;
-  if (gcp_usable == 0 && abs_pos == 0 && config.user_groups.empty() && !config.before_solve)
-    return core::Status::rank_deficient("orient(" + config.name + "): no datum — no control points and no absolute "
-                                        "position control: the 3 translations are free; add GCPs or absolute GNSS "
-                                        "positions (datum: 3 translations, 3 rotations, scale)");
-
-  // Parameter storage (stable addresses).
-  std::vector<V3> x0(ni), w(ni), X(np);
-  std::vector<std::vector<double>> io(block.cameras.size());
-  for (std::size_t i = 0; i < ni; ++i) {
-    x0[i] = detail::to_arr(block.images[i].x0_in_m);
-    w[i] = detail::to_arr(block.images[i].w_m_from_c);
+  void count_datum() {
+    gcp_usable_ = 0;
+    for (std::size_t p = 0; p < np_; ++p)
+      if (block_.points[p].role == PointRole::kControl && config_.use_control_points) ++gcp_usable_;
+    abs_pos_ = 0;
+    for (const auto& a : block_.aerial) abs_pos_ += a.has_position && pos_mode(a) == ControlMode::kAbsolute ? 1 : 0;
+    datum_sure_ = gcp_usable_ >= 3 || abs_pos_ >= 3;
   }
-  for (std::size_t k = 0; k < block.cameras.size(); ++k) io[k] = block.cameras[k].io;
-  // Approximate points: control from reference, ties by forward intersection with the approximate EO.
-  std::vector<std::vector<int>> point_meas(np);
-  for (std::size_t k = 0; k < block.measurements.size(); ++k)
-    if (meas_on[k]) point_meas[static_cast<std::size_t>(block.measurements[k].point)].push_back(static_cast<int>(k));
-  std::vector<bool> point_on(np, false);
-  for (std::size_t p = 0; p < np; ++p) {
-    const ObjectPoint& pt = block.points[p];
-    if (!used_point(pt)) continue;
-    if (pt.role == PointRole::kControl) {
-      X[p] = detail::to_arr(pt.has_estimate ? pt.x_in_m : pt.reference_in_m);
-      point_on[p] = true;
-      continue;
+
+  // Parameter storage (stable addresses) and approximate points: control from reference, ties by
+  // forward intersection with the approximate EO.
+  core::Status approximate_points() {
+    x0_.resize(ni_);
+    w_.resize(ni_);
+    X_.resize(np_);
+    io_.resize(block_.cameras.size());
+    for (std::size_t i = 0; i < ni_; ++i) {
+      x0_[i] = to_arr(block_.images[i].x0_in_m);
+      w_[i] = to_arr(block_.images[i].w_m_from_c);
     }
-    if (point_meas[p].size() < 2) continue;
-    if (pt.has_estimate) {
-      X[p] = detail::to_arr(pt.x_in_m);
-    } else {
-      auto r = intersect_point(block, point_meas[p]);
-      if (!r.ok()) {
-        for (int k : point_meas[p]) meas_on[static_cast<std::size_t>(k)] = false;
-        res.notes.push_back("tie point '" + pt.id + "' excluded: " + r.status().message());
+    for (std::size_t k = 0; k < block_.cameras.size(); ++k) io_[k] = block_.cameras[k].io;
+    std::vector<std::vector<int>> point_meas(np_);
+    for (std::size_t k = 0; k < block_.measurements.size(); ++k)
+      if (meas_on_[k]) point_meas[static_cast<std::size_t>(block_.measurements[k].point)].push_back(static_cast<int>(k));
+    point_on_.assign(np_, false);
+    for (std::size_t p = 0; p < np_; ++p) {
+      const ObjectPoint& pt = block_.points[p];
+      if (!used_point(pt)) continue;
+      if (pt.role == PointRole::kControl) {
+        X_[p] = to_arr(pt.has_estimate ? pt.x_in_m : pt.reference_in_m);
+        point_on_[p] = true;
         continue;
       }
-      X[p] = detail::to_arr(r->x_in_m);
+      if (point_meas[p].size() < 2) continue;
+      if (pt.has_estimate) {
+        X_[p] = to_arr(pt.x_in_m);
+      } else {
+        auto r = intersect_point(block_, point_meas[p]);
+        if (!r.ok()) {
+          for (int k : point_meas[p]) meas_on_[static_cast<std::size_t>(k)] = false;
+          res_.notes.push_back("tie point '" + pt.id + "' excluded: " + r.status().message());
+          continue;
+        }
+        X_[p] = to_arr(r->x_in_m);
+      }
+      point_on_[p] = true;
     }
-    point_on[p] = true;
+    return {};
   }
-  V3 lever = detail::to_arr(block.system.lever_arm_in_c);
-  // Boresight blocks: one per navigation set with attitude observations (bore_sets[j] is the set of
-  // bore[j]), or one shared block (config.shared_boresight, or no attitude at all).
-  std::vector<int> bore_sets;
-  if (!config.shared_boresight)
-    for (const auto& a : block.aerial)
-      if (a.has_attitude && std::find(bore_sets.begin(), bore_sets.end(), a.set) == bore_sets.end()) bore_sets.push_back(a.set);
-  std::sort(bore_sets.begin(), bore_sets.end());
-  const bool shared_bore = bore_sets.empty() || (bore_sets.size() == 1 && bore_sets[0] == 0);
-  if (shared_bore) bore_sets.assign(1, 0);
-  std::vector<V3> bore(bore_sets.size());
-  std::vector<std::string> bore_prefix(bore_sets.size());
-  for (std::size_t j = 0; j < bore_sets.size(); ++j) {
-    bore[j] = detail::to_arr(block.system.boresight_delta_of(bore_sets[j]));
-    if (!shared_bore) bore_prefix[j] = "imu" + core::to_text(bore_sets[j]) + "/";
+
+  // The system unknowns: lever-arm, boresight blocks (one per navigation set with attitude
+  // observations, or one shared), dt, GNSS shift and drift per strip, velocities and rates.
+  void make_unknowns() {
+    lever_ = to_arr(block_.system.lever_arm_in_c);
+    bore_sets_.clear();
+    if (!config_.shared_boresight)
+      for (const auto& a : block_.aerial)
+        if (a.has_attitude && std::find(bore_sets_.begin(), bore_sets_.end(), a.set) == bore_sets_.end())
+          bore_sets_.push_back(a.set);
+    std::sort(bore_sets_.begin(), bore_sets_.end());
+    shared_bore_ = bore_sets_.empty() || (bore_sets_.size() == 1 && bore_sets_[0] == 0);
+    if (shared_bore_) bore_sets_.assign(1, 0);
+    bore_.resize(bore_sets_.size());
+    bore_prefix_.assign(bore_sets_.size(), std::string());
+    for (std::size_t j = 0; j < bore_sets_.size(); ++j) {
+      bore_[j] = to_arr(block_.system.boresight_delta_of(bore_sets_[j]));
+      if (!shared_bore_) bore_prefix_[j] = "imu" + core::to_text(bore_sets_[j]) + "/";
+    }
+    dt_[0] = block_.system.delay_s;
+    int num_strips = 0;
+    for (const auto& im : block_.images) num_strips = std::max(num_strips, im.strip + 1);
+    shift_.assign(static_cast<std::size_t>(std::max(1, num_strips)), V3{0, 0, 0});
+    drift_.assign(shift_.size(), V3{0, 0, 0});
+    // Drift reference time per strip: its first image with a GNSS position.
+    drift_t0_.assign(shift_.size(), std::numeric_limits<double>::infinity());
+    for (const auto& a : block_.aerial)
+      if (a.has_position) {
+        const auto& im = block_.images[static_cast<std::size_t>(a.image)];
+        auto& t0 = drift_t0_[static_cast<std::size_t>(std::max(0, im.strip))];
+        t0 = std::min(t0, im.time_s);
+      }
+    vel_.resize(block_.aerial.size());
+    rate_.resize(block_.aerial.size());
+    vel_on_.assign(block_.aerial.size(), 0);
+    rate_on_.assign(block_.aerial.size(), 0);
+    M_ = block_.system.nominal_c_from_b;
+    use_drift_ = config_.gnss_drift_per_strip;
+    use_shift_ = config_.gnss_shift_per_strip || use_drift_;
   }
   // the boresight block of navigation set s
-  auto bore_of = [&](int s) -> double* {
-    if (config.shared_boresight || bore.size() == 1) return bore[0].data();
-    return bore[static_cast<std::size_t>(std::find(bore_sets.begin(), bore_sets.end(), s) - bore_sets.begin())].data();
-  };
-  std::array<double, 1> dt{block.system.delay_s};
-  int num_strips = 0;
-  for (const auto& im : block.images) num_strips = std::max(num_strips, im.strip + 1);
-  std::vector<V3> shift(static_cast<std::size_t>(std::max(1, num_strips)), V3{0, 0, 0});
-  std::vector<V3> drift(shift.size(), V3{0, 0, 0});
-  // Drift reference time per strip: its first image with a GNSS position.
-  std::vector<double> drift_t0(shift.size(), std::numeric_limits<double>::infinity());
-  for (const auto& a : block.aerial)
-    if (a.has_position) {
-      const auto& im = block.images[static_cast<std::size_t>(a.image)];
-      auto& t0 = drift_t0[static_cast<std::size_t>(std::max(0, im.strip))];
-      t0 = std::min(t0, im.time_s);
-    }
-  std::vector<V3> vel(block.aerial.size()), rate(block.aerial.size());
-  const Eigen::Matrix3d M = block.system.nominal_c_from_b;
+  double* bore_of(int s) {
+    if (config_.shared_boresight || bore_.size() == 1) return bore_[0].data();
+    return bore_[static_cast<std::size_t>(std::find(bore_sets_.begin(), bore_sets_.end(), s) - bore_sets_.begin())].data();
+  }
 
-  solve::Problem problem;
-  solve::LargeVector<detail::ResidualTag> tags;  // huge pages, as the problem's residual storage
-  tags.reserve(block.measurements.size() + block.points.size() + 6 * block.aerial.size() + 16);
-  using Sig2 = Eigen::Matrix<double, 2, 1>;
-  using Sig3 = Eigen::Matrix<double, 3, 1>;
-  for (std::size_t k = 0; k < block.measurements.size(); ++k) {
-    if (!meas_on[k]) continue;
-    const auto& m = block.measurements[k];
-    if (!point_on[static_cast<std::size_t>(m.point)]) continue;
-    const auto i = static_cast<std::size_t>(m.image);
-    const auto cam = static_cast<std::size_t>(block.images[i].camera);
-    // the camera's model picks the observation type (closed variant, camera_model.hpp)
-    core::Status s = visit_camera_model(block.cameras[cam].model, [&](auto traits) {
-      return detail::add_tagged(problem, tags, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}},
-                                decltype(traits)::make(m.xy), Sig2::Constant(m.sigma), x0[i].data(), w[i].data(),
-                                X[static_cast<std::size_t>(m.point)].data(), io[cam].data());
-    });
-    if (!s.ok()) return s;
+  // Group: image points (the camera's model picks the observation type, camera_model.hpp).
+  core::Status add_image_points() {
+    for (std::size_t k = 0; k < block_.measurements.size(); ++k) {
+      if (!meas_on_[k]) continue;
+      const auto& m = block_.measurements[k];
+      if (!point_on_[static_cast<std::size_t>(m.point)]) continue;
+      const auto i = static_cast<std::size_t>(m.image);
+      const auto cam = static_cast<std::size_t>(block_.images[i].camera);
+      core::Status s = visit_camera_model(block_.cameras[cam].model, [&](auto traits) {
+        return add_tagged(problem_, tags_, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}},
+                          decltype(traits)::make(m.xy), Sig2::Constant(m.sigma), x0_[i].data(), w_[i].data(),
+                          X_[static_cast<std::size_t>(m.point)].data(), io_[cam].data());
+      });
+      if (!s.ok()) return s;
+    }
+    return {};
   }
-  for (std::size_t p = 0; p < np; ++p) {
-    if (!point_on[p] || block.points[p].role != PointRole::kControl) continue;
-    observation::GroundControlPoint g;
-    g.observed = detail::to_arr(block.points[p].reference_in_m);
-    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kControlPoint, static_cast<int>(p), -1, static_cast<int>(p), {}}, g,
-                                    Sig3(block.points[p].sigma_m), X[p].data());
-        !s.ok())
-      return s;
+
+  // Group: ground control points (their surveyed coordinates with their sigmas).
+  core::Status add_control_points() {
+    for (std::size_t p = 0; p < np_; ++p) {
+      if (!point_on_[p] || block_.points[p].role != PointRole::kControl) continue;
+      observation::GroundControlPoint g;
+      g.observed = to_arr(block_.points[p].reference_in_m);
+      if (auto s = add_tagged(problem_, tags_, {ObservationType::kControlPoint, static_cast<int>(p), -1, static_cast<int>(p), {}},
+                              g, Sig3(block_.points[p].sigma_m), X_[p].data());
+          !s.ok())
+        return s;
+    }
+    return {};
   }
-  // Aerial control. Velocity and body-rate pseudo-observations (their own sigmas) are added once per
-  // aerial observation, by the first model that needs them (absolute or relative spatio-temporal).
-  std::vector<char> vel_on(block.aerial.size(), 0), rate_on(block.aerial.size(), 0);
-  auto add_velocity = [&](std::size_t k) -> core::Status {
-    if (vel_on[k]) return {};
-    vel_on[k] = 1;
-    const AerialObservation& a = block.aerial[k];
-    vel[k] = detail::to_arr(a.velocity_in_m);
+
+  // Velocity and body-rate pseudo-observations (their own sigmas), added once per aerial
+  // observation by the first model that needs them (absolute or relative spatio-temporal).
+  core::Status add_velocity(std::size_t k) {
+    if (vel_on_[k]) return {};
+    vel_on_[k] = 1;
+    const AerialObservation& a = block_.aerial[k];
+    vel_[k] = to_arr(a.velocity_in_m);
     observation::VelocityObservation v;
-    v.observed = vel[k];
-    return detail::add_tagged(problem, tags, {ObservationType::kVelocity, static_cast<int>(k), a.image, -1, {}}, v,
-                              Sig3(a.sigma_velocity_mps), vel[k].data());
-  };
-  auto add_rate = [&](std::size_t k) -> core::Status {
-    if (rate_on[k]) return {};
-    rate_on[k] = 1;
-    const AerialObservation& a = block.aerial[k];
-    rate[k] = detail::to_arr(M * a.angular_rate_in_b);  // rates in the camera-aligned axes
-    observation::AngularRateObservation r;
-    r.observed = rate[k];
-    return detail::add_tagged(problem, tags, {ObservationType::kAngularRate, static_cast<int>(k), a.image, -1, {}}, r,
-                              Sig3(a.sigma_angular_rate_radps), rate[k].data());
-  };
-  const bool use_drift = config.gnss_drift_per_strip;
-  const bool use_shift = config.gnss_shift_per_strip || use_drift;
-  for (std::size_t k = 0; k < block.aerial.size(); ++k) {
-    const AerialObservation& a = block.aerial[k];
-    const int ik = static_cast<int>(k);
-    const auto i = static_cast<std::size_t>(a.image);
-    const std::size_t strip = static_cast<std::size_t>(std::max(0, block.images[i].strip));
-    if (pos_mode(a) == ControlMode::kAbsolute && a.has_position) {
-      if (config.estimate_delay && config.use_velocity && a.has_velocity) {
-        observation::SpatioTemporalPosition o;
-        o.observed_in_m = detail::to_arr(a.position_in_m);
-        if (auto s = add_velocity(k); !s.ok()) return s;
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalPosition, ik, a.image, -1, {}}, o, Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(),
-                                          shift[strip].data(), vel[k].data(), dt.data());
-            !s.ok())
-          return s;
-      } else if (use_drift) {
-        observation::AbsolutePosition<observation::GnssBias::kShiftDrift> o;
-        o.observed_in_m = detail::to_arr(a.position_in_m);
-        o.time_since_reference_s = block.images[i].time_s - drift_t0[strip];
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(), shift[strip].data(),
-                                        drift[strip].data());
-            !s.ok())
-          return s;
-      } else if (use_shift) {
-        observation::AbsolutePosition<observation::GnssBias::kShift> o;
-        o.observed_in_m = detail::to_arr(a.position_in_m);
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data(), shift[strip].data());
-            !s.ok())
-          return s;
-      } else {
-        observation::AbsolutePosition<> o;
-        o.observed_in_m = detail::to_arr(a.position_in_m);
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsolutePosition, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_position_m), x0[i].data(), w[i].data(), lever.data());
-            !s.ok())
-          return s;
-      }
-    }
-    if (att_mode(a) == ControlMode::kAbsolute && a.has_attitude) {
-      const Eigen::Matrix3d obs_aligned = a.m_from_b * M.transpose();  // R_b^m M^T = R_c^m exp(delta)
-      if (config.estimate_delay && config.use_angular_rate && a.has_angular_rate) {
-        observation::SpatioTemporalAttitude o;
-        o.observed_m_from_b = detail::row_major(obs_aligned);
-        if (auto s = add_rate(k); !s.ok()) return s;
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kSpatioTemporalAttitude, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore_of(a.set), rate[k].data(), dt.data());
-            !s.ok())
-          return s;
-      } else {
-        observation::AbsoluteAttitude o;
-        o.observed_m_from_b = detail::row_major(obs_aligned);
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kAbsoluteAttitude, ik, a.image, -1, {}}, o,
-                                        Sig3(a.sigma_attitude_rad), w[i].data(), bore_of(a.set));
-            !s.ok())
-          return s;
-      }
-    }
+    v.observed = vel_[k];
+    return add_tagged(problem_, tags_, {ObservationType::kVelocity, static_cast<int>(k), a.image, -1, {}}, v,
+                      Sig3(a.sigma_velocity_mps), vel_[k].data());
   }
-  // Relative control between consecutive events of a strip.
-  bool any_relative = false;
-  for (const auto& a : block.aerial)
-    any_relative = any_relative || pos_mode(a) == ControlMode::kRelative || att_mode(a) == ControlMode::kRelative;
-  if (any_relative) {
-    std::vector<std::size_t> order(block.aerial.size());
+  core::Status add_rate(std::size_t k) {
+    if (rate_on_[k]) return {};
+    rate_on_[k] = 1;
+    const AerialObservation& a = block_.aerial[k];
+    rate_[k] = to_arr(M_ * a.angular_rate_in_b);  // rates in the camera-aligned axes
+    observation::AngularRateObservation r;
+    r.observed = rate_[k];
+    return add_tagged(problem_, tags_, {ObservationType::kAngularRate, static_cast<int>(k), a.image, -1, {}}, r,
+                      Sig3(a.sigma_angular_rate_radps), rate_[k].data());
+  }
+
+  // Groups: absolute GNSS position (eq 4.5.1; shift/drift per strip; eq 4.7.1 with V and dt) and
+  // absolute IMU attitude (eq 4.5.2 with the boresight of its navigation set; eqs 4.7.2-4.7.4).
+  core::Status add_absolute_aerial() {
+    for (std::size_t k = 0; k < block_.aerial.size(); ++k) {
+      const AerialObservation& a = block_.aerial[k];
+      const int ik = static_cast<int>(k);
+      const auto i = static_cast<std::size_t>(a.image);
+      const std::size_t strip = static_cast<std::size_t>(std::max(0, block_.images[i].strip));
+      if (pos_mode(a) == ControlMode::kAbsolute && a.has_position) {
+        const ResidualTag tag{ObservationType::kAbsolutePosition, ik, a.image, -1, {}};
+        if (config_.estimate_delay && config_.use_velocity && a.has_velocity) {
+          observation::SpatioTemporalPosition o;
+          o.observed_in_m = to_arr(a.position_in_m);
+          if (auto s = add_velocity(k); !s.ok()) return s;
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kSpatioTemporalPosition, ik, a.image, -1, {}}, o,
+                                  Sig3(a.sigma_position_m), x0_[i].data(), w_[i].data(), lever_.data(),
+                                  shift_[strip].data(), vel_[k].data(), dt_.data());
+              !s.ok())
+            return s;
+        } else if (use_drift_) {
+          observation::AbsolutePosition<observation::GnssBias::kShiftDrift> o;
+          o.observed_in_m = to_arr(a.position_in_m);
+          o.time_since_reference_s = block_.images[i].time_s - drift_t0_[strip];
+          if (auto s = add_tagged(problem_, tags_, tag, o, Sig3(a.sigma_position_m), x0_[i].data(), w_[i].data(), lever_.data(),
+                                  shift_[strip].data(), drift_[strip].data());
+              !s.ok())
+            return s;
+        } else if (use_shift_) {
+          observation::AbsolutePosition<observation::GnssBias::kShift> o;
+          o.observed_in_m = to_arr(a.position_in_m);
+          if (auto s = add_tagged(problem_, tags_, tag, o, Sig3(a.sigma_position_m), x0_[i].data(), w_[i].data(), lever_.data(),
+                                  shift_[strip].data());
+              !s.ok())
+            return s;
+        } else {
+          observation::AbsolutePosition<> o;
+          o.observed_in_m = to_arr(a.position_in_m);
+          if (auto s = add_tagged(problem_, tags_, tag, o, Sig3(a.sigma_position_m), x0_[i].data(), w_[i].data(), lever_.data());
+              !s.ok())
+            return s;
+        }
+      }
+      if (att_mode(a) == ControlMode::kAbsolute && a.has_attitude) {
+        const Eigen::Matrix3d obs_aligned = a.m_from_b * M_.transpose();  // R_b^m M^T = R_c^m exp(delta)
+        if (config_.estimate_delay && config_.use_angular_rate && a.has_angular_rate) {
+          observation::SpatioTemporalAttitude o;
+          o.observed_m_from_b = row_major(obs_aligned);
+          if (auto s = add_rate(k); !s.ok()) return s;
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kSpatioTemporalAttitude, ik, a.image, -1, {}}, o,
+                                  Sig3(a.sigma_attitude_rad), w_[i].data(), bore_of(a.set), rate_[k].data(), dt_.data());
+              !s.ok())
+            return s;
+        } else {
+          observation::AbsoluteAttitude o;
+          o.observed_m_from_b = row_major(obs_aligned);
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kAbsoluteAttitude, ik, a.image, -1, {}}, o,
+                                  Sig3(a.sigma_attitude_rad), w_[i].data(), bore_of(a.set));
+              !s.ok())
+            return s;
+        }
+      }
+    }
+    return {};
+  }
+
+  // Groups: relative GNSS position (eq 4.6.1, eq 4.8.1 with V and dt) and relative attitude (eq
+  // 4.6.2 with eq 4.9.2 sigmas, eq 4.8.2 with rates and dt) between consecutive events of a strip.
+  core::Status add_relative_aerial() {
+    bool any_relative = false;
+    for (const auto& a : block_.aerial)
+      any_relative = any_relative || pos_mode(a) == ControlMode::kRelative || att_mode(a) == ControlMode::kRelative;
+    if (!any_relative) return {};
+    std::vector<std::size_t> order(block_.aerial.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    auto time_of = [&](std::size_t k) { return block.images[static_cast<std::size_t>(block.aerial[k].image)].time_s; };
+    auto time_of = [&](std::size_t k) { return block_.images[static_cast<std::size_t>(block_.aerial[k].image)].time_s; };
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const auto& ia = block.images[static_cast<std::size_t>(block.aerial[a].image)];
-      const auto& ib = block.images[static_cast<std::size_t>(block.aerial[b].image)];
-      if (block.aerial[a].set != block.aerial[b].set) return block.aerial[a].set < block.aerial[b].set;
+      const auto& ia = block_.images[static_cast<std::size_t>(block_.aerial[a].image)];
+      const auto& ib = block_.images[static_cast<std::size_t>(block_.aerial[b].image)];
+      if (block_.aerial[a].set != block_.aerial[b].set) return block_.aerial[a].set < block_.aerial[b].set;
       if (ia.strip != ib.strip) return ia.strip < ib.strip;
       return ia.time_s < ib.time_s;
     });
     int pairs = 0;
     for (std::size_t q = 1; q < order.size(); ++q) {
-      const auto& a = block.aerial[order[q - 1]];
-      const auto& b = block.aerial[order[q]];
+      const auto& a = block_.aerial[order[q - 1]];
+      const auto& b = block_.aerial[order[q]];
       const auto ia = static_cast<std::size_t>(a.image), ib = static_cast<std::size_t>(b.image);
-      if (a.set != b.set || block.images[ia].strip < 0 || block.images[ia].strip != block.images[ib].strip) continue;
+      if (a.set != b.set || block_.images[ia].strip < 0 || block_.images[ia].strip != block_.images[ib].strip) continue;
       const double sep = time_of(order[q]) - time_of(order[q - 1]);
-      if (!(sep > 0) || sep > config.max_pair_separation_s) continue;
+      if (!(sep > 0) || sep > config_.max_pair_separation_s) continue;
       const std::size_t ka = order[q - 1], kb = order[q];
       const bool rel_pos = pos_mode(a) == ControlMode::kRelative && pos_mode(b) == ControlMode::kRelative;
       const bool rel_att = att_mode(a) == ControlMode::kRelative && att_mode(b) == ControlMode::kRelative;
-      if (rel_pos && a.has_position && b.has_position && config.estimate_delay &&
-          config.use_velocity && a.has_velocity && b.has_velocity) {
-        // eq 4.8.1: dt is observed through the change of velocity between the two events
-        if (auto s = add_velocity(ka); !s.ok()) return s;
-        if (auto s = add_velocity(kb); !s.ok()) return s;
-        observation::RelativeSpatioTemporalPosition o;
-        o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
-        const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
-                                                             detail::to_arr(b.sigma_position_m));
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeSpatioTemporalPosition, static_cast<int>(kb), b.image, -1, {}},
-                                        o, Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(), x0[ib].data(), w[ib].data(),
-                                        lever.data(), vel[ka].data(), vel[kb].data(), dt.data());
-            !s.ok())
-          return s;
-        ++pairs;
-      } else if (rel_pos && a.has_position && b.has_position) {
-        observation::RelativePosition o;
-        o.observed_delta_in_m = detail::to_arr(b.position_in_m - a.position_in_m);
-        const auto sg = observation::relative_position_sigma(detail::to_arr(a.sigma_position_m),
-                                                             detail::to_arr(b.sigma_position_m));
-        if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativePosition, static_cast<int>(order[q]), b.image, -1, {}}, o,
-                                        Sig3(sg[0], sg[1], sg[2]), x0[ia].data(), w[ia].data(),
-                                          x0[ib].data(), w[ib].data(), lever.data());
-            !s.ok())
-          return s;
+      if (rel_pos && a.has_position && b.has_position) {
+        const auto sg = observation::relative_position_sigma(to_arr(a.sigma_position_m), to_arr(b.sigma_position_m));
+        if (config_.estimate_delay && config_.use_velocity && a.has_velocity && b.has_velocity) {
+          // eq 4.8.1: dt is observed through the change of velocity between the two events
+          if (auto s = add_velocity(ka); !s.ok()) return s;
+          if (auto s = add_velocity(kb); !s.ok()) return s;
+          observation::RelativeSpatioTemporalPosition o;
+          o.observed_delta_in_m = to_arr(b.position_in_m - a.position_in_m);
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kRelativeSpatioTemporalPosition, static_cast<int>(kb), b.image, -1, {}},
+                                  o, Sig3(sg[0], sg[1], sg[2]), x0_[ia].data(), w_[ia].data(), x0_[ib].data(), w_[ib].data(),
+                                  lever_.data(), vel_[ka].data(), vel_[kb].data(), dt_.data());
+              !s.ok())
+            return s;
+        } else {
+          observation::RelativePosition o;
+          o.observed_delta_in_m = to_arr(b.position_in_m - a.position_in_m);
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kRelativePosition, static_cast<int>(order[q]), b.image, -1, {}}, o,
+                                  Sig3(sg[0], sg[1], sg[2]), x0_[ia].data(), w_[ia].data(), x0_[ib].data(), w_[ib].data(),
+                                  lever_.data());
+              !s.ok())
+            return s;
+        }
         ++pairs;
       }
       if (rel_att && a.has_attitude && b.has_attitude) {
-        const bool with_rates = config.estimate_delay && config.use_angular_rate && a.has_angular_rate && b.has_angular_rate;
-        const auto o = observation::RelativeAttitude::from_imu(detail::row_major(a.m_from_b), detail::row_major(b.m_from_b));
+        const bool with_rates = config_.estimate_delay && config_.use_angular_rate && a.has_angular_rate && b.has_angular_rate;
+        const auto o = observation::RelativeAttitude::from_imu(row_major(a.m_from_b), row_major(b.m_from_b));
         Sig3 sg;
-        if (config.gyro.angle_random_walk_rad_per_sqrt_s > 0 || config.gyro.residual_drift_rad_per_s > 0) {
-          auto g = observation::relative_attitude_sigma(config.gyro, sep);
+        if (config_.gyro.angle_random_walk_rad_per_sqrt_s > 0 || config_.gyro.residual_drift_rad_per_s > 0) {
+          auto g = observation::relative_attitude_sigma(config_.gyro, sep);
           if (!g.ok()) return g.status();
           sg = Sig3((*g)[0], (*g)[1], (*g)[2]);
         } else {
@@ -1035,264 +1071,380 @@ core::Result<OrientationResult> orient(const ImageBlock& input, const Orientatio
           if (auto s = add_rate(kb); !s.ok()) return s;
           observation::RelativeSpatioTemporalAttitude ro;
           const Eigen::Matrix3d rel = b.m_from_b * a.m_from_b.transpose();
-          ro.observed_rel_in_m = detail::row_major(rel);
-          if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeSpatioTemporalAttitude, static_cast<int>(kb), b.image, -1, {}},
-                                          ro, sg, w[ia].data(), w[ib].data(), bore_of(a.set), rate[ka].data(), rate[kb].data(), dt.data());
+          ro.observed_rel_in_m = row_major(rel);
+          if (auto s = add_tagged(problem_, tags_, {ObservationType::kRelativeSpatioTemporalAttitude, static_cast<int>(kb), b.image, -1, {}},
+                                  ro, sg, w_[ia].data(), w_[ib].data(), bore_of(a.set), rate_[ka].data(), rate_[kb].data(), dt_.data());
               !s.ok())
             return s;
-        } else if (auto s = detail::add_tagged(problem, tags, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o, sg,
-                                               w[ia].data(), w[ib].data());
+        } else if (auto s = add_tagged(problem_, tags_, {ObservationType::kRelativeAttitude, static_cast<int>(order[q]), b.image, -1, {}}, o,
+                                       sg, w_[ia].data(), w_[ib].data());
                    !s.ok()) {
           return s;
         }
         ++pairs;
       }
     }
-    res.notes.push_back(core::to_text(pairs) + " relative control observations (pairs within " +
-                        core::to_text(config.max_pair_separation_s) + " s of one strip)");
+    res_.notes.push_back(core::to_text(pairs) + " relative control observations (pairs within " +
+                         core::to_text(config_.max_pair_separation_s) + " s of one strip)");
+    return {};
   }
-  if (config.free_lever_arm && config.lever_arm_prior_sigma_m > 0) {
-    observation::EuclideanPrior<3> pr;
-    pr.observed = lever;
-    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr, Sig3::Constant(config.lever_arm_prior_sigma_m),
-                                    lever.data());
-        !s.ok())
-      return s;
-  }
-  // Priors on IO (per free parameter with CameraIo::prior_sigma > 0), boresight and dt.
-  for (std::size_t c = 0; c < block.cameras.size(); ++c) {
-    if (problem.block_id(io[c].data()) < 0) continue;
-    for (int k = 0; k < block.cameras[c].num_params(); ++k) {
-      const double sg = block.cameras[c].prior_sigma[static_cast<std::size_t>(k)];
-      if (!block.cameras[c].free[static_cast<std::size_t>(k)] || !(sg > 0)) continue;
-      core::Status s = visit_camera_model(block.cameras[c].model, [&](auto traits) {
-        observation::ComponentPrior<decltype(traits)::kNumParams> pr;
-        pr.index = k;
-        pr.observed = io[c][static_cast<std::size_t>(k)];
-        return detail::add_tagged(problem, tags, {ObservationType::kPrior, static_cast<int>(c), -1, -1, {}}, pr,
-                                  Eigen::Matrix<double, 1, 1>::Constant(sg), io[c].data());
-      });
-      if (!s.ok()) return s;
+
+  // Group: priors (lever-arm, IO per free parameter with CameraIo::prior_sigma > 0, boresight, dt).
+  core::Status add_priors() {
+    if (config_.free_lever_arm && config_.lever_arm_prior_sigma_m > 0) {
+      observation::EuclideanPrior<3> pr;
+      pr.observed = lever_;
+      if (auto s = add_tagged(problem_, tags_, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
+                              Sig3::Constant(config_.lever_arm_prior_sigma_m), lever_.data());
+          !s.ok())
+        return s;
     }
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) {
+      if (problem_.block_id(io_[c].data()) < 0) continue;
+      for (int k = 0; k < block_.cameras[c].num_params(); ++k) {
+        const double sg = block_.cameras[c].prior_sigma[static_cast<std::size_t>(k)];
+        if (!block_.cameras[c].free[static_cast<std::size_t>(k)] || !(sg > 0)) continue;
+        core::Status s = visit_camera_model(block_.cameras[c].model, [&](auto traits) {
+          observation::ComponentPrior<decltype(traits)::kNumParams> pr;
+          pr.index = k;
+          pr.observed = io_[c][static_cast<std::size_t>(k)];
+          return add_tagged(problem_, tags_, {ObservationType::kPrior, static_cast<int>(c), -1, -1, {}}, pr,
+                            Eigen::Matrix<double, 1, 1>::Constant(sg), io_[c].data());
+        });
+        if (!s.ok()) return s;
+      }
+    }
+    for (auto& bj : bore_) {
+      if (!config_.free_boresight || !(config_.boresight_prior_sigma_rad > 0) || problem_.block_id(bj.data()) < 0) continue;
+      observation::RotationPrior pr;
+      pr.observed_angle_axis = bj;
+      if (auto s = add_tagged(problem_, tags_, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
+                              Sig3::Constant(config_.boresight_prior_sigma_rad), bj.data());
+          !s.ok())
+        return s;
+    }
+    if (config_.estimate_delay && config_.delay_prior_sigma_s > 0 && problem_.block_id(dt_.data()) >= 0) {
+      observation::DelayPrior pr;
+      pr.observed = dt_;
+      if (auto s = add_tagged(problem_, tags_, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
+                              Eigen::Matrix<double, 1, 1>::Constant(config_.delay_prior_sigma_s), dt_.data());
+          !s.ok())
+        return s;
+    }
+    return {};
   }
-  for (auto& bj : bore) {
-    if (!config.free_boresight || !(config.boresight_prior_sigma_rad > 0) || problem.block_id(bj.data()) < 0) continue;
-    observation::RotationPrior pr;
-    pr.observed_angle_axis = bj;
-    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
-                                    Sig3::Constant(config.boresight_prior_sigma_rad), bj.data());
-        !s.ok())
-      return s;
+
+  // The context of user groups and the before_solve hook: the unknowns' blocks (nullptr for those
+  // not in this adjustment).
+  void make_context() {
+    std::vector<double*> x0(ni_), w(ni_), points(np_, nullptr), cams(block_.cameras.size());
+    for (std::size_t i = 0; i < ni_; ++i) {
+      x0[i] = x0_[i].data();
+      w[i] = w_[i].data();
+    }
+    for (std::size_t p = 0; p < np_; ++p)
+      if (point_on_[p]) points[p] = X_[p].data();
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) cams[c] = io_[c].data();
+    std::vector<std::pair<int, double*>> bore;
+    for (std::size_t j = 0; j < bore_.size(); ++j) bore.emplace_back(bore_sets_[j], bore_[j].data());
+    context_ = std::make_unique<UserGroupContext>(problem_, tags_, block_, x0, w, points, cams, lever_.data(), bore, dt_.data());
   }
-  if (config.estimate_delay && config.delay_prior_sigma_s > 0 && problem.block_id(dt.data()) >= 0) {
-    observation::DelayPrior pr;
-    pr.observed = dt;
-    if (auto s = detail::add_tagged(problem, tags, {ObservationType::kPrior, -1, -1, -1, {}}, pr,
-                                    Eigen::Matrix<double, 1, 1>::Constant(config.delay_prior_sigma_s), dt.data());
-        !s.ok())
-      return s;
+
+  // Groups: user-defined (tagged with the group, reported by name).
+  core::Status add_user_groups() {
+    for (std::size_t g = 0; g < config_.user_groups.size(); ++g) {
+      const UserGroup& ug = config_.user_groups[g];
+      context_->begin_group(static_cast<int>(g), ug.name);
+      if (core::Status s = ug.add(*context_); !s.ok()) return s.with_context(where());
+      res_.notes.push_back("user group '" + ug.name + "': " + core::to_text(context_->added()) + " observations");
+    }
+    return {};
   }
-  // User-defined groups: the context hands out the unknowns' blocks (nullptr for those not in this
-  // adjustment) and tags their residuals with the group.
-  std::vector<double*> ctx_x0(ni), ctx_w(ni), ctx_points(np, nullptr), ctx_cams(block.cameras.size());
-  for (std::size_t i = 0; i < ni; ++i) {
-    ctx_x0[i] = x0[i].data();
-    ctx_w[i] = w[i].data();
-  }
-  for (std::size_t p = 0; p < np; ++p)
-    if (point_on[p]) ctx_points[p] = X[p].data();
-  for (std::size_t c = 0; c < block.cameras.size(); ++c) ctx_cams[c] = io[c].data();
-  std::vector<std::pair<int, double*>> ctx_bore;
-  for (std::size_t j = 0; j < bore.size(); ++j) ctx_bore.emplace_back(bore_sets[j], bore[j].data());
-  UserGroupContext context(problem, tags, block, ctx_x0, ctx_w, ctx_points, ctx_cams, lever.data(), ctx_bore, dt.data());
-  for (std::size_t g = 0; g < config.user_groups.size(); ++g) {
-    const UserGroup& ug = config.user_groups[g];
-    if (ug.name.empty() || !ug.add)
-      return core::Status::invalid_argument("orient(" + config.name + "): user group " + core::to_text(g) +
-                                            " needs a name and an add function");
-    context.begin_group(static_cast<int>(g), ug.name);
-    if (core::Status s = ug.add(context); !s.ok()) return s.with_context("orient(" + config.name + ")");
-    res.notes.push_back("user group '" + ug.name + "': " + core::to_text(context.added()) + " observations");
-  }
+
   // A free parameter that no observation reaches would be silently ignored: an error instead.
-  {
-    auto unused = [&](bool wanted, const double* b, const char* setting, const char* why) -> core::Status {
-      if (!wanted || problem.block_id(b) >= 0) return {};
-      return core::Status::invalid_argument("orient(" + config.name + "): config." + setting + " = true but " + why);
-    };
-    if (auto s = unused(config.free_lever_arm, lever.data(), "free_lever_arm",
-                        "no GNSS position observation enters (position control none, or no image has a position)");
-        !s.ok())
-      return s;
+  core::Status check_reached() const {
+    if (config_.free_lever_arm && problem_.block_id(lever_.data()) < 0)
+      return core::Status::invalid_argument(where() + ": config.free_lever_arm = true but no GNSS position observation "
+                                            "enters (position control none, or no image has a position)");
     bool any_bore = false;
-    for (const auto& bj : bore) any_bore = any_bore || problem.block_id(bj.data()) >= 0;
-    if (config.free_boresight && !any_bore)
-      return core::Status::invalid_argument("orient(" + config.name + "): config.free_boresight = true but no observation "
+    for (const auto& bj : bore_) any_bore = any_bore || problem_.block_id(bj.data()) >= 0;
+    if (config_.free_boresight && !any_bore)
+      return core::Status::invalid_argument(where() + ": config.free_boresight = true but no observation "
                                             "reaches the boresight (absolute attitude control, or relative attitude with "
                                             "body rates and estimate_delay)");
-    if (auto s = unused(config.estimate_delay, dt.data(), "estimate_delay",
-                        "no spatio-temporal observation enters (no velocity / body rate at the events)");
-        !s.ok())
-      return s;
+    if (config_.estimate_delay && problem_.block_id(dt_.data()) < 0)
+      return core::Status::invalid_argument(where() + ": config.estimate_delay = true but no spatio-temporal observation "
+                                            "enters (no velocity / body rate at the events)");
+    return {};
   }
-  // Fixed parameters.
-  for (std::size_t c = 0; c < block.cameras.size(); ++c) {
-    if (problem.block_id(io[c].data()) < 0) continue;
-    std::vector<int> fixed;
-    for (int k = 0; k < block.cameras[c].num_params(); ++k)
-      if (!block.cameras[c].free[static_cast<std::size_t>(k)]) fixed.push_back(k);
-    if (fixed.size() == static_cast<std::size_t>(block.cameras[c].num_params())) {
-      (void)problem.set_constant(io[c].data());
-    } else {
-      (void)problem.set_fixed_subset(io[c].data(), fixed);
-    }
-  }
-  if (problem.block_id(lever.data()) >= 0 && !config.free_lever_arm) (void)problem.set_constant(lever.data());
-  for (auto& bj : bore)
-    if (problem.block_id(bj.data()) >= 0 && !config.free_boresight) (void)problem.set_constant(bj.data());
-  if (problem.block_id(dt.data()) >= 0 && !config.estimate_delay) (void)problem.set_constant(dt.data());
-  for (auto& s : shift)
-    if (problem.block_id(s.data()) >= 0 && !use_shift) (void)problem.set_constant(s.data());
-  for (std::size_t p = 0; p < np; ++p)
-    if (problem.block_id(X[p].data()) >= 0)
-      (void)problem.set_elimination(X[p].data(), context.keeps_point(X[p].data()) ? solve::Elimination::kKeep
-                                                                                   : solve::Elimination::kEliminate);
-  // Only object points are eliminated: the solver's greedy choice would also eliminate a block
-  // whose residuals have no point, such as the boresight of the attitude observations, and its
-  // Schur complement couples every image with every other (a dense reduced camera system: at
-  // 1000 images the sparse factorisation took 3 s instead of 0.3 s, and the joint covariance of
-  // the boresight needed a solve per camera coordinate).
-  auto keep = [&](const double* b) {
-    if (problem.block_id(b) >= 0) (void)problem.set_elimination(b, solve::Elimination::kKeep);
-  };
-  for (std::size_t i = 0; i < ni; ++i) {
-    keep(x0[i].data());
-    keep(w[i].data());
-  }
-  for (const auto& c : io) keep(c.data());
-  keep(lever.data());
-  for (const auto& bj : bore) keep(bj.data());
-  keep(dt.data());
-  for (const auto& v : shift) keep(v.data());
-  for (const auto& v : drift) keep(v.data());
 
-  if (config.before_solve)
-    if (core::Status s = config.before_solve(problem, context); !s.ok()) return s.with_context("orient(" + config.name + "): before_solve");
-  if (!datum_sure) {  // decided by the rank of the normal equations, naming what is free
-    solve::DatumReport dr = solve::datum_report(problem, detail::backend_threads(backend));
-    if (!dr.status.ok()) {
-      if (dr.status.code() != core::StatusCode::kRankDeficient) return dr.status.with_context("orient(" + config.name + ")");
-      std::string names;
-      for (std::size_t q = 0; q < dr.free_blocks.size() && q < 6; ++q) {
-        const double* d = problem.parameter_block(dr.free_blocks[q]).data;
-        std::string n = "parameter block #" + core::to_text(dr.free_blocks[q]);
-        for (std::size_t i = 0; i < ni; ++i) {
-          if (d == x0[i].data()) n = "projection centre of image '" + block.images[i].id + "'";
-          if (d == w[i].data()) n = "attitude of image '" + block.images[i].id + "'";
-        }
-        for (std::size_t pp = 0; pp < np; ++pp)
-          if (d == X[pp].data()) n = "point '" + block.points[pp].id + "'";
-        if (d == lever.data()) n = "lever-arm";
-        if (d == dt.data()) n = "delay dt";
-        for (std::size_t c = 0; c < io.size(); ++c)
-          if (d == io[c].data()) n = "camera '" + block.cameras[c].id + "'";
-        for (std::size_t j = 0; j < bore.size(); ++j)
-          if (d == bore[j].data()) n = "boresight of navigation set " + core::to_text(bore_sets[j]);
-        names += (q ? ", " : "") + n;
+  // Fixed parameters, and the elimination: only object points are eliminated. The solver's greedy
+  // choice would also eliminate a block whose residuals have no point, such as the boresight of the
+  // attitude observations, and its Schur complement couples every image with every other (a dense
+  // reduced camera system: at 1000 images the sparse factorisation took 3 s instead of 0.3 s, and
+  // the joint covariance of the boresight needed a solve per camera coordinate).
+  void fix_and_order() {
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) {
+      if (problem_.block_id(io_[c].data()) < 0) continue;
+      std::vector<int> fixed;
+      for (int k = 0; k < block_.cameras[c].num_params(); ++k)
+        if (!block_.cameras[c].free[static_cast<std::size_t>(k)]) fixed.push_back(k);
+      if (fixed.size() == static_cast<std::size_t>(block_.cameras[c].num_params())) {
+        (void)problem_.set_constant(io_[c].data());
+      } else {
+        (void)problem_.set_fixed_subset(io_[c].data(), fixed);
       }
-      return core::Status::rank_deficient("orient(" + config.name + "): no datum — " + core::to_text(gcp_usable) +
-                                          " control points, " + core::to_text(abs_pos) +
-                                          " absolute GNSS positions and the other observations leave unknowns free "
-                                          "(the datum: 3 translations, 3 rotations, scale); free mainly: " + names +
-                                          ". Solver: " + dr.status.message());
     }
+    if (problem_.block_id(lever_.data()) >= 0 && !config_.free_lever_arm) (void)problem_.set_constant(lever_.data());
+    for (auto& bj : bore_)
+      if (problem_.block_id(bj.data()) >= 0 && !config_.free_boresight) (void)problem_.set_constant(bj.data());
+    if (problem_.block_id(dt_.data()) >= 0 && !config_.estimate_delay) (void)problem_.set_constant(dt_.data());
+    for (auto& s : shift_)
+      if (problem_.block_id(s.data()) >= 0 && !use_shift_) (void)problem_.set_constant(s.data());
+    for (std::size_t p = 0; p < np_; ++p)
+      if (problem_.block_id(X_[p].data()) >= 0)
+        (void)problem_.set_elimination(X_[p].data(), context_->keeps_point(X_[p].data()) ? solve::Elimination::kKeep
+                                                                                        : solve::Elimination::kEliminate);
+    auto keep = [&](const double* b) {
+      if (problem_.block_id(b) >= 0) (void)problem_.set_elimination(b, solve::Elimination::kKeep);
+    };
+    for (std::size_t i = 0; i < ni_; ++i) {
+      keep(x0_[i].data());
+      keep(w_[i].data());
+    }
+    for (const auto& c : io_) keep(c.data());
+    keep(lever_.data());
+    for (const auto& bj : bore_) keep(bj.data());
+    keep(dt_.data());
+    for (const auto& v : shift_) keep(v.data());
+    for (const auto& v : drift_) keep(v.data());
   }
+
+  // The name of a parameter block for messages (image, point, system parameter).
+  std::string block_name(const double* d) const {
+    for (std::size_t i = 0; i < ni_; ++i) {
+      if (d == x0_[i].data()) return "projection centre of image '" + block_.images[i].id + "'";
+      if (d == w_[i].data()) return "attitude of image '" + block_.images[i].id + "'";
+    }
+    for (std::size_t p = 0; p < np_; ++p)
+      if (d == X_[p].data()) return "point '" + block_.points[p].id + "'";
+    if (d == lever_.data()) return "lever-arm";
+    if (d == dt_.data()) return "delay dt";
+    for (std::size_t c = 0; c < io_.size(); ++c)
+      if (d == io_[c].data()) return "camera '" + block_.cameras[c].id + "'";
+    for (std::size_t j = 0; j < bore_.size(); ++j)
+      if (d == bore_[j].data()) return "boresight of navigation set " + core::to_text(bore_sets_[j]);
+    for (std::size_t s = 0; s < shift_.size(); ++s) {
+      if (d == shift_[s].data()) return "GNSS shift of strip " + core::to_text(s);
+      if (d == drift_[s].data()) return "GNSS drift of strip " + core::to_text(s);
+    }
+    for (std::size_t k = 0; k < vel_.size(); ++k) {
+      if (d == vel_[k].data()) return "velocity of aerial observation " + core::to_text(k);
+      if (d == rate_[k].data()) return "body rates of aerial observation " + core::to_text(k);
+    }
+    return "parameter block at " + core::to_text(problem_.block_id(d));
+  }
+
+  // The datum decided by the rank of the normal equations, naming what is free.
+  core::Status check_datum(int threads) {
+    solve::DatumReport dr = solve::datum_report(problem_, threads);
+    if (dr.status.ok()) return {};
+    if (dr.status.code() != core::StatusCode::kRankDeficient) return dr.status.with_context(where());
+    std::string names;
+    for (std::size_t q = 0; q < dr.free_blocks.size() && q < 6; ++q)
+      names += (q ? ", " : "") + block_name(problem_.parameter_block(dr.free_blocks[q]).data);
+    return core::Status::rank_deficient(where() + ": no datum — " + core::to_text(gcp_usable_) + " control points, " +
+                                        core::to_text(abs_pos_) +
+                                        " absolute GNSS positions and the other observations leave unknowns free "
+                                        "(the datum: 3 translations, 3 rotations, scale); free mainly: " + names +
+                                        ". Solver: " + dr.status.message());
+  }
+
+  void write_back() {
+    for (std::size_t i = 0; i < ni_; ++i) {
+      block_.images[i].x0_in_m = to_vec(x0_[i]);
+      block_.images[i].w_m_from_c = to_vec(w_[i]);
+    }
+    for (std::size_t p = 0; p < np_; ++p)
+      if (point_on_[p]) {
+        block_.points[p].x_in_m = to_vec(X_[p]);
+        block_.points[p].has_estimate = true;
+      }
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) block_.cameras[c].io = io_[c];
+    block_.system.lever_arm_in_c = to_vec(lever_);
+    if (config_.shared_boresight)
+      block_.system.boresight_delta = to_vec(bore_[0]);
+    else
+      for (std::size_t j = 0; j < bore_.size(); ++j) block_.system.set_boresight_delta(bore_sets_[j], to_vec(bore_[j]));
+    block_.system.delay_s = dt_[0];
+  }
+
+  OrientationConfig config_;
+  OrientationResult res_;
+  ImageBlock block_;
+  std::size_t ni_ = 0, np_ = 0;
+  std::vector<std::size_t> eo_named_;  // config.correlated_images as image indices (first occurrence)
+  std::vector<bool> meas_on_, point_on_;
+  int gcp_usable_ = 0, abs_pos_ = 0;
+  bool datum_sure_ = false;
+  std::vector<V3> x0_, w_, X_;
+  std::vector<std::vector<double>> io_;
+  V3 lever_{};
+  std::vector<int> bore_sets_;  // bore_sets_[j]: the navigation set of bore_[j]
+  bool shared_bore_ = true;
+  std::vector<V3> bore_;
+  std::vector<std::string> bore_prefix_;
+  std::array<double, 1> dt_{};
+  std::vector<V3> shift_, drift_;
+  std::vector<double> drift_t0_;
+  std::vector<V3> vel_, rate_;
+  std::vector<char> vel_on_, rate_on_;
+  Eigen::Matrix3d M_ = Eigen::Matrix3d::Identity();
+  bool use_shift_ = false, use_drift_ = false;
+  solve::Problem problem_;
+  solve::LargeVector<ResidualTag> tags_;  // huge pages, as the problem's residual storage
+  std::unique_ptr<UserGroupContext> context_;
+  std::chrono::steady_clock::time_point t_start_{};
+  bool built_ = false, solved_ = false;
+};
+
+// Defined out of class (not implicitly inline), so that `extern template class
+// OrientationEngineT<void>;` (ISO_METHOD_EXTERN_TEMPLATES) keeps them out of the other TUs.
+template <class Lazy>
+core::Status OrientationEngineT<Lazy>::build(const ImageBlock& input, const OrientationConfig& config) {
+  if (built_) return core::Status::invalid_argument("orient: the adjustment is already built");
+  t_start_ = std::chrono::steady_clock::now();
+  config_ = config;
+  if (core::Status s = validate(input); !s.ok()) return s;
+  res_.method = config_.name;
+  block_ = input;
+  ni_ = block_.images.size();
+  np_ = block_.points.size();
+  select_measurements();
+  count_datum();
+  if (core::Status s = approximate_points(); !s.ok()) return s;
+  make_unknowns();
+  tags_.reserve(block_.measurements.size() + block_.points.size() + 6 * block_.aerial.size() + 16);
+  if (core::Status s = add_image_points(); !s.ok()) return s;
+  if (core::Status s = add_control_points(); !s.ok()) return s;
+  if (core::Status s = add_absolute_aerial(); !s.ok()) return s;
+  if (core::Status s = add_relative_aerial(); !s.ok()) return s;
+  if (core::Status s = add_priors(); !s.ok()) return s;
+  make_context();
+  if (core::Status s = add_user_groups(); !s.ok()) return s;
+  if (core::Status s = check_reached(); !s.ok()) return s;
+  fix_and_order();
+  built_ = true;
+  return {};
+}
+
+template <class Lazy>
+core::Result<OrientationResult> OrientationEngineT<Lazy>::solve(const AnyBackend& backend, bool problem_touched) {
+  const std::string where = "orient(" + config_.name + ")";
+  if (!built_) return core::Status::invalid_argument(where + ": solve() before a successful build()");
+  if (solved_) return core::Status::invalid_argument(where + ": solve() runs once per built adjustment");
+  solved_ = true;
+  if (gcp_usable_ == 0 && abs_pos_ == 0 && config_.user_groups.empty() && !config_.before_solve && !problem_touched)
+    return core::Status::rank_deficient(where + ": no datum — no control points and no absolute "
+                                        "position control: the 3 translations are free; add GCPs or absolute GNSS "
+                                        "positions (datum: 3 translations, 3 rotations, scale)");
+  if (config_.before_solve)
+    if (core::Status s = config_.before_solve(problem_, *context_); !s.ok()) return s.with_context(where + ": before_solve");
+  const int threads = backend.num_threads();
+  if (!datum_sure_)
+    if (core::Status s = check_datum(threads); !s.ok()) return s;
   solve::Statistics stats;
   bool have_stats = false;
-  if (config.data_snooping) {
+  if (config_.data_snooping) {
     solve::SnoopingOptions so;
-    so.critical_value = config.snooping_critical_value;
-    so.multiple_rejection = config.snooping_multiple;
-    auto sn = solve::data_snooping(problem, backend, so);
-    if (!sn.ok()) return sn.status().with_context("orient(" + config.name + ")");
-    res.summary = sn->last_summary;
+    so.critical_value = config_.snooping_critical_value;
+    so.multiple_rejection = config_.snooping_multiple;
+    auto sn = solve::data_snooping(problem_, backend, so);
+    if (!sn.ok()) return sn.status().with_context(where);
+    res_.summary = sn->last_summary;
     stats = std::move(sn->statistics);
     have_stats = true;
     for (const auto& rj : sn->rejected) {
-      const detail::ResidualTag& t = tags[static_cast<std::size_t>(rj.residual)];
+      const ResidualTag& t = tags_[static_cast<std::size_t>(rj.residual)];
       RejectedObservation r;
       r.type = t.type;
-      r.group = t.type == ObservationType::kUser ? config.user_groups[static_cast<std::size_t>(t.user_group)].name
+      r.group = t.type == ObservationType::kUser ? config_.user_groups[static_cast<std::size_t>(t.user_group)].name
                                                  : std::string(to_string(t.type));
       r.index = t.index;
-      if (t.image >= 0) r.image = block.images[static_cast<std::size_t>(t.image)].id;
-      if (t.point >= 0) r.point = block.points[static_cast<std::size_t>(t.point)].id;
+      if (t.image >= 0) r.image = block_.images[static_cast<std::size_t>(t.image)].id;
+      if (t.point >= 0) r.point = block_.points[static_cast<std::size_t>(t.point)].id;
       r.component = rj.component;
       r.w = rj.w;
       r.cycle = rj.cycle;
-      res.rejected.push_back(std::move(r));
+      res_.rejected.push_back(std::move(r));
     }
-    res.notes.push_back("data snooping: " + core::to_text(res.rejected.size()) + " observations rejected (|w| > " +
-                        core::to_text(config.snooping_critical_value) + "), " + core::to_text(sn->cycles) + " cycles");
+    res_.notes.push_back("data snooping: " + core::to_text(res_.rejected.size()) + " observations rejected (|w| > " +
+                         core::to_text(config_.snooping_critical_value) + "), " + core::to_text(sn->cycles) + " cycles");
   } else {
-    res.summary = solve::solve(problem, backend);
+    res_.summary = solve::solve(problem_, backend);
   }
-  if (!res.summary.usable()) {
-    auto st = res.summary.status.ok() ? core::Status::numerical_failure(res.summary.message) : res.summary.status;
-    return st.with_context("orient(" + config.name + ")");
+  if (!res_.summary.usable()) {
+    auto st = res_.summary.status.ok() ? core::Status::numerical_failure(res_.summary.message) : res_.summary.status;
+    return st.with_context(where);
   }
-  res.num_observations = res.summary.num_residuals;
-  res.num_unknowns = res.summary.num_parameters;
-  res.redundancy = res.summary.num_residuals - res.summary.num_parameters;
-  res.sigma0 = res.redundancy > 0 ? std::sqrt(2.0 * res.summary.final_cost / res.redundancy) : 0.0;
-  res.seconds_solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  res_.num_observations = res_.summary.num_residuals;
+  res_.num_unknowns = res_.summary.num_parameters;
+  res_.redundancy = res_.summary.num_residuals - res_.summary.num_parameters;
+  res_.sigma0 = res_.redundancy > 0 ? std::sqrt(2.0 * res_.summary.final_cost / res_.redundancy) : 0.0;
+  res_.seconds_solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count();
   // the stochastic output: redundancy numbers and covariances from one factorisation and selected
   // inversion (solve::stochastic) when both are asked for
   const auto t_cov = std::chrono::steady_clock::now();
-  const int threads = detail::backend_threads(backend);
-  const bool joint_stats = !have_stats && config.redundancy_numbers && config.covariance;
-  if (config.covariance) {
-    core::Status cs = detail::precision(problem, block, x0, w, X, io, lever, bore, bore_prefix, dt, shift, use_shift, drift,
-                                        eo_named, config, res, threads, joint_stats ? &stats : nullptr);
-    if (!cs.ok()) res.notes.push_back("covariances not computed: " + cs.message());
+  const bool joint_stats = !have_stats && config_.redundancy_numbers && config_.covariance;
+  if (config_.covariance) {
+    core::Status cs = precision(problem_, block_, x0_, w_, X_, io_, lever_, bore_, bore_prefix_, dt_, shift_, use_shift_,
+                                drift_, eo_named_, config_, res_, threads, joint_stats ? &stats : nullptr);
+    if (!cs.ok()) res_.notes.push_back("covariances not computed: " + cs.message());
     else if (joint_stats) have_stats = true;
-    res.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
+    res_.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
   }
-  if (!have_stats && config.redundancy_numbers) {
+  if (!have_stats && config_.redundancy_numbers) {
     solve::StatisticsOptions sto;
     sto.num_threads = threads;
-    auto st = solve::statistics(problem, sto);
+    auto st = solve::statistics(problem_, sto);
     if (st.ok()) {
       stats = std::move(*st);
       have_stats = true;
     } else {
-      res.notes.push_back("redundancy numbers not computed: " + st.status().message());
+      res_.notes.push_back("redundancy numbers not computed: " + st.status().message());
     }
   }
-  res.seconds_stochastic = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
-  detail::residual_groups(problem, tags, have_stats ? &stats : nullptr, block, config, res);
-
-  // Write back.
-  for (std::size_t i = 0; i < ni; ++i) {
-    block.images[i].x0_in_m = detail::to_vec(x0[i]);
-    block.images[i].w_m_from_c = detail::to_vec(w[i]);
-  }
-  for (std::size_t p = 0; p < np; ++p)
-    if (point_on[p]) {
-      block.points[p].x_in_m = detail::to_vec(X[p]);
-      block.points[p].has_estimate = true;
-    }
-  for (std::size_t c = 0; c < block.cameras.size(); ++c) block.cameras[c].io = io[c];
-  block.system.lever_arm_in_c = detail::to_vec(lever);
-  if (config.shared_boresight)
-    block.system.boresight_delta = detail::to_vec(bore[0]);
-  else
-    for (std::size_t j = 0; j < bore.size(); ++j) block.system.set_boresight_delta(bore_sets[j], detail::to_vec(bore[j]));
-  block.system.delay_s = dt[0];
-  res.checkpoints = check_point_stats(block, &res.notes, &res.checkpoint_residuals);
-  res.adjusted = std::move(block);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  return res;
+  res_.seconds_stochastic = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();
+  residual_groups(problem_, tags_, have_stats ? &stats : nullptr, block_, config_, res_);
+  write_back();
+  res_.checkpoints = check_point_stats(block_, &res_.notes, &res_.checkpoint_residuals);
+  res_.adjusted = std::move(block_);
+  res_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count();
+  return std::move(res_);
 }
 
+}  // namespace detail
+
+/// Runs the configured adjustment with any backend (converted to `AnyBackend`, so the engine is
+/// compiled once for all backends). Errors (never a silent result): invalid block, a combination of
+/// settings that would be ignored, no datum (the free unknowns named), images without approximate
+/// EO, a free parameter no observation reaches, solver failure. The builder (`Adjustment`,
+/// adjustment.hpp) is the same engine with the groups listed and the problem reachable before the
+/// solve.
+template <class Backend>
+core::Result<OrientationResult> orient(const ImageBlock& block, const OrientationConfig& config, const Backend& backend) {
+  static_assert(solve::kIsBackend<Backend>, "orient: the backend needs `solve::Summary run(solve::Problem&) const`");
+  detail::OrientationEngineT<> engine;
+  if (core::Status s = engine.build(block, config); !s.ok()) return s;
+  return engine.solve(AnyBackend(backend));
+}
+
+#ifdef ISO_METHOD_EXTERN_TEMPLATES
+// compiled once in method/instantiate.hpp (see there)
+extern template class detail::OrientationEngineT<void>;
+#endif
+
 }  // namespace iso::method
+
+// The builder, the groups and the presets (which define OrientationConfig's preset functions).
+#include "iso/method/adjustment.hpp"  // IWYU pragma: export
