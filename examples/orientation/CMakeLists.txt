@@ -3,7 +3,7 @@
 add_library(iso_example_orientation_runner STATIC example_runner.cpp)
 target_link_libraries(iso_example_orientation_runner PUBLIC iso_example_orient iso::method iso::simulation)
 foreach(name indirect_so iso_absolute_position iso_relative_position iso_full_aerial_control
-             iso_relative_attitude fast_at spatio_temporal_delay align_model_to_gnss)
+             iso_relative_attitude fast_at spatio_temporal_delay align_model_to_gnss rolling_shutter)
   iso_add_example(${name} ${name}.cpp LIBS iso_example_orientation_runner)
 endforeach()
 iso_add_example(direct_georeferencing direct_georeferencing.cpp LIBS iso::method iso::simulation)

@@ -105,7 +105,7 @@ Berlin load(const std::string& model_dir) {
 }
 }  // namespace
 
-TEST_CASE("colmap berlin: binary and text model, aligned to the EXIF GPS and adjusted; check points at the GPS level") {
+TEST_CASE("colmap berlin: binary and text model, aligned to the EXIF GPS and adjusted: check points at the GPS level") {
   Berlin bin = load(iso::test::require_data("opensfm_berlin/colmap/sparse_bin"));
   Berlin txt = load(iso::test::require_data("opensfm_berlin/colmap/sparse_txt"));
   REQUIRE(bin.block.images.size() == 3);

@@ -151,7 +151,7 @@ TEST_CASE("adjustment: any backend through AnyBackend, the same minimum") {
   CHECK(a->sigma0 == doctest::Approx(1.0).epsilon(0.15));
 }
 
-TEST_CASE("adjustment: the problem before the solve; a datum given through it is accepted") {
+TEST_CASE("adjustment: the problem before the solve, a datum given through it is accepted") {
   // no GCP image observations and no aerial control: the count rule has no datum
   const auto s = simulate_block();
   m::group::ImagePoints ties;

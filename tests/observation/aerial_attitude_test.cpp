@@ -29,7 +29,7 @@ std::array<double, 9> mul(const std::array<double, 9>& a, const std::array<doubl
 const double kBoresight[3] = {-0.021 * 0.0174533, 0.635 * 0.0174533, 0.942 * 0.0174533};  // Tab. 7.9, rad
 }  // namespace
 
-TEST_CASE("absolute attitude: eq 4.5.2 with the boresight; an IMU error shows in the body frame") {
+TEST_CASE("absolute attitude: eq 4.5.2 with the boresight, an IMU error shows in the body frame") {
   const double w[3] = {0.02, -0.03, 2.0};
   const auto imu = mul(exp9(w), exp9(kBoresight));  // R_b^m = R_c^m R_b^c
   obs::AbsoluteAttitude o;

@@ -166,7 +166,7 @@ TEST_CASE("datum check: the subspace rank analysis finds the eigendecomposition'
   CHECK(be.size() == 8u);
 }
 
-TEST_CASE("datum check: disconnected free networks add their defects; the subspace method says 'at least'") {
+TEST_CASE("datum check: disconnected free networks add their defects, the subspace method says 'at least'") {
   Networks three(3, 5, 30);  // 21 defects: below the 24 subspace vectors
   Reduced r3(three.problem, false);
   CHECK(defect_of(sd::datum_status(three.problem, r3.st, *r3.rs, nullptr, sd::NullSpaceMethod::kEigen).message()) == 21);

@@ -45,6 +45,14 @@ struct CameraIo {
   std::vector<double> prior_sigma = std::vector<double>(8, 0.0);  ///< > 0: weighted prior on that parameter; 0: none
   double width_mm = 0.0, height_mm = 0.0;  ///< sensor format (0: unknown), for checks and plots (mm models)
   int width_px = 0, height_px = 0;         ///< image size (0: unknown), for checks and plots (px models)
+  /// Rolling shutter (the px models): the rows are exposed one after the other over `readout_s`
+  /// (s, >= 0), the centre row (or, with `readout_from_first_row`, the first row) at the image's
+  /// exposure time; `free_readout` estimates it (readout_s is then its start value). readout_s = 0
+  /// and not free: a global shutter. See observation/rolling_shutter_image_point.hpp.
+  double readout_s = 0.0;
+  bool readout_from_first_row = false;
+  bool free_readout = false;
+  bool rolling_shutter() const { return readout_s > 0 || free_readout; }
 
   /// A camera of model m, every parameter 0 and fixed.
   static CameraIo of_model(CameraModel m, std::string id = {}) {

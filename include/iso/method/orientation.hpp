@@ -76,6 +76,7 @@
 #include "iso/observation/image_point.hpp"
 #include "iso/observation/prior.hpp"
 #include "iso/observation/relative_position.hpp"
+#include "iso/observation/rolling_shutter_image_point.hpp"
 #include "iso/observation/spatio_temporal.hpp"
 #include "iso/observation/stochastic.hpp"
 #include "iso/solve/covariance.hpp"
@@ -341,6 +342,7 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
                               const std::vector<std::vector<double>>& io, const V3& lever, const std::vector<V3>& bore,
                               const std::vector<std::string>& bore_prefix, const std::array<double, 1>& dt,
                               const std::vector<V3>& shift, bool use_shift, const std::vector<V3>& drift,
+                              const std::vector<std::array<double, 1>>& readout,
                               const std::vector<std::size_t>& eo_named, const OrientationConfig& config,
                               OrientationResult& res, int threads = 1, solve::Statistics* stats = nullptr) {
   const double s0 = (res.redundancy > 0 && !config.sigmas_from_a_priori) ? res.sigma0 : 1.0;
@@ -373,6 +375,10 @@ core::Status precision(const solve::Problem& problem, const ImageBlock& block, c
     for (int k = 0; k < 3; ++k)
       add(bore_prefix[j] + "boresight_" + dxyz[k] + "_rad", bore[j].data(), k, config.free_boresight, ParameterUnit::kRadian);
   add("delay_s", dt.data(), 0, config.estimate_delay, ParameterUnit::kSecond);
+  for (std::size_t c = 0; c < block.cameras.size() && c < readout.size(); ++c)
+    if (block.cameras[c].rolling_shutter())
+      add((multi ? block.cameras[c].id + "/" : std::string()) + "readout_s", readout[c].data(), 0,
+          block.cameras[c].free_readout, ParameterUnit::kSecond);
   if (use_shift)
     for (std::size_t st = 0; st < shift.size(); ++st)
       if (in_problem(shift[st].data()))
@@ -873,6 +879,14 @@ class OrientationEngineT {
     vel_on_.assign(block_.aerial.size(), 0);
     rate_on_.assign(block_.aerial.size(), 0);
     M_ = block_.system.nominal_c_from_b;
+    readout_.assign(block_.cameras.size(), std::array<double, 1>{0.0});
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) readout_[c][0] = block_.cameras[c].readout_s;
+    aerial_of_image_.assign(ni_, -1);  // the first aerial observation with velocity and body rates
+    for (std::size_t k = 0; k < block_.aerial.size(); ++k) {
+      const AerialObservation& a = block_.aerial[k];
+      if (a.has_velocity && a.has_angular_rate && aerial_of_image_[static_cast<std::size_t>(a.image)] < 0)
+        aerial_of_image_[static_cast<std::size_t>(a.image)] = static_cast<int>(k);
+    }
     use_drift_ = config_.gnss_drift_per_strip;
     use_shift_ = config_.gnss_shift_per_strip || use_drift_;
   }
@@ -890,6 +904,10 @@ class OrientationEngineT {
       if (!point_on_[static_cast<std::size_t>(m.point)]) continue;
       const auto i = static_cast<std::size_t>(m.image);
       const auto cam = static_cast<std::size_t>(block_.images[i].camera);
+      if (block_.cameras[cam].rolling_shutter()) {
+        if (core::Status s = add_rolling_shutter_point(k, i, cam); !s.ok()) return s;
+        continue;
+      }
       core::Status s = visit_camera_model(block_.cameras[cam].model, [&](auto traits) {
         return add_tagged(problem_, tags_, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}},
                           decltype(traits)::make(m.xy), Sig2::Constant(m.sigma), x0_[i].data(), w_[i].data(),
@@ -898,6 +916,51 @@ class OrientationEngineT {
       if (!s.ok()) return s;
     }
     return {};
+  }
+
+  // Group: image points of a rolling-shutter camera (observation/rolling_shutter_image_point.hpp):
+  // the row of the measurement exposed tau s after the image's time, the pose moved by the velocity
+  // and the body rates of the image's aerial observation (their pseudo-observations, as in the
+  // spatio-temporal models; the rates in the camera-aligned axes M omega_b, the boresight's small
+  // rotation of them neglected), tau one block per camera.
+  core::Status add_rolling_shutter_point(std::size_t k, std::size_t i, std::size_t cam) {
+    const ImageMeasurement& m = block_.measurements[k];
+    const CameraIo& c = block_.cameras[cam];
+    if (!c.info().pixels())
+      return core::Status::invalid_argument(where() + ": camera '" + c.id + "' has a rolling shutter (readout_s " +
+                                            core::to_text(c.readout_s) + " s" + (c.free_readout ? ", free" : "") +
+                                            ") but its model " + std::string(c.info().name) +
+                                            " measures in mm: the rolling-shutter image point is modelled for the px "
+                                            "models (opencv, pinhole, kannala_brandt, bal)");
+    if (c.height_px <= 0)
+      return core::Status::invalid_argument(where() + ": camera '" + c.id + "' has a rolling shutter but no image "
+                                            "height (height_px = " + core::to_text(c.height_px) +
+                                            "): the row fraction of a measurement needs it");
+    const int a = aerial_of_image_[i];
+    if (a < 0)
+      return core::Status::invalid_argument(where() + ": image '" + block_.images[i].id + "' of the rolling-shutter camera '" +
+                                            c.id + "' has no aerial observation with velocity and body rates: the motion "
+                                            "during the readout comes from them (give them, or readout_s = 0)");
+    const auto ka = static_cast<std::size_t>(a);
+    if (core::Status s = add_velocity(ka); !s.ok()) return s;
+    if (core::Status s = add_rate(ka); !s.ok()) return s;
+    const double rows = static_cast<double>(c.height_px);
+    const double v_ref = c.readout_from_first_row ? 0.0 : 0.5 * (rows - 1.0);  // integer pixel centres
+    const double s = (m.xy.y() - v_ref) / rows;
+    return visit_camera_model(c.model, [&](auto traits) -> core::Status {
+      using Obs = typename decltype(traits)::Observation;
+      if constexpr (std::is_same_v<Obs, observation::ImagePointBrown>) {
+        return core::Status::unsupported(where() + ": rolling shutter of the thesis camera");
+      } else {
+        using Model = std::decay_t<decltype(std::declval<const Obs&>().model)>;
+        observation::RollingShutterImagePoint<Model> o;
+        o.measured = {m.xy.x(), m.xy.y()};
+        o.row_fraction = s;
+        return add_tagged(problem_, tags_, {ObservationType::kImagePoint, static_cast<int>(k), m.image, m.point, {}}, o,
+                          Sig2::Constant(m.sigma), x0_[i].data(), w_[i].data(), X_[static_cast<std::size_t>(m.point)].data(),
+                          io_[cam].data(), vel_[ka].data(), rate_[ka].data(), readout_[cam].data());
+      }
+    });
   }
 
   // Group: ground control points (their surveyed coordinates with their sigmas).
@@ -1172,6 +1235,10 @@ class OrientationEngineT {
       return core::Status::invalid_argument(where() + ": config.free_boresight = true but no observation "
                                             "reaches the boresight (absolute attitude control, or relative attitude with "
                                             "body rates and estimate_delay)");
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c)
+      if (block_.cameras[c].free_readout && problem_.block_id(readout_[c].data()) < 0)
+        return core::Status::invalid_argument(where() + ": camera '" + block_.cameras[c].id + "': free_readout = true but "
+                                              "no image point of it enters the adjustment");
     if (config_.estimate_delay && problem_.block_id(dt_.data()) < 0)
       return core::Status::invalid_argument(where() + ": config.estimate_delay = true but no spatio-temporal observation "
                                             "enters (no velocity / body rate at the events)");
@@ -1199,6 +1266,9 @@ class OrientationEngineT {
     for (auto& bj : bore_)
       if (problem_.block_id(bj.data()) >= 0 && !config_.free_boresight) (void)problem_.set_constant(bj.data());
     if (problem_.block_id(dt_.data()) >= 0 && !config_.estimate_delay) (void)problem_.set_constant(dt_.data());
+    for (std::size_t c = 0; c < readout_.size(); ++c)
+      if (problem_.block_id(readout_[c].data()) >= 0 && !block_.cameras[c].free_readout)
+        (void)problem_.set_constant(readout_[c].data());
     for (auto& s : shift_)
       if (problem_.block_id(s.data()) >= 0 && !use_shift_) (void)problem_.set_constant(s.data());
     for (std::size_t p = 0; p < np_; ++p)
@@ -1216,6 +1286,7 @@ class OrientationEngineT {
     keep(lever_.data());
     for (const auto& bj : bore_) keep(bj.data());
     keep(dt_.data());
+    for (const auto& r : readout_) keep(r.data());
     for (const auto& v : shift_) keep(v.data());
     for (const auto& v : drift_) keep(v.data());
   }
@@ -1230,6 +1301,8 @@ class OrientationEngineT {
       if (d == X_[p].data()) return "point '" + block_.points[p].id + "'";
     if (d == lever_.data()) return "lever-arm";
     if (d == dt_.data()) return "delay dt";
+    for (std::size_t c = 0; c < readout_.size(); ++c)
+      if (d == readout_[c].data()) return "readout time of camera '" + block_.cameras[c].id + "'";
     for (std::size_t c = 0; c < io_.size(); ++c)
       if (d == io_[c].data()) return "camera '" + block_.cameras[c].id + "'";
     for (std::size_t j = 0; j < bore_.size(); ++j)
@@ -1270,7 +1343,10 @@ class OrientationEngineT {
         block_.points[p].x_in_m = to_vec(X_[p]);
         block_.points[p].has_estimate = true;
       }
-    for (std::size_t c = 0; c < block_.cameras.size(); ++c) block_.cameras[c].io = io_[c];
+    for (std::size_t c = 0; c < block_.cameras.size(); ++c) {
+      block_.cameras[c].io = io_[c];
+      block_.cameras[c].readout_s = readout_[c][0];
+    }
     block_.system.lever_arm_in_c = to_vec(lever_);
     if (config_.shared_boresight)
       block_.system.boresight_delta = to_vec(bore_[0]);
@@ -1299,6 +1375,8 @@ class OrientationEngineT {
   std::vector<double> drift_t0_;
   std::vector<V3> vel_, rate_;
   std::vector<char> vel_on_, rate_on_;
+  std::vector<std::array<double, 1>> readout_;  // per camera (s)
+  std::vector<int> aerial_of_image_;            // per image: its aerial observation with V and rates, -1
   Eigen::Matrix3d M_ = Eigen::Matrix3d::Identity();
   bool use_shift_ = false, use_drift_ = false;
   solve::Problem problem_;
@@ -1398,7 +1476,7 @@ core::Result<OrientationResult> OrientationEngineT<Lazy>::solve(const AnyBackend
   const bool joint_stats = !have_stats && config_.redundancy_numbers && config_.covariance;
   if (config_.covariance) {
     core::Status cs = precision(problem_, block_, x0_, w_, X_, io_, lever_, bore_, bore_prefix_, dt_, shift_, use_shift_,
-                                drift_, eo_named_, config_, res_, threads, joint_stats ? &stats : nullptr);
+                                drift_, readout_, eo_named_, config_, res_, threads, joint_stats ? &stats : nullptr);
     if (!cs.ok()) res_.notes.push_back("covariances not computed: " + cs.message());
     else if (joint_stats) have_stats = true;
     res_.seconds_covariance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cov).count();

@@ -122,6 +122,10 @@ struct ScenarioOptions {
   Eigen::Vector3d boresight_delta_rad{-0.021 * 0.017453292519943295, 0.635 * 0.017453292519943295,
                                       0.942 * 0.017453292519943295};  ///< Tab. 7.9
   double delay_s = 0.0;
+  /// Rolling shutter of the generic camera (`camera`, a px model): its rows are exposed over
+  /// readout_s (s), the centre row at the exposure time; each measurement is the projection at the
+  /// exact pose of its own row's time (fixed-point iteration on the row). 0: global shutter.
+  double readout_s = 0.0;
   double velocity_sigma_mps = 0.02;
   double angular_rate_sigma_radps = 5e-4;
   /// > 0: also output the GNSS/IMU navigation solution sampled at this rate (Hz) over every strip
@@ -359,6 +363,10 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     if (core::Status st = probe.validate(); !st.ok()) return st.with_context("scenario '" + o.name + "'");
   }
   const bool generic_camera = o.camera.has_value();
+  if (o.readout_s != 0 && (!generic_camera || !cam.info().pixels() || !(o.readout_s > 0) || !std::isfinite(o.readout_s)))
+    return core::Status::invalid_argument("scenario '" + o.name + "': readout_s = " + core::to_text(o.readout_s) +
+                                          " needs a generic px camera (ScenarioOptions::camera) and a finite value >= 0");
+  if (o.readout_s > 0) cam.readout_s = o.readout_s;
   // image format over principal distance (footprint per flying height) along camera x and y
   const Eigen::Vector2d fov = detail::format_over_focal(o);
   const double fov_x = fov.x(), fov_y = fov.y();
@@ -429,6 +437,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
                                      detail::rot(Eigen::Vector3d(roll, 0, 0)) * detail::rot(Eigen::Vector3d(0, pitch, 0));
     m_from_b = m_from_c * c_from_b;
   };
+  std::vector<std::pair<std::size_t, double>> image_motion;  // per image: its strip and time along it (rolling shutter)
   for (const auto& s : strips) {
     const double h = s.start.z();
     const double base = fov_x * h * (1 - o.forward_overlap);
@@ -455,6 +464,7 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       im.w_m_from_c = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(m_from_b * c_from_b.transpose()));
       im.has_eo = true;
       sim.truth.images.push_back(im);
+      image_motion.emplace_back(static_cast<std::size_t>(&s - strips.data()), tau);
       // GNSS/IMU at the mark (tau - dt): antenna position, attitude, velocity, body rate.
       const double tm = tau - o.delay_s;
       Eigen::Vector3d xm, xp, xq;
@@ -647,6 +657,20 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
         if (!method::image_residual(cam.model, cam.io.data(), Eigen::Vector2d::Zero(), im.x0_in_m.data(),
                                     im.w_m_from_c.data(), sim.truth.points[p].x_in_m.data(), xy, nullptr, nullptr, nullptr))
           continue;
+        if (o.readout_s > 0) {  // the exact pose of the row's own time: fixed-point iteration on the row
+          bool ok = true;
+          const double rows = static_cast<double>(cam.height_px);
+          for (int it = 0; it < 8 && ok; ++it) {
+            const double row_fraction = (xy[1] - 0.5 * (rows - 1.0)) / rows;
+            Eigen::Vector3d xr;
+            Eigen::Matrix3d br;
+            pose_at(strips[image_motion[i].first], image_motion[i].second + o.readout_s * row_fraction, xr, br);
+            const Eigen::Vector3d wr = lie::angle_axis_from_rotation<double>(Eigen::Matrix3d(br * c_from_b.transpose()));
+            ok = method::image_residual(cam.model, cam.io.data(), Eigen::Vector2d::Zero(), xr.data(), wr.data(),
+                                        sim.truth.points[p].x_in_m.data(), xy, nullptr, nullptr, nullptr);
+          }
+          if (!ok) continue;
+        }
         const bool inside = cam.info().pixels()
                                 ? (cam.model == method::CameraModel::kBal
                                        ? std::abs(xy[0]) < 0.5 * cam.width_px - 2 && std::abs(xy[1]) < 0.5 * cam.height_px - 2
