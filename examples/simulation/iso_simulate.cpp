@@ -2,7 +2,7 @@
 //
 //   iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]
 //                [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]
-//                [--camera brown|opencv|pinhole|kannala_brandt]
+//                [--camera brown|opencv|pinhole|kannala_brandt|photogrammetric_australis]
 //   iso_simulate --scenario block --strips S --images-per-strip K --out DIR [options above]
 //
 // What the written project estimates: the EO of every image, the tie points, the boresight
@@ -28,7 +28,8 @@
 // --camera -> the camera model (ScenarioOptions::camera): the same 4912 x 3264 px sensor with a
 // 16 mm lens as the thesis camera, as an OpenCV (fx = fy = 3313 px, k1 k2 p1 p2), pinhole or
 // Kannala-Brandt (k1..k4) calibration in pixels: the image table of the project is then in px and
-// the camera file names the model (default brown: the thesis camera in mm).
+// the camera file names the model (default brown: the thesis camera in mm); photogrammetric_australis
+// is the thesis camera in mm with its distortion in Fraser's terms (K1, K2 negated).
 // --scenario block (the scale scenario, iso::simulation::block_preset): a nadir block of S parallel
 // strips (--strips, 2 ..) with K images each (--images-per-strip, 3 ..; S x K <= 20000), 80 % forward
 // and 60 % side overlap from the camera's footprint at 120 m, GNSS/IMU on every image, GCPs at the
@@ -69,7 +70,7 @@ void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: iso_simulate --scenario NAME --out DIR [--seed N] [--delay-ms X] [--gnss-bias-m X]\n"
                "                    [--boresight-deg R P Y] [--lever-arm-m X Y Z] [--dem FILE.asc [--dem-centre-m E N]]\n"
-               "                    [--camera brown|opencv|pinhole|kannala_brandt]\n"
+               "                    [--camera brown|opencv|pinhole|kannala_brandt|photogrammetric_australis]\n"
                "       iso_simulate --scenario block --strips S --images-per-strip K --out DIR [options above]\n"
                "scenarios: cr1, fw1, fw2, fw1-corridor (thesis data sets in miniature);\n"
                "           block: S parallel strips (S >= 2) of K images (K >= 3, S x K <= 20000), 80 %% / 60 %% overlap,\n"
@@ -155,8 +156,9 @@ int main(int argc, char** argv) {
       out = v;
     } else if (opt == "--camera") {
       const std::string c = v;
-      if (c != "brown" && c != "opencv" && c != "pinhole" && c != "kannala_brandt")
-        fail("option --camera: value '" + c + "' is not a camera model (brown, opencv, pinhole, kannala_brandt)");
+      if (c != "brown" && c != "opencv" && c != "pinhole" && c != "kannala_brandt" && c != "photogrammetric_australis")
+        fail("option --camera: value '" + c +
+             "' is not a camera model (brown, opencv, pinhole, kannala_brandt, photogrammetric_australis)");
       camera_model = c;
     } else if (opt == "--dem") {
       if (*v == '\0') fail("option --dem: empty value");
@@ -210,7 +212,14 @@ int main(int argc, char** argv) {
     o.gnss_bias_strips.clear();  // all strips
   }
   if (boresight_deg) o.boresight_delta_rad = *boresight_deg * kDegToRad;
-  if (camera_model && *camera_model != "brown") {
+  if (camera_model && *camera_model == "photogrammetric_australis") {
+    // the thesis camera (Tab. 7.9) in Australis' terms: (K, P1, P2) = -(thesis K, P2, P1)
+    iso::method::CameraIo cam = iso::method::CameraIo::of_model(iso::method::CameraModel::kAustralis, "cam0");
+    cam.io = {o.io[0], o.io[1], o.io[2], -o.io[3], -o.io[4], -o.io[5], -o.io[7], -o.io[6]};
+    cam.width_mm = o.width_mm;
+    cam.height_mm = o.height_mm;
+    o.camera = cam;
+  } else if (camera_model && *camera_model != "brown") {
     // the thesis camera's sensor and lens in the model's own terms (pixels)
     namespace m = iso::method;
     const m::CameraModel model = *m::camera_model_from_name(*camera_model);

@@ -5,7 +5,7 @@
 /// - `ImageBlock` (`image_block.hpp`): cameras of any model, images, points, measurements, GNSS/IMU
 ///   observations (control chosen per event), system calibration; frames and units documented there.
 /// - `CameraModel` (`camera_model.hpp`): the closed set of camera models a block camera may have
-///   (thesis Brown in mm; OpenCV, pinhole, Kannala-Brandt, BAL in px), each with its image-point
+///   (thesis Brown and Australis in mm; OpenCV, pinhole, Kannala-Brandt, BAL in px), each with its image-point
 ///   observation, parameter names and units; `ideal_ray_in_c` and `image_residual` make
 ///   intersection, resection and start values model-generic. One camera frame c for every model
 ///   (x right, y up, looking along -z); the computer-vision models' frame is c rotated 180 deg about x.

@@ -51,6 +51,11 @@ m::CameraIo camera_of(CameraModel model) {
     case CameraModel::kBal:
       set("f", 3313.0), set("k1", -0.07), set("k2", 0.05);
       break;
+    case CameraModel::kAustralis:  // the thesis lens in Fraser's terms: (K, P1, P2) = -(thesis K, P2, P1)
+      c.io = {15.8352, -0.0645, 0.0609, 2.62e-4, -1.42e-6, 0.0, -1.1e-5, 2.3e-5};
+      c.width_mm = 23.5;
+      c.height_mm = 15.6;
+      break;
   }
   return c;
 }
@@ -73,7 +78,7 @@ const m::ParameterEstimate* param(const m::OrientationResult& r, const std::stri
 
 TEST_CASE("camera models: each model's simulated block with absolute GNSS recovers a free lever-arm within 3 sigma") {
   for (CameraModel model : {CameraModel::kThesisBrown, CameraModel::kOpenCv, CameraModel::kPinhole,
-                            CameraModel::kKannalaBrandt, CameraModel::kBal}) {
+                            CameraModel::kKannalaBrandt, CameraModel::kBal, CameraModel::kAustralis}) {
     const auto& info = m::camera_model_info(model);
     INFO("model ", std::string(info.name));
     auto s = simulate(model);
@@ -81,7 +86,7 @@ TEST_CASE("camera models: each model's simulated block with absolute GNSS recove
     REQUIRE(s.block.measurements.size() > 500);
     // measurements are in the model's unit: inside the 4912 x 3264 px image, or the 23.5 mm sensor
     for (const auto& mm : s.truth.measurements) {
-      if (model == CameraModel::kThesisBrown) {
+      if (m::is_photogrammetric(model)) {
         REQUIRE(std::abs(mm.xy.x()) < 11.75);
       } else if (model == CameraModel::kBal) {
         REQUIRE(std::abs(mm.xy.x()) < 2456.0);

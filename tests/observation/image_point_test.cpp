@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "iso/camera/models.hpp"
@@ -56,6 +57,56 @@ TEST_CASE("image point: Brown analytic Jacobians (all blocks) equal central diff
   }
   // solve's contract sees the analytic path
   static_assert(iso::solve::kHasAnalyticJacobian<obs::ImagePointBrown>);
+}
+
+TEST_CASE("image point: Australis vanishes at the measurement of Fraser's correction, analytic Jacobians equal central differences") {
+  // independent truth: the measured point whose Australis correction (camera::distortion::Australis,
+  // ideal = measured + delta) is the ideal collinearity point x - x0 = -c N_x / N_z
+  const double x0[3] = {10.0, -20.0, 150.0}, w[3] = {0.02, -0.03, 0.8};
+  const double point[3] = {25.0, -10.0, 3.0};
+  const double io[8] = {15.8777, -0.1694, 0.1190, 2.72e-4, -1.47e-6, 3.46e-11, -3.22e-5, 3.02e-5};  // c x0 y0 K1 K2 K3 P1 P2
+  double R[9];
+  iso::lie::so3_exp(w, R);
+  const double d[3] = {point[0] - x0[0], point[1] - x0[1], point[2] - x0[2]};
+  double n[3];
+  for (int i = 0; i < 3; ++i) n[i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2];
+  REQUIRE(n[2] < 0);
+  const double ideal[2] = {-io[0] * n[0] / n[2], -io[0] * n[1] / n[2]};
+  double red[2] = {0, 0};
+  REQUIRE(iso::camera::distortion::Australis<>{}.project(ideal, io + 3, red).ok());
+  double back[2] = {0, 0};
+  REQUIRE(iso::camera::distortion::Australis<>::closed_form(red, io + 3, back).ok());
+  REQUIRE(std::abs(back[0] - ideal[0]) < 1e-12);
+  CHECK(std::hypot(red[0] - ideal[0], red[1] - ideal[1]) > 1e-4);  // the distortion matters here (0.56 um)
+  obs::ImagePointAustralis o;
+  o.measured_mm = {io[1] + red[0], io[2] + red[1]};
+  double r[2];
+  REQUIRE(o(x0, w, point, io, r));
+  CHECK(std::abs(r[0]) < 1e-11);
+  CHECK(std::abs(r[1]) < 1e-11);
+  // off the measurement: analytic = central differences for every block
+  o.measured_mm = {3.1, -4.2};
+  double J0[6], J1[6], J2[6], J3[16];
+  REQUIRE(o.evaluate(x0, w, point, io, r, J0, J1, J2, J3));
+  double rv[2] = {0, 0};
+  REQUIRE(o(x0, w, point, io, rv));
+  CHECK(r[0] == doctest::Approx(rv[0]).epsilon(1e-14));
+  CHECK(r[1] == doctest::Approx(rv[1]).epsilon(1e-14));
+  const double* blocks[4] = {x0, w, point, io};
+  const int sizes[4] = {3, 3, 3, 8};
+  double* J[4] = {J0, J1, J2, J3};
+  for (int b = 0; b < 4; ++b) {
+    std::vector<double> x(blocks[b], blocks[b] + sizes[b]);
+    auto f = [&](const double* xb, double* out) {
+      const double* p[4] = {x0, w, point, io};
+      p[b] = xb;
+      o(p[0], p[1], p[2], p[3], out);
+    };
+    auto num = iso::test::central_diff(f, x, 2, 1e-6);
+    INFO("block ", b);
+    CHECK(iso::test::max_rel_diff(J[b], num.data(), 2 * sizes[b]) < 1e-6);
+  }
+  static_assert(iso::solve::kHasAnalyticJacobian<obs::ImagePointAustralis>);
 }
 
 TEST_CASE("image point: generic model (pinhole) sees c rotated 180 deg about x: u = fx X/Z + cx in the CV frame") {

@@ -853,7 +853,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
           int k = -1;
           if (list[q].is_string()) {
             const std::string n = list[q].get<std::string>();
-            if (cam.model == method::CameraModel::kThesisBrown) {
+            if (method::is_photogrammetric(cam.model)) {
               k = brown_index(n);
             } else if (auto ki = cam.index_of(n); ki.ok()) {
               k = *ki;

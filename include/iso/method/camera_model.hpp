@@ -13,6 +13,11 @@
 /// | kPinhole         | pinhole                  | px         | fx fy cx cy                                  | ImagePoint<camera::PinholeCamera> |
 /// | kKannalaBrandt   | kannala_brandt           | px         | k1 k2 k3 k4 fx fy cx cy                      | ImagePoint<camera::KannalaBrandtCamera> |
 /// | kBal             | bal                      | px         | f k1 k2 (pixels from the image centre, y up) | ImagePoint<camera::BalCamera> |
+/// | kAustralis       | photogrammetric_australis| mm         | c_mm x0_mm y0_mm K1 K2 K3 P1 P2 (Fraser)     | ImagePointAustralis (fused) |
+///
+/// The two mm models (`is_photogrammetric`) share the parameter layout c x0 y0 K1 K2 K3 P1 P2 and
+/// units; Australis' coefficients are Fraser's (camera/distortion/australis.hpp: the same lens has
+/// Australis (K, P1, P2) = -(thesis K, P2, P1)), both correct the measurement.
 ///
 /// One frame convention for all of them (DESIGN §4): the EO is X0^m and R_c^m of the thesis camera
 /// frame c (x right, y up, looking along -z). The computer-vision models (opencv, pinhole,
@@ -29,6 +34,7 @@
 
 #include <Eigen/Core>
 
+#include "iso/camera/distortion/australis.hpp"
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/camera/models.hpp"
 #include "iso/core/status.hpp"
@@ -40,7 +46,13 @@
 namespace iso::method {
 
 /// The camera models of a block (see the file comment).
-enum class CameraModel { kThesisBrown, kOpenCv, kPinhole, kKannalaBrandt, kBal };
+enum class CameraModel { kThesisBrown, kOpenCv, kPinhole, kKannalaBrandt, kBal, kAustralis };
+
+/// The photogrammetric models in mm (thesis Brown, Australis): parameters c x0 y0 K1 K2 K3 P1 P2,
+/// the principal distance c_mm first, the principal point x0_mm y0_mm next.
+constexpr bool is_photogrammetric(CameraModel m) noexcept {
+  return m == CameraModel::kThesisBrown || m == CameraModel::kAustralis;
+}
 
 /// Unit of one camera parameter: what the reports print it in (never parsed from its name).
 enum class ParameterUnit { kNone, kMetre, kMillimetre, kPixel, kRadian, kSecond, kMetrePerSecond, kPerMm, kPerMm2, kPerMm4, kPerMm6 };
@@ -107,6 +119,17 @@ struct CameraModelTraits<CameraModel::kThesisBrown> {
     return o;
   }
 };
+template <>
+struct CameraModelTraits<CameraModel::kAustralis> {
+  static constexpr CameraModel kModel = CameraModel::kAustralis;
+  using Observation = observation::ImagePointAustralis;
+  static constexpr int kNumParams = Observation::kNumIo;
+  static Observation make(const Eigen::Vector2d& xy) {
+    Observation o;
+    o.measured_mm = {xy.x(), xy.y()};
+    return o;
+  }
+};
 template <CameraModel M, class Model>
 struct PixelModelTraits {
   static constexpr CameraModel kModel = M;
@@ -136,14 +159,15 @@ decltype(auto) visit_camera_model(CameraModel m, F&& f) {
     case CameraModel::kPinhole: return f(CameraModelTraits<CameraModel::kPinhole>{});
     case CameraModel::kKannalaBrandt: return f(CameraModelTraits<CameraModel::kKannalaBrandt>{});
     case CameraModel::kBal: return f(CameraModelTraits<CameraModel::kBal>{});
+    case CameraModel::kAustralis: return f(CameraModelTraits<CameraModel::kAustralis>{});
     case CameraModel::kThesisBrown: break;
   }
   return f(CameraModelTraits<CameraModel::kThesisBrown>{});
 }
 
 /// The models, in the order of `CameraModel`.
-inline const std::array<CameraModelInfo, 5>& camera_models() {
-  static const std::array<CameraModelInfo, 5> kInfos{
+inline const std::array<CameraModelInfo, 6>& camera_models() {
+  static const std::array<CameraModelInfo, 6> kInfos{
       CameraModelInfo{CameraModel::kThesisBrown, "photogrammetric_brown", "mm", 8, detail::kThesisBrownNames.data(),
                       detail::kThesisBrownUnits.data()},
       CameraModelInfo{CameraModel::kOpenCv, "opencv", "px", camera::OpenCvCamera::kNumParams,
@@ -154,6 +178,8 @@ inline const std::array<CameraModelInfo, 5>& camera_models() {
                       camera::KannalaBrandtCamera::kParamNames.data(), detail::kPixelUnits<camera::KannalaBrandtCamera>.data()},
       CameraModelInfo{CameraModel::kBal, "bal", "px", camera::BalCamera::kNumParams, camera::BalCamera::kParamNames.data(),
                       detail::kPixelUnits<camera::BalCamera>.data()},
+      CameraModelInfo{CameraModel::kAustralis, "photogrammetric_australis", "mm", 8, detail::kThesisBrownNames.data(),
+                      detail::kThesisBrownUnits.data()},
   };
   return kInfos;
 }
@@ -173,25 +199,28 @@ inline core::Result<CameraModel> camera_model_from_name(std::string_view name) {
 }
 
 /// The ray of an image measurement `xy` (model units) in the camera frame c (x right, y up, looking
-/// along -z), scaled to z = -1: q = (x/c, y/c, -1) for the thesis model (reduced, Brown-corrected,
-/// eq 2.6.3), the model's unprojection rotated into c for the others. `params` has the model's
+/// along -z), scaled to z = -1: q = (x/c, y/c, -1) for the mm models (reduced, Brown-corrected,
+/// eq 2.6.3; Australis-corrected for kAustralis), the model's unprojection rotated into c for the others. `params` has the model's
 /// parameter count. Errors: the model's domain (e.g. a fisheye ray at or beyond 90 degrees from the
 /// axis, which has no z = -1 form), a non-positive principal distance.
 inline core::Status ideal_ray_in_c(CameraModel model, const double* params, const Eigen::Vector2d& xy, Eigen::Vector3d* q) {
-  if (model == CameraModel::kThesisBrown) {
+  if (is_photogrammetric(model)) {
     const double c = params[0];
     if (!(c > 0)) return core::Status::invalid_argument("principal distance c_mm = " + core::to_text(c) + " must be > 0");
     const double red[2] = {xy.x() - params[1], xy.y() - params[2]};
-    double ideal[2];
-    if (core::Status s = camera::distortion::Brown<>::closed_form(red, params + 3, ideal); !s.ok()) return s;
+    double ideal[2] = {0.0, 0.0};
+    const core::Status s = model == CameraModel::kAustralis
+                               ? camera::distortion::Australis<>::closed_form(red, params + 3, ideal)
+                               : camera::distortion::Brown<>::closed_form(red, params + 3, ideal);
+    if (!s.ok()) return s;
     *q = Eigen::Vector3d(ideal[0] / c, ideal[1] / c, -1.0);
     return {};
   }
   Eigen::Vector3d ray;
   core::Status s = visit_camera_model(model, [&](auto traits) -> core::Status {
     using Obs = typename decltype(traits)::Observation;
-    if constexpr (std::is_same_v<Obs, observation::ImagePointBrown>) {
-      return core::Status::unsupported("ideal_ray_in_c: the thesis model has its own branch");
+    if constexpr (std::is_same_v<Obs, observation::ImagePointBrown> || std::is_same_v<Obs, observation::ImagePointAustralis>) {
+      return core::Status::unsupported("ideal_ray_in_c: the mm models have their own branch");
     } else {
       const Obs o{};
       if (core::Status st = o.model.unproject(xy.data(), params, ray.data()); !st.ok()) return st;
@@ -207,6 +236,39 @@ inline core::Status ideal_ray_in_c(CameraModel model, const double* params, cons
                                        core::to_text(ray.z()) + ")");
   *q = ray / -ray.z();
   return {};
+}
+
+/// The exact image measurement `xy` (model units) of a point `n_in_c` given in the camera frame c
+/// (x right, y up, looking along -z): the model's projection (with the computer-vision flip); for
+/// the mm models, which correct the measurement, the measured point whose correction is the ideal
+/// one, x0 + D^-1(-c N_xy / N_z) (the distortion's Newton inverse). Errors: a point on or behind the
+/// image plane (N_z >= 0 for the mm models), outside the model's domain.
+inline core::Status project_in_c(CameraModel model, const double* params, const Eigen::Vector3d& n_in_c,
+                                 Eigen::Vector2d* xy) {
+  if (is_photogrammetric(model)) {
+    if (!(n_in_c.z() < 0))
+      return core::Status::out_of_domain("point in c (" + core::to_text(n_in_c.x()) + ", " + core::to_text(n_in_c.y()) +
+                                         ", " + core::to_text(n_in_c.z()) + ") is not in front of the camera (z < 0)");
+    const double c = params[0];
+    const double ideal[2] = {-c * n_in_c.x() / n_in_c.z(), -c * n_in_c.y() / n_in_c.z()};
+    double red[2] = {0.0, 0.0};
+    const core::Status s = model == CameraModel::kAustralis ? camera::distortion::Australis<>{}.project(ideal, params + 3, red)
+                                                            : camera::distortion::Brown<>{}.project(ideal, params + 3, red);
+    if (!s.ok()) return s;
+    *xy = Eigen::Vector2d(params[1] + red[0], params[2] + red[1]);
+    return {};
+  }
+  return visit_camera_model(model, [&](auto traits) -> core::Status {
+    using Obs = typename decltype(traits)::Observation;
+    if constexpr (std::is_same_v<Obs, observation::ImagePointBrown> || std::is_same_v<Obs, observation::ImagePointAustralis>) {
+      return core::Status::unsupported("project_in_c: the mm models have their own branch");
+    } else {
+      const Obs o{};
+      const double f = Obs::kFlip ? -1.0 : 1.0;
+      const double n[3] = {n_in_c.x(), f * n_in_c.y(), f * n_in_c.z()};
+      return o.model.project(n, params, xy->data());
+    }
+  });
 }
 
 /// Unwhitened image residual (model units) of a measurement `xy` with the model's observation, and

@@ -456,7 +456,7 @@ core::Result<DelayCalibrationResult> calibrate_delay_impl(const ImageBlock& bloc
     bool pp = false;
     for (const auto& c : block.cameras) {  // x0 y0 (thesis) or cx cy (the last two of the pixel models)
       const std::size_t n = c.free.size();
-      if (c.model == CameraModel::kThesisBrown) pp = pp || c.free[1] || c.free[2];
+      if (is_photogrammetric(c.model)) pp = pp || c.free[1] || c.free[2];
       else if (c.model != CameraModel::kBal && n >= 2) pp = pp || c.free[n - 2] || c.free[n - 1];
     }
     if (pp) {

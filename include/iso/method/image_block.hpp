@@ -72,10 +72,10 @@ struct CameraIo {
     return core::Status::not_found("camera '" + id + "' (model " + std::string(info().name) + "): no parameter '" +
                                    std::string(name) + "' (valid: " + valid + ")");
   }
-  /// The principal point in the image unit: (x0, y0) mm of the thesis model, (cx, cy) px of the
+  /// The principal point in the image unit: (x0, y0) mm of the mm models (thesis, Australis), (cx, cy) px of the
   /// computer-vision models, (0, 0) for BAL (pixels from the image centre).
   Eigen::Vector2d principal_point() const {
-    if (model == CameraModel::kThesisBrown) return {io[1], io[2]};
+    if (is_photogrammetric(model)) return {io[1], io[2]};
     if (model == CameraModel::kBal || io.size() < 4) return Eigen::Vector2d::Zero();
     return {io[io.size() - 2], io[io.size() - 1]};
   }
@@ -201,13 +201,13 @@ struct ImageBlock {
         return bad(where + ": " + core::to_text(c.io.size()) + " parameter values, " + core::to_text(c.free.size()) +
                    " free flags and " + core::to_text(c.prior_sigma.size()) + " prior sigmas; the model has " +
                    core::to_text(n) + " parameters (use CameraIo::of_model)");
-      if (c.model == CameraModel::kThesisBrown && !(c.io[0] > 0))
+      if (is_photogrammetric(c.model) && !(c.io[0] > 0))
         return bad(where + ": principal distance c_mm = " + core::to_text(c.io[0]) + " must be > 0");
       for (std::size_t j = 0; j < n; ++j)
         if (!(c.prior_sigma[j] >= 0) || !std::isfinite(c.prior_sigma[j]) || !std::isfinite(c.io[j]))
           return bad(where + ": " + std::string(c.param_name(static_cast<int>(j))) + " value " + core::to_text(c.io[j]) +
                      " / prior sigma " + core::to_text(c.prior_sigma[j]) + " must be finite, the sigma >= 0");
-      if (c.model != CameraModel::kThesisBrown && c.model != CameraModel::kBal) {
+      if (!is_photogrammetric(c.model) && c.model != CameraModel::kBal) {
         // fx, fy of the computer-vision models: the last four parameters are fx fy cx cy
         const double fx = c.io[n - 4], fy = c.io[n - 3];
         if (!(fx > 0) || !(fy > 0))

@@ -92,7 +92,7 @@ core::Result<ResectionResult> resect_image(const ImageBlock& block, int image, c
   if (im.camera < 0 || im.camera >= static_cast<int>(block.cameras.size()))
     return core::Status::invalid_argument(where + ": camera index " + core::to_text(im.camera) + " out of range");
   const CameraIo& cam = block.cameras[static_cast<std::size_t>(im.camera)];
-  if (cam.model == CameraModel::kThesisBrown && !(cam.io[0] > 0))
+  if (is_photogrammetric(cam.model) && !(cam.io[0] > 0))
     return core::Status::invalid_argument(where + ": principal distance c_mm = " + core::to_text(cam.io[0]) + " must be > 0");
 
   std::vector<detail::ResectionObs> obs;

@@ -50,7 +50,8 @@ namespace iso::method {
 struct SelfCalibrationOptions {
   int camera = 0;                                  ///< index in block.cameras
   /// Indices into the camera's parameters (`CameraIo::param_name`). Empty base and steps: the
-  /// model's defaults (`default_self_calibration_groups`): thesis c x0 y0, then K1, K2, K3, P1+P2;
+  /// model's defaults (`default_self_calibration_groups`): thesis and Australis c x0 y0, then K1, K2,
+  /// K3, P1+P2;
   /// opencv fx fy cx cy, then k1, k2, p1+p2, k3; kannala_brandt fx fy cx cy, then k1 .. k4;
   /// pinhole fx fy cx cy; bal f, then k1, k2.
   std::vector<int> base;                           ///< free from the start
@@ -94,7 +95,8 @@ struct SelfCalibrationReport {
 inline std::pair<std::vector<int>, std::vector<std::vector<int>>> default_self_calibration_groups(CameraModel m) {
   const int n = camera_model_info(m).num_params;
   switch (m) {
-    case CameraModel::kThesisBrown: return {{0, 1, 2}, {{3}, {4}, {5}, {6, 7}}};
+    case CameraModel::kThesisBrown:
+    case CameraModel::kAustralis: return {{0, 1, 2}, {{3}, {4}, {5}, {6, 7}}};
     case CameraModel::kOpenCv: return {{n - 4, n - 3, n - 2, n - 1}, {{0}, {1}, {2, 3}, {4}}};
     case CameraModel::kKannalaBrandt: return {{n - 4, n - 3, n - 2, n - 1}, {{0}, {1}, {2}, {3}}};
     case CameraModel::kPinhole: return {{0, 1, 2, 3}, {}};

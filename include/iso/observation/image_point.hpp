@@ -7,6 +7,11 @@
 ///   eq 4.3.1 on the measured reduced coordinates, in mm (camera::CollinearityBrown, the hand-fused
 ///   fast kernel), with analytic Jacobians for all four blocks.
 ///   Residual (2, mm) v = x0 - c N_x/N_z + dx(x_m - x0, y_m - y0) - x_m (and y), N = R_c^m^T (X - X0).
+/// - `ImagePointAustralis`: the same functional model with the Australis/Fraser Brown correction
+///   (camera::distortion::Australis: ideal = measured + delta, P1 and P2 in Fraser's roles), io =
+///   (c, x0, y0, K1, K2, K3, P1, P2) in Australis' terms. The same lens has Australis
+///   (K, P1, P2) = -(thesis K, P2, P1), an exact linear map, so it evaluates the fused thesis kernel at
+///   the mapped io (and maps the io Jacobian columns back): the correction stays on the measurement.
 /// - `ImagePoint<Model>`: any camera model of module camera (a stage with kIn = 3, kOut = 2 that
 ///   declares its `kAxes`, e.g. camera::OpenCvCamera, KannalaBrandtCamera, PhotogrammetricBrown),
 ///   residual = Model.project(F N, params) - measured, in the model's output units (pixels for the
@@ -69,6 +74,63 @@ struct ImagePointBrown {
                                                         d_r_d_point, d_r_d_io)
                         .ok();
     if (d_r_d_w != nullptr) image_point_detail::times_right_jacobian(d_rot, w, d_r_d_w);
+    return ok;
+  }
+};
+
+/// The thesis observation of a camera calibrated in Australis' terms (see file comment).
+struct ImagePointAustralis {
+  static constexpr int kNumResiduals = 2;
+  static constexpr int kNumIo = 8;  ///< c, x0, y0, K1, K2, K3, P1, P2 (Australis sign and order)
+  using Blocks = std::tuple<core::Block<3>, core::RotationBlock, core::Block<3>, core::Block<kNumIo>>;
+
+  std::array<double, 2> measured_mm{};  ///< image coordinates in c' (mm, x right, y up)
+
+  /// Thesis io of an Australis io: (c, x0, y0, -K1, -K2, -K3, -P2, -P1).
+  template <class T>
+  static void to_thesis_io(const T* io, T* thesis) {
+    thesis[0] = io[0];
+    thesis[1] = io[1];
+    thesis[2] = io[2];
+    thesis[3] = -io[3];
+    thesis[4] = -io[4];
+    thesis[5] = -io[5];
+    thesis[6] = -io[7];
+    thesis[7] = -io[6];
+  }
+
+  template <class T>
+  bool operator()(const T* x0, const T* w, const T* point, const T* io, T* r) const {
+    T R[9];
+    lie::so3_exp(w, R);
+    T th[8];
+    to_thesis_io(io, th);
+    const T m[2] = {T(measured_mm[0]), T(measured_mm[1])};
+    return camera::CollinearityBrown::residual(R, x0, point, th, m, r).ok();
+  }
+
+  /// Jacobians as `ImagePointBrown::evaluate`; d/dio in Australis' parameters (2 x 8, row-major).
+  bool evaluate(const double* x0, const double* w, const double* point, const double* io, double* r,
+                double* d_r_d_x0, double* d_r_d_w, double* d_r_d_point, double* d_r_d_io) const {
+    double th[8];
+    to_thesis_io(io, th);
+    ImagePointBrown b;
+    b.measured_mm = measured_mm;
+    double jt[16];
+    const bool ok = b.evaluate(x0, w, point, th, r, d_r_d_x0, d_r_d_w, d_r_d_point, d_r_d_io != nullptr ? jt : nullptr);
+    if (d_r_d_io != nullptr)
+      for (int i = 0; i < 2; ++i) {  // d/dio_A = d/dth * dth/dio_A: a signed permutation
+        const double* t = jt + 8 * i;
+        double* a = d_r_d_io + 8 * i;
+        a[0] = t[0];
+        a[1] = t[1];
+        a[2] = t[2];
+        a[3] = -t[3];
+        a[4] = -t[4];
+        a[5] = -t[5];
+        a[6] = -t[7];
+        a[7] = -t[6];
+      }
     return ok;
   }
 };

@@ -61,7 +61,10 @@ struct ScenarioOptions {
   /// Another camera model instead of the thesis camera above (empty: the thesis camera `io`): any
   /// block camera (`method::CameraIo::of_model`, e.g. opencv with fx fy cx cy k1 k2 p1 p2 in px),
   /// measured in its image unit with sigma `image_sigma_px` (px models) and kept inside the image
-  /// (`CameraIo::width_px`, `height_px`, required for px models). The thesis camera frame c is the
+  /// (`CameraIo::width_px`, `height_px`, required for px models; `width_mm`, `height_mm` for the mm
+  /// models, e.g. photogrammetric_australis, whose sigma is `image_sigma_px * pixel_mm`). The
+  /// measurement of a measurement-correcting model is the exact inverse of its correction
+  /// (`method::project_in_c`). The thesis camera frame c is the
   /// same for every model (the image-point observation flips the computer-vision axes).
   std::optional<method::CameraIo> camera;
   // flight
@@ -198,7 +201,7 @@ inline Eigen::Vector2d format_over_focal(const ScenarioOptions& o) {
   if (o.camera) {
     const auto& cam = *o.camera;
     const std::size_t n = cam.io.size();
-    if (cam.model == method::CameraModel::kThesisBrown) {
+    if (method::is_photogrammetric(cam.model)) {
       fov_x = cam.width_mm / cam.io[0];
       fov_y = cam.height_mm / cam.io[0];
     } else if (cam.model == method::CameraModel::kBal) {
@@ -354,6 +357,9 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
     if (cam.info().pixels() && (cam.width_px <= 0 || cam.height_px <= 0))
       return core::Status::invalid_argument("scenario '" + o.name + "': camera model " + std::string(cam.info().name) +
                                             " needs its image size (CameraIo::width_px, height_px)");
+    if (!cam.info().pixels() && (!(cam.width_mm > 0) || !(cam.height_mm > 0)))
+      return core::Status::invalid_argument("scenario '" + o.name + "': camera model " + std::string(cam.info().name) +
+                                            " needs its sensor format (CameraIo::width_mm, height_mm)");
     method::ImageBlock probe;
     probe.cameras.push_back(cam);
     if (core::Status st = probe.validate(); !st.ok()) return st.with_context("scenario '" + o.name + "'");
@@ -642,11 +648,9 @@ inline core::Result<SimulatedBlock> simulate(const ScenarioOptions& o) {
       const std::size_t p = static_cast<std::size_t>(pi);
       const Eigen::Vector3d n = R.transpose() * (sim.truth.points[p].x_in_m - im.x0_in_m);
       if (n.z() >= 0) continue;
-      if (generic_camera) {  // the model's own projection (observation with measured = 0: r = prediction)
-        double xy[2];
-        if (!method::image_residual(cam.model, cam.io.data(), Eigen::Vector2d::Zero(), im.x0_in_m.data(),
-                                    im.w_m_from_c.data(), sim.truth.points[p].x_in_m.data(), xy, nullptr, nullptr, nullptr))
-          continue;
+      if (generic_camera) {  // the model's own projection (the measurement-correcting mm models: inverted)
+        Eigen::Vector2d xy;
+        if (!method::project_in_c(cam.model, cam.io.data(), n, &xy).ok()) continue;
         const bool inside = cam.info().pixels()
                                 ? (cam.model == method::CameraModel::kBal
                                        ? std::abs(xy[0]) < 0.5 * cam.width_px - 2 && std::abs(xy[1]) < 0.5 * cam.height_px - 2
