@@ -77,12 +77,146 @@ TEST_CASE("camera file: bad opencv cameras are errors naming the camera and the 
   CHECK(cam.status().message().find("parameter fx is required") != std::string::npos);
   CHECK(cam.status().message().find("camera 'd'") != std::string::npos);
   // a registry model the block cannot adjust is named with the ones it can
-  recs = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "photogrammetric_australis", "parameters": {"c": 15}}]})", "c.json");
+  recs = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "fov", "parameters": {"omega": 0.9, "fx": 15, "fy": 15}}]})", "c.json");
   REQUIRE(recs.ok());
   cam = io::to_camera_io((*recs)[0], "c.json");
   REQUIRE_FALSE(cam.ok());
   CHECK(cam.status().code() == iso::core::StatusCode::kUnsupported);
   CHECK(cam.status().message().find("kannala_brandt") != std::string::npos);
+  CHECK(cam.status().message().find("photogrammetric_australis") != std::string::npos);
+}
+
+TEST_CASE("camera file: a photogrammetric_australis camera is a block camera in mm with the thesis names") {
+  // the short names of the registry (c, x0, y0) and the block names (c_mm, ...) are both accepted
+  auto recs = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "photogrammetric_australis",
+      "parameters": {"c": 15.8352, "x0_mm": -0.0645, "y0": 0.0609, "K1": 2.62e-4, "K2": -1.42e-6, "P2": 2.3e-5},
+      "sensor": {"width_mm": 23.5, "height_mm": 15.6}, "free": ["c_mm", "K1"], "prior_sigma": {"x0": 0.01}}]})",
+                                "c.json");
+  REQUIRE_MESSAGE(recs.ok(), recs.status().to_string());
+  auto cam = io::to_camera_io((*recs)[0], "c.json");
+  REQUIRE_MESSAGE(cam.ok(), cam.status().to_string());
+  CHECK(cam->model == m::CameraModel::kAustralis);
+  CHECK(cam->image_unit() == "mm");
+  CHECK(cam->io == std::vector<double>{15.8352, -0.0645, 0.0609, 2.62e-4, -1.42e-6, 0.0, 0.0, 2.3e-5});
+  CHECK(cam->free == std::vector<bool>{true, false, false, true, false, false, false, false});
+  CHECK(cam->prior_sigma[1] == 0.01);
+  CHECK(cam->param_unit(3) == m::ParameterUnit::kPerMm2);
+  CHECK(cam->principal_point() == Eigen::Vector2d(-0.0645, 0.0609));
+  // written back under its model name with the block names, and read again identical
+  const auto rec = io::camera_record_from_io(*cam);
+  CHECK(rec.model == "photogrammetric_australis");
+  CHECK(rec.parameters[0].first == "c_mm");
+  auto again = io::parse_cameras(io::format_cameras({rec}), "again.json");
+  REQUIRE_MESSAGE(again.ok(), again.status().to_string());
+  auto cam2 = io::to_camera_io((*again)[0]);
+  REQUIRE(cam2.ok());
+  CHECK(cam2->model == m::CameraModel::kAustralis);
+  CHECK(cam2->io == cam->io);
+  CHECK(cam2->free == cam->free);
+  // the principal distance is required and positive, pixel names are not its names
+  recs = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "photogrammetric_australis", "parameters": {"x0": 0.1}}]})", "c.json");
+  REQUIRE(recs.ok());
+  cam = io::to_camera_io((*recs)[0], "c.json");
+  REQUIRE_FALSE(cam.ok());
+  CHECK(cam.status().message() == "c.json: camera 'a': parameter c_mm (principal distance) is required");
+  auto bad = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "photogrammetric_australis", "parameters": {"c_mm": -15}}]})", "c.json");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.status().message() == "c.json: field 'cameras[0].parameters.c_mm': must be > 0 (value '-15')");
+  bad = io::parse_cameras(R"({"cameras": [{"id": "a", "model": "photogrammetric_australis", "parameters": {"fx": 3313}}]})", "c.json");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.status().message() ==
+        "c.json: field 'cameras[0].parameters.fx': unknown parameter of model 'photogrammetric_australis' (valid: c_mm, "
+        "x0_mm, y0_mm, K1, K2, K3, P1, P2) (value 'fx')");
+}
+
+TEST_CASE("camera file: malformed opencv and kannala_brandt cameras are errors naming the file, the key and the value") {
+  auto parse_error = [](const char* text) {
+    auto r = io::parse_cameras(text, "cams.json");
+    REQUIRE_FALSE(r.ok());
+    return r.status().message();
+  };
+  const std::string kOpenCvNames = "k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4, fx, fy, cx, cy";
+  // an unknown name (the thesis' K1 on an opencv camera) lists the model's names
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": 3000, "K1": 0.1}}]})") ==
+        "cams.json: field 'cameras[0].parameters.K1': unknown parameter of model 'opencv' (valid: " + kOpenCvNames +
+            ") (value 'K1')");
+  CHECK(parse_error(R"({"cameras": [{"id": "f", "model": "kannala_brandt", "parameters": {"p1": 0.1}}]})") ==
+        "cams.json: field 'cameras[0].parameters.p1': unknown parameter of model 'kannala_brandt' (valid: k1, k2, k3, k4, "
+        "fx, fy, cx, cy) (value 'p1')");
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": 3000}, "free": ["fx", "K1"]}]})") ==
+        "cams.json: field 'cameras[0].free[1]': unknown parameter of model 'opencv' (valid: " + kOpenCvNames +
+            ") (value 'K1')");
+  CHECK(parse_error(R"({"cameras": [{"id": "f", "model": "kannala_brandt", "parameters": {"fx": 3000}, "prior_sigma": {"k5": 0.1}}]})") ==
+        "cams.json: field 'cameras[0].prior_sigma.k5': unknown parameter of model 'kannala_brandt' (valid: k1, k2, k3, "
+        "k4, fx, fy, cx, cy) (value 'k5')");
+  // wrong types
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": "3313"}}]})") ==
+        "cams.json: field 'cameras[0].parameters.fx': expected a number, got a string (value '3313')");
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": null}}]})") ==
+        "cams.json: field 'cameras[0].parameters.fx': expected a number, got null (value 'null')");
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": [3313, 3314]}]})") ==
+        "cams.json: field 'cameras[0].parameters': expected an object {name: value} (value '[3313,3314]')");
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": 3000}, "free": [12]}]})") ==
+        "cams.json: field 'cameras[0].free[0]': expected a parameter name (value '12')");
+  CHECK(parse_error(R"({"cameras": [{"id": "f", "model": "kannala_brandt", "parameters": {"fx": 3000}, "prior_sigma": {"k1": "x"}}]})") ==
+        "cams.json: field 'cameras[0].prior_sigma.k1': expected a number, got a string (value 'x')");
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": 7}]})") ==
+        "cams.json: field 'cameras[0].model': expected a string, got a number (value '7')");
+  // NaN is no JSON number: located by line and column; a number beyond a double names its literal
+  CHECK(parse_error("{\"cameras\": [{\"id\": \"d\", \"model\": \"opencv\",\n  \"parameters\": {\"fx\": NaN}}]}")
+            .find("cams.json:2:24: invalid JSON") == 0);
+  CHECK(parse_error("{\"cameras\": [{\"id\": \"d\", \"model\": \"opencv\",\n  \"parameters\": {\"fx\": 1e999}}]}") ==
+        "cams.json:2:24: invalid JSON: number out of the range of a double (value '1e999')");
+  // values out of their domain
+  CHECK(parse_error(R"({"cameras": [{"id": "d", "model": "opencv", "parameters": {"fx": -3313}}]})") ==
+        "cams.json: field 'cameras[0].parameters.fx': must be > 0 (value '-3313')");
+  CHECK(parse_error(R"({"cameras": [{"id": "f", "model": "kannala_brandt", "parameters": {"fy": 0}}]})") ==
+        "cams.json: field 'cameras[0].parameters.fy': must be > 0 (value '0')");
+  CHECK(parse_error(R"({"cameras": [{"id": "f", "model": "kannala_brandt", "parameters": {"fx": 1}, "prior_sigma": {"k1": -1}}]})") ==
+        "cams.json: field 'cameras[0].prior_sigma.k1': must be > 0 (value '-1')");
+  // a missing fx: the file, the camera, the model and the parameter
+  for (const char* model : {"opencv", "kannala_brandt"}) {
+    const std::string text = std::string(R"({"cameras": [{"id": "d", "model": ")") + model +
+                             R"(", "parameters": {"fy": 3000, "cx": 1, "cy": 2}}]})";
+    auto recs = io::parse_cameras(text, "cams.json");
+    REQUIRE(recs.ok());
+    auto cam = io::to_camera_io((*recs)[0], "cams.json");
+    REQUIRE_FALSE(cam.ok());
+    CHECK(cam.status().message() == "cams.json: camera 'd' (model " + std::string(model) + "): parameter fx is required");
+  }
+  // a record built in code (not parsed) with a bad focal length: named once, with the value
+  io::CameraRecord rec;
+  rec.id = "d";
+  rec.model = "opencv";
+  rec.parameters = {{"fx", -3.0}, {"fy", 3000.0}, {"cx", 1.0}, {"cy", 2.0}};
+  auto cam = io::to_camera_io(rec, "cams.json");
+  REQUIRE_FALSE(cam.ok());
+  CHECK(cam.status().message() == "cams.json: camera 'd' (model opencv): focal lengths fx = -3, fy = 3000 px must be > 0");
+}
+
+TEST_CASE("EO table: bad position_control / attitude_control values name the file, the line, the column and the value") {
+  auto eo_error = [](const char* text) {
+    auto r = io::parse_exterior_orientations(text, "eo.txt", iso::core::AngleUnit::kDeg);
+    REQUIRE_FALSE(r.ok());
+    return r.status().message();
+  };
+  CHECK(eo_error("# image time X Y Z attitude_control\na 0 1 2 3 ABSOLUTE\n") ==
+        "eo.txt:2:11: field 'attitude_control': expected config, absolute, relative or none (value 'ABSOLUTE')");
+  CHECK(eo_error("# image time X Y Z position_control attitude_control\na 0 1 2 3 absolute 1\n") ==
+        "eo.txt:2:20: field 'attitude_control': expected config, absolute, relative or none (value '1')");
+  CHECK(eo_error("# image time X Y Z position_control\na 0 1 2 3 relative\nb 1 1 2 3 nan\n") ==
+        "eo.txt:3:11: field 'position_control': expected config, absolute, relative or none (value 'nan')");
+  CHECK(eo_error("# image time X Y Z position_control attitude_control\na 0 1 2 3 none absolute\nb 1 1 2 3 -1 none\n") ==
+        "eo.txt:3:11: field 'position_control': expected config, absolute, relative or none (value '-1')");
+  // the good values are read
+  auto ok = io::parse_exterior_orientations("# image time X Y Z position_control attitude_control\na 0 1 2 3 none absolute\n"
+                                            "b 1 1 2 3 relative config\n", "eo.txt", iso::core::AngleUnit::kDeg);
+  REQUIRE_MESSAGE(ok.ok(), ok.status().to_string());
+  REQUIRE(ok->size() == 2);
+  CHECK((*ok)[0].position_control == m::EventControl::kNone);
+  CHECK((*ok)[0].attitude_control == m::EventControl::kAbsolute);
+  CHECK((*ok)[1].position_control == m::EventControl::kRelative);
+  CHECK((*ok)[1].attitude_control == m::EventControl::kFromConfig);
 }
 
 TEST_CASE("project: an opencv block in px writes, loads back identical and adjusts") {

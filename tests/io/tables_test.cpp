@@ -243,7 +243,7 @@ TEST_CASE("tables: camera file errors name the key path") {
         "of photogrammetric_brown (value 'browm')");
   CHECK(msg(R"({"cameras": [{"id": "a", "model": "brown", "parameters": {"c_mm": 35, "k1": 0}}]})") ==
         "cameras.json: field 'cameras[0].parameters.k1': unknown parameter of model 'brown' (valid: c_mm, x0_mm, y0_mm, "
-        "K1, K2, K3, P1, P2) (value '')");
+        "K1, K2, K3, P1, P2) (value 'k1')");
   CHECK(msg(R"({"cameras": [{"id": "a", "model": "brown", "parameters": {"c_mm": "35"}}]})") ==
         "cameras.json: field 'cameras[0].parameters.c_mm': expected a number, got a string (value '35')");
   CHECK(msg(R"({"cameras": [{"id": "a", "model": "brown", "sensor": {"width_px": 100, "width_mm": 1.0, "pixel_size_mm": 0.02}}]})") ==

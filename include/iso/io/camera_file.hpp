@@ -18,7 +18,8 @@
 /// registry); `to_camera_io` makes the block camera (`method::CameraIo`) of the models a block can
 /// adjust: "brown" / "photogrammetric_brown" (c_mm, x0_mm, y0_mm [mm], K1 [mm^-2], K2 [mm^-4],
 /// K3 [mm^-6], P1, P2 [mm^-1]; the short names c, x0, y0 are accepted too; absent parameters are
-/// 0, c_mm is required), "photogrammetric_pinhole", and in pixels "opencv", "pinhole",
+/// 0, c_mm is required), "photogrammetric_australis" (the same names, Fraser's K1..P2),
+/// "photogrammetric_pinhole", and in pixels "opencv", "pinhole",
 /// "kannala_brandt", "bal" (the model's parameter names); it names the models it cannot use. Sensor keys: width_mm, height_mm, width_px, height_px,
 /// pixel_size_mm (square) or pixel_width_mm / pixel_height_mm; the pixel size is derived from
 /// width_mm / width_px when not given, and contradictions (> 1e-6 relative) are errors.
@@ -60,6 +61,9 @@ struct CameraRecord {
 namespace detail {
 template <class Lazy = void>
 bool is_brown(const std::string& m) { return m == "brown" || m == "photogrammetric_brown"; }
+/// The mm models with the thesis parameter layout c x0 y0 K1 K2 K3 P1 P2 (names c_mm or c, ...).
+template <class Lazy = void>
+bool has_brown_names(const std::string& m) { return is_brown(m) || m == "photogrammetric_australis"; }
 /// Index in CameraIo::kNames of a Brown parameter name (c_mm or c, ...), -1 if unknown.
 template <class Lazy = void>
 int brown_index(const std::string& n) {
@@ -80,9 +84,10 @@ std::string brown_names() {
 template <class Lazy = void>
 core::Status check_param_name(const JsonReader& jr, const std::string& model, const std::string& name,
                                      const std::string& path) {
-  if (is_brown(model)) {
+  const Json shown(name);  // the offending value is the name itself
+  if (has_brown_names(model)) {
     if (brown_index(name) >= 0) return {};
-    return jr.error(path, nullptr, "unknown parameter of model '" + model + "' (valid: " + brown_names() + ")",
+    return jr.error(path, &shown, "unknown parameter of model '" + model + "' (valid: " + brown_names() + ")",
                     core::StatusCode::kNotFound);
   }
   auto info = camera::find_model(model);
@@ -92,8 +97,15 @@ core::Status check_param_name(const JsonReader& jr, const std::string& model, co
     if ((*info)->param_names[k] == name) return {};
     valid += (valid.empty() ? "" : ", ") + std::string((*info)->param_names[k]);
   }
-  return jr.error(path, nullptr, "unknown parameter of model '" + model + "' (valid: " + valid + ")",
+  return jr.error(path, &shown, "unknown parameter of model '" + model + "' (valid: " + valid + ")",
                   core::StatusCode::kNotFound);
+}
+/// The parameters that must be > 0: principal distance and focal lengths of the models.
+template <class Lazy = void>
+bool must_be_positive(const std::string& model, const std::string& name) {
+  if (has_brown_names(model) || model == "photogrammetric_pinhole") return name == "c_mm" || name == "c";
+  if (model == "bal") return name == "f";
+  return name == "fx" || name == "fy";
 }
 }  // namespace detail
 
@@ -139,7 +151,9 @@ core::Result<std::vector<CameraRecord>> cameras_from_json(const detail::Json& j,
           const std::string kp = detail::join(pp, it.key());
           if (auto s = detail::check_param_name(jr, rec.model, it.key(), kp); !s.ok()) return s;
           double v = 0.0;
-          if (auto s = jr.number(ps, pp, it.key().c_str(), &v); !s.ok()) return s;
+          const auto domain = detail::must_be_positive(rec.model, it.key()) ? detail::JsonReader::Domain::kPositive
+                                                                            : detail::JsonReader::Domain::kAny;
+          if (auto s = jr.number(ps, pp, it.key().c_str(), &v, domain); !s.ok()) return s;
           rec.parameters.emplace_back(it.key(), v);
         }
       }
@@ -231,7 +245,9 @@ core::Result<std::vector<CameraRecord>> read_cameras(const std::filesystem::path
 /// The block camera of a record (`method::CameraIo`, any model of `method/camera_model.hpp`):
 /// - "brown" / "photogrammetric_brown": the thesis model, c_mm x0_mm y0_mm [mm], K1 [mm^-2],
 ///   K2 [mm^-4], K3 [mm^-6], P1, P2 [mm^-1] (short names c, x0, y0 accepted; absent ones 0; c_mm
-///   required and > 0); "photogrammetric_pinhole" (c, x0, y0) is the thesis model without distortion;
+///   required and > 0); "photogrammetric_australis": the same names and units, Fraser's coefficients
+///   (`method::CameraModel::kAustralis`); "photogrammetric_pinhole" (c, x0, y0) is the thesis model
+///   without distortion;
 /// - "opencv", "pinhole", "kannala_brandt": pixels, the model's names (fx fy cx cy required, fx, fy
 ///   > 0; distortion coefficients absent = 0); "bal": f (required, > 0), k1, k2;
 ///   the image size comes from sensor.width_px / height_px when given;
@@ -241,10 +257,11 @@ core::Result<std::vector<CameraRecord>> read_cameras(const std::filesystem::path
 template <class Lazy = void>
 core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const std::string& where = "") {
   const std::string w = (where.empty() ? std::string() : where + ": ") + "camera '" + r.id + "'";
-  const bool thesis = detail::is_brown(r.model) || r.model == "photogrammetric_pinhole";
+  const bool thesis = detail::has_brown_names(r.model) || r.model == "photogrammetric_pinhole";
   if (thesis) {
     method::CameraIo io;
     io.id = r.id;
+    if (r.model == "photogrammetric_australis") io.model = method::CameraModel::kAustralis;
     bool has_c = false;
     for (const auto& [n, v] : r.parameters) {
       const int k = detail::brown_index(n);
@@ -295,7 +312,13 @@ core::Result<method::CameraIo> to_camera_io(const CameraRecord& r, const std::st
   io.height_px = r.sensor.height_px;
   method::ImageBlock probe;
   probe.cameras.push_back(io);
-  if (core::Status s = probe.validate(); !s.ok()) return core::Status::invalid_argument(w + ": " + s.message());
+  if (core::Status s = probe.validate(); !s.ok()) {
+    // validate() names "camera 0 '<id>' (model <name>)": w names the camera already
+    std::string msg = s.message();
+    const std::string named = "camera 0 '" + r.id + "' (model " + std::string(io.info().name) + "): ";
+    if (msg.compare(0, named.size(), named) == 0) msg = msg.substr(named.size());
+    return core::Status::invalid_argument(w + " (model " + r.model + "): " + msg);
+  }
   return io;
 }
 

@@ -51,6 +51,34 @@ core::Result<Json> parse_json(const std::string& text, const std::string& source
       }
     }
     return core::input_error(source, line, col, "", "", "invalid JSON: " + what).to_status();
+  } catch (const nlohmann::json::out_of_range& e) {
+    // a number that does not fit a double (e.g. 1e999): the exception names the literal, not its
+    // place; locate its first occurrence as a token of the text
+    const std::string what = e.what();
+    const auto q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
+    std::string token;
+    if (q1 != std::string::npos) token = what.substr(q0 + 1, q1 - q0 - 1);
+    int line = 0, col = 0;
+    if (!token.empty()) {
+      auto is_num = [](char ch) { return (ch >= '0' && ch <= '9') || ch == '.' || ch == 'e' || ch == 'E' || ch == '+' || ch == '-'; };
+      for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
+        const bool starts = at == 0 || !is_num(text[at - 1]);
+        const bool ends = at + token.size() >= text.size() || !is_num(text[at + token.size()]);
+        if (!starts || !ends) continue;
+        line = 1;
+        col = 1;
+        for (std::size_t k = 0; k < at; ++k) {
+          if (text[k] == '\n') {
+            ++line;
+            col = 1;
+          } else {
+            ++col;
+          }
+        }
+        break;
+      }
+    }
+    return core::input_error(source, line, col, "", token, "invalid JSON: number out of the range of a double").to_status();
   } catch (const std::exception& e) {
     return core::input_error(source, 0, 0, "", "", std::string("invalid JSON: ") + e.what()).to_status();
   }
