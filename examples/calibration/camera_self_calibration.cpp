@@ -85,12 +85,14 @@ int main() {
     return 2;
   }
   for (const auto& s : rep->steps) {
-    std::printf("+ %-8s RMS x/y %.2f/%.2f um  %s\n", s.added.c_str(), 1e3 * s.rms_x_mm, 1e3 * s.rms_y_mm,
-                s.reason.c_str());
-    std::printf("    radial bins [mm]: ");
+    // residuals in the camera's image unit (s.unit): mm shown in micrometres, px as they are
+    const bool mm = s.unit == "mm";
+    const double f = mm ? 1e3 : 1.0;
+    const char* u = mm ? "um" : "px";
+    std::printf("+ %-8s RMS x/y %.2f/%.2f %s  %s\n", s.added.c_str(), f * s.rms_x, f * s.rms_y, u, s.reason.c_str());
+    std::printf("    radial bins [%s]: ", s.unit.c_str());
     for (const auto& bin : s.radial)
-      std::printf("%.0f-%.0f: %.1f um (radial %+.1f)  ", bin.r_min_mm, bin.r_max_mm, 1e3 * bin.rms_mm,
-                  1e3 * bin.mean_radial_mm);
+      std::printf("%.0f-%.0f: %.1f %s (radial %+.1f)  ", bin.r_min, bin.r_max, f * bin.rms, u, f * bin.mean_radial);
     std::printf("\n");
   }
   std::printf("%-6s %12s %12s %10s\n", "", "true", "estimated", "sigma");

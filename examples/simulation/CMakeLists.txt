@@ -20,6 +20,12 @@ if(ISO_BUILD_TESTS)
             -DCAMERA=opencv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cr1_opencv
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_camera.cmake)
   set_tests_properties("example: iso_adjust runs an iso_simulate cr1 project with an OpenCV camera in px" PROPERTIES TIMEOUT 300)
+  # The thesis camera in Australis' terms (camera file "model": "photogrammetric_australis", mm).
+  add_test(NAME "example: iso_adjust runs an iso_simulate cr1 project with an Australis camera in mm"
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:iso_simulate> -DADJUST=$<TARGET_FILE:iso_adjust>
+            -DCAMERA=photogrammetric_australis -DUNIT=mm -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cr1_australis
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_camera.cmake)
+  set_tests_properties("example: iso_adjust runs an iso_simulate cr1 project with an Australis camera in mm" PROPERTIES TIMEOUT 300)
 
   # Each bad argument: exit code 1 and the message, both checked by cmake/expect_exit.cmake.
   function(iso_simulate_bad name regex)

@@ -1,7 +1,10 @@
-# CTest driver: iso_simulate writes a cr1 project whose camera is CAMERA (a pixel model), iso_adjust
-# adjusts it and writes its JSON report; the image-point group must be in px with a normalised RMS
-# near 1, sigma0 in [0.85, 1.15] and the check-point RMS below 5 cm on every axis.
-# Variables: SIMULATE, ADJUST (programs), CAMERA, OUT (work folder).
+# CTest driver: iso_simulate writes a cr1 project whose camera is CAMERA, iso_adjust adjusts it and
+# writes its JSON report; the image-point group and image_residuals must be in UNIT (default px) with
+# a normalised RMS near 1, sigma0 in [0.85, 1.15] and the check-point RMS below 5 cm on every axis.
+# Variables: SIMULATE, ADJUST (programs), CAMERA, OUT (work folder), UNIT (px or mm).
+if(NOT DEFINED UNIT)
+  set(UNIT px)
+endif()
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${SIMULATE}" --scenario cr1 --out "${OUT}/project" --camera "${CAMERA}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se)
@@ -35,8 +38,12 @@ if(NOT found)
   message(FATAL_ERROR "no image_point group in the report")
 endif()
 message(STATUS "camera ${CAMERA}: sigma0 ${sigma0}, image points in ${unit}, normalised RMS ${rmsn}")
-if(NOT unit STREQUAL "px")
-  message(FATAL_ERROR "image residuals in '${unit}', expected px")
+if(NOT unit STREQUAL "${UNIT}")
+  message(FATAL_ERROR "image residuals in '${unit}', expected ${UNIT}")
+endif()
+string(JSON iunit GET "${json}" image_residuals unit)
+if(NOT iunit STREQUAL "${UNIT}")
+  message(FATAL_ERROR "image_residuals.unit is '${iunit}', expected ${UNIT}")
 endif()
 if(sigma0 LESS 0.85 OR sigma0 GREATER 1.15 OR rmsn LESS 0.8 OR rmsn GREATER 1.2)
   message(FATAL_ERROR "sigma0 ${sigma0} / normalised image RMS ${rmsn} not near 1")

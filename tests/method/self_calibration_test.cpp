@@ -14,7 +14,9 @@
 #include "iso/camera/distortion/brown.hpp"
 #include "iso/lie/so3.hpp"
 #include "iso/method/calibration_comparison.hpp"
+#include "iso/camera/models.hpp"
 #include "iso/method/self_calibration.hpp"
+#include "iso/simulation/block_simulator.hpp"
 #include "tests/support/orient.hpp"
 
 // This file's own namespace: the tests are compiled in unity batches (tests/CMakeLists.txt).
@@ -114,7 +116,7 @@ TEST_CASE("self-calibration: step report drops K3 (zero in the simulation) and k
   auto rep = m::self_calibrate_stepwise(block, cfg, m::SelfCalibrationOptions{}, orient_fn());
   REQUIRE(rep.ok());
   REQUIRE(rep->steps.size() == 5);
-  for (const auto& s : rep->steps) MESSAGE(s.added, ": ", s.reason, " (RMS ", 1e3 * s.rms_mm, " um)");
+  for (const auto& s : rep->steps) MESSAGE(s.added, ": ", s.reason, " (RMS ", 1e3 * s.rms, " um)");
   CHECK(rep->steps[1].added == "K1");
   CHECK(rep->steps[1].kept);
   CHECK(rep->steps[2].kept);  // K2
@@ -129,7 +131,8 @@ TEST_CASE("self-calibration: step report drops K3 (zero in the simulation) and k
   CHECK(rep->camera.io[5] == 0.0);  // dropped K3 stays at its start value
   // final model: residual RMS at the simulated noise (1.43 um per component), IO within 3 sigma
   const auto& last = rep->steps[4];
-  CHECK(last.rms_x_mm == doctest::Approx(0.3 * 4.78e-3).epsilon(0.15));
+  CHECK(last.unit == "mm");
+  CHECK(last.rms_x == doctest::Approx(0.3 * 4.78e-3).epsilon(0.15));
   for (int i : rep->kept) {
     const auto& e = last.io[static_cast<std::size_t>(i)];
     INFO(e.name, " = ", e.value, " +- ", e.sigma, " truth ", kTrueIo[static_cast<std::size_t>(i)]);
@@ -138,13 +141,98 @@ TEST_CASE("self-calibration: step report drops K3 (zero in the simulation) and k
   }
   // radial residual trend: large with c x0 y0 only, gone in the final model
   double base_trend = 0, final_trend = 0;
-  for (const auto& bin : rep->steps[0].radial) base_trend = std::max(base_trend, std::abs(bin.mean_radial_mm));
-  for (const auto& bin : last.radial) final_trend = std::max(final_trend, std::abs(bin.mean_radial_mm));
+  for (const auto& bin : rep->steps[0].radial) base_trend = std::max(base_trend, std::abs(bin.mean_radial));
+  for (const auto& bin : last.radial) final_trend = std::max(final_trend, std::abs(bin.mean_radial));
   CHECK(base_trend > 0.01);
   CHECK(final_trend < 1e-3);
   int counted = 0;
   for (const auto& bin : last.radial) counted += bin.count;
   CHECK(counted == static_cast<int>(block.measurements.size()));
+}
+
+TEST_CASE("self-calibration: an OpenCV camera (px) keeps k1, k2 and drops the zero p1+p2 and k3") {
+  // aerial block (cr1) measured in px with an OpenCV lens whose truth has k1, k2 and no tangential
+  // distortion; the stepwise procedure takes the model's default groups: base fx fy cx cy, then
+  // k1, k2, p1+p2, k3
+  auto o = *iso::simulation::preset("cr1");
+  o.seed = 7;
+  m::CameraIo truth = m::CameraIo::of_model(m::CameraModel::kOpenCv, "drone");
+  truth.width_px = 4912;
+  truth.height_px = 3264;
+  auto set = [](m::CameraIo& c, const char* n, double v) { c.io[static_cast<std::size_t>(*c.index_of(n))] = v; };
+  auto get = [](const m::CameraIo& c, const char* n) { return c.io[static_cast<std::size_t>(*c.index_of(n))]; };
+  set(truth, "fx", 3313.0), set(truth, "fy", 3314.2), set(truth, "cx", 2469.5), set(truth, "cy", 1619.4);
+  set(truth, "k1", -0.072), set(truth, "k2", 0.081);
+  o.camera = truth;
+  auto s = iso::simulation::simulate(o);
+  REQUIRE_MESSAGE(s.ok(), s.status().to_string());
+  m::ImageBlock block = s->block;
+  block.system.lever_arm_in_c = s->truth.system.lever_arm_in_c;
+  m::CameraIo& cam = block.cameras[0];
+  set(cam, "k1", 0.0), set(cam, "k2", 0.0);  // start: a calibration sheet without distortion
+  set(cam, "fx", 3300.0), set(cam, "fy", 3300.0), set(cam, "cx", 2455.5), set(cam, "cy", 1631.5);
+  m::OrientationConfig cfg = m::OrientationConfig::iso_full_aerial_control();
+  cfg.redundancy_numbers = false;
+  auto rep = m::self_calibrate_stepwise(block, cfg, m::SelfCalibrationOptions{}, orient_fn());
+  REQUIRE_MESSAGE(rep.ok(), rep.status().to_string());
+  REQUIRE(rep->steps.size() == 5);
+  for (const auto& st : rep->steps) MESSAGE(st.added, ": ", st.reason, " (RMS ", st.rms, " ", st.unit, ")");
+  CHECK(rep->steps[0].added == "fx+fy+cx+cy");
+  CHECK(rep->steps[1].added == "k1");
+  CHECK(rep->steps[1].kept);
+  CHECK(rep->steps[2].added == "k2");
+  CHECK(rep->steps[2].kept);
+  CHECK(rep->steps[3].added == "p1+p2");
+  CHECK_FALSE(rep->steps[3].kept);
+  CHECK(rep->steps[4].added == "k3");
+  CHECK_FALSE(rep->steps[4].kept);
+  CHECK(rep->kept == std::vector<int>{12, 13, 14, 15, 0, 1});
+  // dropped groups are fixed at their start values
+  for (const char* n : {"p1", "p2", "k3"}) {
+    const int k = *cam.index_of(n);
+    CHECK_FALSE(rep->camera.free[static_cast<std::size_t>(k)]);
+    CHECK(rep->camera.io[static_cast<std::size_t>(k)] == 0.0);
+  }
+  // kept values within 3 sigma of the truth (the kept step's estimates = the final adjustment)
+  const auto& kept_step = rep->steps[2];
+  for (int i : rep->kept) {
+    const auto& e = kept_step.io[static_cast<std::size_t>(i)];
+    const double t = truth.io[static_cast<std::size_t>(i)];
+    INFO(e.name, " = ", e.value, " +- ", e.sigma, " truth ", t);
+    REQUIRE(e.sigma > 0);
+    CHECK(std::abs(e.value - t) < 3.0 * e.sigma);
+    CHECK(rep->camera.io[static_cast<std::size_t>(i)] == doctest::Approx(e.value).epsilon(1e-12));
+  }
+  CHECK(std::abs(get(rep->camera, "k1") - get(truth, "k1")) < 0.01);
+  // the step statistics are in px: equal to the residual RMS of the final adjustment computed here
+  // with the OpenCV projection of the adjusted EO, points and IO (c rotated 180 deg about x)
+  for (const auto& st : rep->steps) CHECK(st.unit == "px");
+  const m::ImageBlock& adj = rep->result.adjusted;
+  const iso::camera::OpenCvCamera model{};
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < adj.measurements.size(); ++k) {
+    if (!rep->result.image_residuals[k].allFinite()) continue;  // not in the adjustment (check points)
+    const auto& mm = adj.measurements[k];
+    const auto& im = adj.images[static_cast<std::size_t>(mm.image)];
+    const Eigen::Matrix3d R = iso::lie::rotation_from_angle_axis<double>(im.w_m_from_c);
+    const Eigen::Vector3d nc = R.transpose() * (adj.points[static_cast<std::size_t>(mm.point)].x_in_m - im.x0_in_m);
+    const double ncv[3] = {nc.x(), -nc.y(), -nc.z()};
+    double uv[2];
+    REQUIRE(model.project(ncv, rep->camera.io.data(), uv).ok());
+    sx += (uv[0] - mm.xy.x()) * (uv[0] - mm.xy.x());
+    sy += (uv[1] - mm.xy.y()) * (uv[1] - mm.xy.y());
+    ++n;
+  }
+  REQUIRE(n > 500);
+  CHECK(kept_step.rms_x == doctest::Approx(std::sqrt(sx / n)).epsilon(1e-6));
+  CHECK(kept_step.rms_y == doctest::Approx(std::sqrt(sy / n)).epsilon(1e-6));
+  CHECK(kept_step.rms == doctest::Approx(std::sqrt((sx + sy) / n)).epsilon(1e-6));
+  CHECK(kept_step.rms_x == doctest::Approx(o.image_sigma_px).epsilon(0.15));  // at the simulated noise (px)
+  // the radial bins are in px too: up to the largest distance from (cx, cy), inside the image diagonal
+  CHECK(kept_step.radial.back().r_max > 1000.0);
+  CHECK(kept_step.radial.back().r_max < 0.5 * std::hypot(4912.0, 3264.0) + 50.0);
+  CHECK(std::abs(rep->steps[0].radial.back().mean_radial) > 3.0 * std::abs(kept_step.radial.back().mean_radial));
 }
 
 TEST_CASE("self-calibration: bad step indices and camera index are errors") {

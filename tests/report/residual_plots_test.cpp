@@ -148,4 +148,45 @@ TEST_CASE("residual plots: radial plot and the standard set written to a directo
   std::filesystem::remove_all(dir);
   CHECK_FALSE(rep::write_residual_plots(r, "/nonexistent-dir-of-iso-tests").ok());
 }
+TEST_CASE("residual plots: the radial plot is in the cameras' unit and never mixes mm and px") {
+  auto r = iso::test::hand_result();
+  auto mm = rep::radial_residual_plot(r);
+  REQUIRE(mm.ok());
+  CHECK(mm->find("radial distance [mm]") != std::string::npos);
+  CHECK(mm->find("residual [µm]") != std::string::npos);
+  // image 2 by a px camera: the default selection mixes units and is refused, a unit selects
+  iso::method::CameraIo px = iso::method::CameraIo::of_model(iso::method::CameraModel::kPinhole, "px");
+  px.io = {1000.0, 1000.0, 0.0, 0.0};
+  r.adjusted.cameras.push_back(px);
+  r.adjusted.images[2].camera = 1;
+  auto mixed = rep::radial_residual_plot(r);
+  REQUIRE_FALSE(mixed.ok());
+  CHECK(mixed.status().message().find("mix image units (mm and px)") != std::string::npos);
+  rep::RadialPlotOptions o;
+  o.unit = "px";
+  auto p = rep::radial_residual_plot(r, o);
+  REQUIRE_MESSAGE(p.ok(), p.status().message());
+  const auto x = iso::test::check_xml(*p);
+  REQUIRE_MESSAGE(x.ok, x.error);
+  CHECK(x.in_group("radial", "circle").size() == 1);  // measurement 3 only
+  CHECK(p->find("radial distance [px]") != std::string::npos);
+  CHECK(p->find("residual [px]") != std::string::npos);
+  o.unit = "mm";
+  p = rep::radial_residual_plot(r, o);
+  REQUIRE(p.ok());
+  CHECK(iso::test::check_xml(*p).in_group("radial", "circle").size() == 2);
+  o.camera = 1;  // the px camera asked for with unit mm: nothing to plot
+  CHECK_FALSE(rep::radial_residual_plot(r, o).ok());
+  o.unit = "inch";
+  CHECK(rep::radial_residual_plot(r, o).status().message().find("'inch' is not an image unit") != std::string::npos);
+  // the standard set writes one radial plot per unit
+  const auto dir = std::filesystem::temp_directory_path() / "iso_report_plots_mixed_test";
+  std::filesystem::create_directories(dir);
+  auto w = rep::write_residual_plots(r, dir.string());
+  REQUIRE_MESSAGE(w.ok(), w.status().message());
+  CHECK(std::filesystem::exists(dir / "radial_residuals_mm.svg"));
+  CHECK(std::filesystem::exists(dir / "radial_residuals_px.svg"));
+  CHECK_FALSE(std::filesystem::exists(dir / "radial_residuals.svg"));
+  std::filesystem::remove_all(dir);
+}
 }  // namespace iso_tests_report_residual_plots_test

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "iso/camera/models.hpp"
+#include "iso/lie/so3.hpp"
 #include "iso/method/orientation.hpp"
 #include "iso/report.hpp"
 #include "iso/simulation/block_simulator.hpp"
@@ -120,5 +122,92 @@ TEST_CASE("simulated block: every report of a real adjustment is consistent and 
     CHECK(tie.mean_sigma_m.z() > tie.mean_sigma_m.x());  // nadir block: height is the weakest
     CHECK(tie.max_sigma_m.z() >= tie.mean_sigma_m.z());
   }
+}
+TEST_CASE("simulated block: the reports of an OpenCV (px) block say px and give the residual RMS computed here") {
+  auto o = *sim::preset("cr1");
+  o.seed = 4;
+  m::CameraIo cam = m::CameraIo::of_model(m::CameraModel::kOpenCv, "drone");
+  cam.width_px = 4912;
+  cam.height_px = 3264;
+  cam.io[12] = 3313.0, cam.io[13] = 3314.2, cam.io[14] = 2469.5, cam.io[15] = 1619.4;  // fx fy cx cy
+  cam.io[0] = -0.072, cam.io[1] = 0.081;                                                // k1 k2
+  o.camera = cam;
+  auto s = sim::simulate(o);
+  REQUIRE_MESSAGE(s.ok(), s.status().to_string());
+  s->block.system.lever_arm_in_c = s->truth.system.lever_arm_in_c;
+  auto r = iso::test::orient_lm(s->block, m::OrientationConfig::iso_full_aerial_control());
+  REQUIRE_MESSAGE(r.ok(), r.status().to_string());
+
+  // independent truth: v = OpenCV projection of the adjusted point from the adjusted EO - measured (px),
+  // over the measurements that entered the adjustment
+  const m::ImageBlock& b = r->adjusted;
+  const iso::camera::OpenCvCamera model{};
+  Eigen::Vector2d sum2 = Eigen::Vector2d::Zero(), vmax = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (std::size_t k = 0; k < b.measurements.size(); ++k) {
+    if (!r->image_residuals[k].allFinite()) continue;
+    const auto& mm = b.measurements[k];
+    const auto& im = b.images[static_cast<std::size_t>(mm.image)];
+    const Eigen::Matrix3d R = iso::lie::rotation_from_angle_axis<double>(im.w_m_from_c);
+    const Eigen::Vector3d nc = R.transpose() * (b.points[static_cast<std::size_t>(mm.point)].x_in_m - im.x0_in_m);
+    const double ncv[3] = {nc.x(), -nc.y(), -nc.z()};  // c rotated 180 deg about x
+    double uv[2];
+    REQUIRE(model.project(ncv, b.cameras[0].io.data(), uv).ok());
+    const Eigen::Vector2d v(uv[0] - mm.xy.x(), uv[1] - mm.xy.y());
+    sum2 += v.cwiseProduct(v);
+    vmax = vmax.cwiseMax(v.cwiseAbs());
+    ++n;
+  }
+  REQUIRE(n > 500);
+  const Eigen::Vector2d rms = (sum2 / n).cwiseSqrt();
+  MESSAGE("image residual RMS " << rms.transpose() << " px over " << n << " measurements");
+  CHECK(rms.x() == doctest::Approx(o.image_sigma_px).epsilon(0.15));  // near the simulated 1 px
+
+  // statistics and JSON: unit px, the values above
+  const auto st = rep::image_residual_stats(*r);
+  CHECK(st.unit == "px");
+  CHECK(st.count == n);
+  CHECK(st.rms.x() == doctest::Approx(rms.x()).epsilon(1e-6));
+  CHECK(st.rms.y() == doctest::Approx(rms.y()).epsilon(1e-6));
+  CHECK(st.max_abs.y() == doctest::Approx(vmax.y()).epsilon(1e-6));
+  const auto j = nlohmann::json::parse(rep::json_report(*r));
+  const auto& ji = j.at("image_residuals");
+  CHECK(ji.at("unit") == "px");
+  CHECK(ji.at("count") == n);
+  CHECK(ji.at("rms")[0].get<double>() == doctest::Approx(rms.x()).epsilon(1e-6));
+  CHECK(ji.at("rms")[1].get<double>() == doctest::Approx(rms.y()).epsilon(1e-6));
+  CHECK(ji.at("max")[0].get<double>() == doctest::Approx(vmax.x()).epsilon(1e-6));
+  CHECK_FALSE(ji.contains("rms_mm"));
+  bool group = false;
+  for (const auto& g : j.at("groups"))
+    if (g.at("type") == "image_point") {
+      group = true;
+      CHECK(g.at("unit") == "px");
+      CHECK(g.at("rms")[0].get<double>() == doctest::Approx(rms.x()).epsilon(1e-6));
+      CHECK(g.at("rms")[1].get<double>() == doctest::Approx(rms.y()).epsilon(1e-6));
+    }
+  CHECK(group);
+
+  // text: the image residual line in px (no micrometres for a px camera, whatever the pixel pitch)
+  const std::string txt = rep::text_report(*r, {rep::TextFormat::kPlain, {}, o.pixel_mm});
+  char line[96];
+  std::snprintf(line, sizeof line, "Image residuals RMS vx / vy = %.2f / %.2f px", rms.x(), rms.y());
+  CHECK_MESSAGE(txt.find(line) != std::string::npos, line);
+  CHECK(txt.find("µm") == std::string::npos);
+
+  // plots: px axes and the RMS of |v| in px
+  auto radial = rep::radial_residual_plot(*r);
+  REQUIRE_MESSAGE(radial.ok(), radial.status().message());
+  CHECK(iso::test::check_xml(*radial).ok);
+  CHECK(radial->find("radial distance [px]") != std::string::npos);
+  CHECK(radial->find("residual [px]") != std::string::npos);
+  CHECK(radial->find("µm") == std::string::npos);
+  rep::RadialPlotOptions mm_only;
+  mm_only.unit = "mm";
+  CHECK_FALSE(rep::radial_residual_plot(*r, mm_only).ok());  // no mm camera in the block
+  auto sensor = rep::image_residual_plot(*r);
+  REQUIRE(sensor.ok());
+  std::snprintf(line, sizeof line, "RMS %.2f px)", std::sqrt((sum2.x() + sum2.y()) / n));
+  CHECK_MESSAGE(sensor->find(line) != std::string::npos, line);
 }
 }  // namespace iso_tests_report_simulated_block_test

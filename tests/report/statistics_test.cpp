@@ -40,9 +40,39 @@ TEST_CASE("report statistics: position and image residual statistics skip NaN en
   CHECK(p.max_abs.y() == doctest::Approx(0.0276));
   const auto im = rep::image_residual_stats(r);
   CHECK(im.count == 3);
-  CHECK(im.rms_mm.x() == doctest::Approx(1e-3 * std::sqrt(46.0 / 3.0)));
-  CHECK(im.rms_mm.y() == doctest::Approx(1e-3 * std::sqrt(28.0)));
-  CHECK(im.max_abs_mm.y() == doctest::Approx(0.008));
+  CHECK(im.unit == "mm");  // the thesis camera
+  CHECK(im.rms.x() == doctest::Approx(1e-3 * std::sqrt(46.0 / 3.0)));
+  CHECK(im.rms.y() == doctest::Approx(1e-3 * std::sqrt(28.0)));
+  CHECK(im.max_abs.y() == doctest::Approx(0.008));
+  // no px camera in the block: nothing in px
+  const auto px = rep::image_residual_stats(r, "px");
+  CHECK(px.unit == "px");
+  CHECK(px.count == 0);
+}
+
+TEST_CASE("report statistics: image residuals of mm and px cameras are never mixed") {
+  // image 2 (measurement 3: v = (0.006, 0.008)) taken by a pinhole camera in px, the others in mm
+  auto r = iso::test::hand_result();
+  m::CameraIo px = m::CameraIo::of_model(m::CameraModel::kPinhole, "px");
+  px.io = {1000.0, 1000.0, 6.0, 8.0};
+  r.adjusted.cameras.push_back(px);
+  r.adjusted.images[2].camera = 1;
+  const auto mm = rep::image_residual_stats(r);  // mixed block: the mm cameras
+  CHECK(mm.unit == "mm");
+  CHECK(mm.count == 2);
+  CHECK(mm.rms.x() == doctest::Approx(std::sqrt((0.003 * 0.003 + 0.001 * 0.001) / 2)));
+  CHECK(mm.rms.y() == doctest::Approx(std::sqrt((0.004 * 0.004 + 0.002 * 0.002) / 2)));
+  CHECK(mm.max_abs.x() == doctest::Approx(0.003));
+  const auto p = rep::image_residual_stats(r, "px");
+  CHECK(p.unit == "px");
+  CHECK(p.count == 1);
+  CHECK(p.rms.x() == doctest::Approx(0.006));
+  CHECK(p.rms.y() == doctest::Approx(0.008));
+  // a block of px cameras only: px by default
+  r.adjusted.cameras[0] = px;
+  const auto all = rep::image_residual_stats(r);
+  CHECK(all.unit == "px");
+  CHECK(all.count == 3);
 }
 
 TEST_CASE("report statistics: radial and tangential components about the principal point") {

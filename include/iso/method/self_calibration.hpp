@@ -62,12 +62,14 @@ struct SelfCalibrationOptions {
   int radial_bins = 6;                             ///< equal-width bins from 0 to the largest radius
 };
 
-/// Residuals of the image points in one ring of radial distance r = |x - x0| (mm).
+/// Residuals of the image points in one ring of radial distance r = |x - x0| from the principal
+/// point (x0 y0 of the mm models, cx cy of the px models). Every length is in the image unit of the
+/// camera (`SelfCalibrationStep::unit`: mm or px).
 struct RadialResidualBin {
-  double r_min_mm = 0.0, r_max_mm = 0.0;
+  double r_min = 0.0, r_max = 0.0;  ///< ring bounds
   int count = 0;
-  double rms_mm = 0.0;          ///< sqrt(mean |v|²)
-  double mean_radial_mm = 0.0;  ///< mean of v · r/|r| (systematic radial trend)
+  double rms = 0.0;          ///< sqrt(mean |v|²)
+  double mean_radial = 0.0;  ///< mean of v · r/|r| (systematic radial trend)
 };
 
 struct SelfCalibrationStep {
@@ -76,7 +78,8 @@ struct SelfCalibrationStep {
   bool kept = false;
   std::string reason;          ///< the decision with the numbers
   double max_t = 0.0;          ///< max |estimate| / sigma over `tested`
-  double rms_x_mm = 0.0, rms_y_mm = 0.0, rms_mm = 0.0;  ///< image residuals, rms_mm = sqrt(mean |v|²)
+  std::string unit;            ///< image unit of the camera: of rms_x, rms_y, rms and the radial bins ("mm" or "px")
+  double rms_x = 0.0, rms_y = 0.0, rms = 0.0;  ///< image residuals in `unit`, rms = sqrt(mean |v|²)
   double relative_rms_decrease = 0.0;  ///< against the accepted set before this step
   double sigma0 = 0.0;
   std::vector<ParameterEstimate> io;   ///< every parameter of the camera (sigma 0 when fixed)
@@ -155,14 +158,15 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
     return core::Status::invalid_argument("self-calibration: camera " + core::to_text(cam) +
                                           " has no image residuals in the adjustment");
   const double n = static_cast<double>(rv.size());
-  s.rms_x_mm = std::sqrt(sx / n);
-  s.rms_y_mm = std::sqrt(sy / n);
-  s.rms_mm = std::sqrt((sx + sy) / n);
+  s.unit = std::string(io.image_unit());
+  s.rms_x = std::sqrt(sx / n);
+  s.rms_y = std::sqrt(sy / n);
+  s.rms = std::sqrt((sx + sy) / n);
   const int nb = std::max(1, o.radial_bins);
   s.radial.assign(static_cast<std::size_t>(nb), RadialResidualBin{});
   for (int k = 0; k < nb; ++k) {
-    s.radial[static_cast<std::size_t>(k)].r_min_mm = rmax * k / nb;
-    s.radial[static_cast<std::size_t>(k)].r_max_mm = rmax * (k + 1) / nb;
+    s.radial[static_cast<std::size_t>(k)].r_min = rmax * k / nb;
+    s.radial[static_cast<std::size_t>(k)].r_max = rmax * (k + 1) / nb;
   }
   // the points of one view of a target field are measured with their own centre; here: from x0 y0
   for (std::size_t i = 0, j = 0; i < b.measurements.size() && i < r.image_residuals.size(); ++i) {
@@ -176,13 +180,13 @@ core::Status fill_self_calibration_step(const OrientationResult& r, int cam, con
     RadialResidualBin& bin = s.radial[static_cast<std::size_t>(k)];
     const Eigen::Vector2d d = m.xy - io.principal_point();
     bin.count += 1;
-    bin.rms_mm += v.squaredNorm();
-    bin.mean_radial_mm += rad > 0 ? v.dot(d) / rad : 0.0;
+    bin.rms += v.squaredNorm();
+    bin.mean_radial += rad > 0 ? v.dot(d) / rad : 0.0;
   }
   for (auto& bin : s.radial)
     if (bin.count > 0) {
-      bin.rms_mm = std::sqrt(bin.rms_mm / bin.count);
-      bin.mean_radial_mm /= bin.count;
+      bin.rms = std::sqrt(bin.rms / bin.count);
+      bin.mean_radial /= bin.count;
     }
   return {};
 }
@@ -241,7 +245,7 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
   if (auto st = detail::fill_self_calibration_step(*base, o.camera, o, s0); !st.ok()) return st;
   rep.steps.push_back(s0);
   OrientationResult current = std::move(*base);
-  double current_rms = s0.rms_mm;
+  double current_rms = s0.rms;
 
   for (const auto& g : step_sets) {
     std::vector<int> trial = accepted;
@@ -254,7 +258,7 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
     s.added = detail::io_group_name(cam_in, g);
     s.tested = g;
     if (auto st = detail::fill_self_calibration_step(*r, o.camera, o, s); !st.ok()) return st;
-    s.relative_rms_decrease = current_rms > 0 ? (current_rms - s.rms_mm) / current_rms : 0.0;
+    s.relative_rms_decrease = current_rms > 0 ? (current_rms - s.rms) / current_rms : 0.0;
     int arg = g.front();
     for (int i : g) {
       const auto& e = s.io[static_cast<std::size_t>(i)];
@@ -294,7 +298,7 @@ core::Result<SelfCalibrationReport> self_calibrate_stepwise(const ImageBlock& bl
     if (s.kept) {
       accepted = trial;
       current = std::move(*r);
-      current_rms = s.rms_mm;
+      current_rms = s.rms;
     }
     rep.steps.push_back(std::move(s));
   }

@@ -7,9 +7,11 @@
 /// `seconds_solve`, `seconds_stochastic`, `sigma0`,
 /// `redundancy`, `num_observations`, `num_unknowns`, `groups`, `checkpoints` {`count`, `mean_m`,
 /// `rms_m`, `max_m` as [X, Y, Z]}, `parameters` {name: {`value`, `sigma`, `free`}}, `correlations`,
-/// `rejected`, `position_residuals`, `point_precision`, `control_point_precision`, `notes`.
-/// Units: SI (m, rad, s) unless the key or parameter name says otherwise (`c_mm`, `delay_s`);
-/// image residual RMS in mm (`unit` of the group). Non-finite numbers are written as null.
+/// `rejected`, `position_residuals`, `image_residuals` {`count`, `unit`, `rms`, `max`},
+/// `point_precision`, `control_point_precision`, `notes`.
+/// Units: SI (m, rad, s) unless the key or parameter name says otherwise (`c_mm`, `delay_s`); image
+/// residuals in the camera model's image unit, stated beside them (`unit`: mm or px, of a group and
+/// of `image_residuals`). Non-finite numbers are written as null.
 
 #include <cmath>
 #include <string>
@@ -122,7 +124,8 @@ nlohmann::ordered_json to_json(const method::OrientationResult& r) {
   j["position_residuals"] = {
       {"count", pos.count}, {"mean_m", array(pos.mean)}, {"rms_m", array(pos.rms)}, {"max_m", array(pos.max_abs)}};
   const ImageResidualStats img = image_residual_stats(r);
-  j["image_residuals"] = {{"count", img.count}, {"rms_mm", array(img.rms_mm)}, {"max_mm", array(img.max_abs_mm)}};
+  j["image_residuals"] = {
+      {"count", img.count}, {"unit", img.unit}, {"rms", array(img.rms)}, {"max", array(img.max_abs)}};
   j["point_precision"] = detail::precision_json(point_precision_summary(r, method::PointRole::kTie));
   j["control_point_precision"] = detail::precision_json(point_precision_summary(r, method::PointRole::kControl));
   j["has_covariance"] = r.has_covariance;

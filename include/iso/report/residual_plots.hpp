@@ -5,8 +5,10 @@
 /// - `image_residual_plot`: residual vectors on the sensor (c' frame, mm, x right, y up), one image
 ///   or all, arrows from the measured point towards model = measured + v, exaggerated by `scale`
 ///   (stated in the plot, with a scale arrow);
-/// - `radial_residual_plot`: radial and tangential residual components (µm) against the radial
-///   distance from the principal point (mm), with the mean per distance bin (Fig. 6.17);
+/// - `radial_residual_plot`: radial and tangential residual components against the radial
+///   distance from the principal point, with the mean per distance bin (Fig. 6.17), in the image
+///   unit of the cameras shown (mm cameras: residuals in µm against mm; px cameras: px against px);
+///   cameras of different units are never drawn in one plot;
 /// - `position_residual_plot`: GNSS antenna position residuals X, Y, Z (mm) along time, or against
 ///   the velocity component, with the straight line of eq 7.5.1 fitted per component (Fig. 7.24);
 ///   against velocity the slope a0 is the delay dt in s;
@@ -52,7 +54,10 @@ struct ImageResidualPlotOptions {
 
 struct RadialPlotOptions {
   PlotOptions plot;
-  int camera = -1;        ///< -1: all cameras
+  int camera = -1;        ///< -1: all cameras (of one image unit, see `unit`)
+  /// "mm" or "px": only the cameras of that image unit; empty: the unit of the selected cameras
+  /// (an error when they mix mm and px cameras).
+  std::string unit;
   int bins = 10;          ///< distance bins for the mean curve
   int max_markers = 20000;  ///< at most this many scatter markers (every k-th residual beyond)
 };
@@ -182,8 +187,28 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
   if (o.camera >= static_cast<int>(r.adjusted.cameras.size()))
     return core::Status::invalid_argument("radial_residual_plot: camera index " + core::to_text(o.camera) +
                                           " out of range [0, " + core::to_text(r.adjusted.cameras.size()) + ")");
-  const auto res = placed_image_residuals(r, -1, o.camera);
-  if (res.empty()) return core::Status::invalid_argument("radial_residual_plot: no finite image residuals");
+  if (!o.unit.empty() && o.unit != "mm" && o.unit != "px")
+    return core::Status::invalid_argument("radial_residual_plot: unit '" + o.unit + "' is not an image unit (mm or px)");
+  const auto& cams = r.adjusted.cameras;
+  auto unit_of = [&](const PlacedResidual& p) { return std::string(cams[static_cast<std::size_t>(p.camera)].image_unit()); };
+  std::vector<PlacedResidual> res;
+  std::string unit = o.unit;
+  for (const auto& p : placed_image_residuals(r, -1, o.camera)) {
+    if (p.camera < 0 || static_cast<std::size_t>(p.camera) >= cams.size()) continue;
+    const std::string u = unit_of(p);
+    if (!o.unit.empty() && u != o.unit) continue;
+    if (unit.empty()) unit = u;
+    if (u != unit)
+      return core::Status::invalid_argument("radial_residual_plot: the cameras mix image units (" + unit + " and " + u +
+                                            "): choose a camera or a unit (RadialPlotOptions::camera, unit)");
+    res.push_back(p);
+  }
+  if (res.empty())
+    return core::Status::invalid_argument("radial_residual_plot: no finite image residuals" +
+                                          (o.unit.empty() ? std::string() : " of " + o.unit + " cameras"));
+  // mm cameras: residuals in µm against the distance in mm; px cameras: px against px
+  const bool mm = unit == "mm";
+  const double vs = mm ? 1e3 : 1.0;
   double rmax = 0, vmax = 0;
   for (const auto& p : res) {
     rmax = std::max(rmax, p.radial_distance);
@@ -192,12 +217,12 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
   PlotFrame f = detail::inset_frame(o.plot);
   f.x_min = 0;
   f.x_max = nice_number(std::max(rmax, 1e-6));
-  const double vm_um = nice_number(std::max(1e3 * vmax, 1e-6));
-  f.y_min = -vm_um;
-  f.y_max = vm_um;
+  const double vm = nice_number(std::max(vs * vmax, 1e-6));
+  f.y_min = -vm;
+  f.y_max = vm;
   f = f.normalised();
   SvgDocument doc(o.plot.width_px, o.plot.height_px);
-  draw_axes(doc, f, "radial distance [mm]", "residual [µm]",
+  draw_axes(doc, f, mm ? "radial distance [mm]" : "radial distance [px]", mm ? "residual [µm]" : "residual [px]",
             o.plot.title.empty() ? detail::fmt("Image residuals vs radial distance (n = %zu)", res.size()) : o.plot.title);
   const std::size_t stride =
       o.max_markers > 0 ? std::max<std::size_t>(1, (res.size() + static_cast<std::size_t>(o.max_markers) - 1) /
@@ -206,11 +231,11 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
   const Style rad{"#1f77b4", 0.5, "#1f77b4", 0.5}, tan{"#ff7f0e", 0.5, "#ff7f0e", 0.5};
   doc.begin_group("radial");
   for (std::size_t k = 0; k < res.size(); k += stride)
-    doc.circle(f.px(res[k].radial_distance), f.py(1e3 * res[k].v_radial), 1.5, rad);
+    doc.circle(f.px(res[k].radial_distance), f.py(vs * res[k].v_radial), 1.5, rad);
   doc.end_group();
   doc.begin_group("tangential");
   for (std::size_t k = 0; k < res.size(); k += stride)
-    doc.circle(f.px(res[k].radial_distance), f.py(1e3 * res[k].v_tangential), 1.5, tan);
+    doc.circle(f.px(res[k].radial_distance), f.py(vs * res[k].v_tangential), 1.5, tan);
   doc.end_group();
   // mean per bin
   const int nb = std::max(1, o.bins);
@@ -227,8 +252,8 @@ core::Result<std::string> radial_residual_plot(const method::OrientationResult& 
     const auto i = static_cast<std::size_t>(k);
     const double xc = f.px((k + 0.5) * f.x_max / nb);
     if (cnt[i] == 0) continue;  // empty bins are bridged
-    lr.emplace_back(xc, f.py(1e3 * sr[i] / cnt[i]));
-    lt.emplace_back(xc, f.py(1e3 * st[i] / cnt[i]));
+    lr.emplace_back(xc, f.py(vs * sr[i] / cnt[i]));
+    lt.emplace_back(xc, f.py(vs * st[i] / cnt[i]));
   }
   doc.polyline(lr, Style{"#08306b", 2.0, {}, 1.0});
   doc.polyline(lt, Style{"#a63603", 2.0, {}, 1.0});
@@ -384,7 +409,8 @@ core::Result<std::string> checkpoint_map_plot(const method::OrientationResult& r
 }
 
 /// Writes the standard set into `directory` (which must exist): image_residuals.svg,
-/// radial_residuals.svg, position_residuals.svg (and position_residuals_velocity.svg when
+/// radial_residuals.svg (radial_residuals_mm.svg and radial_residuals_px.svg when the block mixes
+/// mm and px cameras), position_residuals.svg (and position_residuals_velocity.svg when
 /// velocities were observed), checkpoints.svg; plots without data are skipped. Returns the paths
 /// written. Errors: kIoError from the first file that cannot be written.
 template <class Lazy = void>
@@ -411,7 +437,16 @@ core::Result<std::vector<std::string>> write_residual_plots(const method::Orient
   CheckPointMapOptions co;
   co.plot = plot;
   if (auto s = put("image_residuals.svg", image_residual_plot(r, io)); !s.ok()) return s;
-  if (auto s = put("radial_residuals.svg", radial_residual_plot(r, ro)); !s.ok()) return s;
+  bool mm_cams = false, px_cams = false;
+  for (const auto& c : r.adjusted.cameras) (c.info().pixels() ? px_cams : mm_cams) = true;
+  if (mm_cams && px_cams) {  // one radial plot per image unit
+    ro.unit = "mm";
+    if (auto s = put("radial_residuals_mm.svg", radial_residual_plot(r, ro)); !s.ok()) return s;
+    ro.unit = "px";
+    if (auto s = put("radial_residuals_px.svg", radial_residual_plot(r, ro)); !s.ok()) return s;
+  } else if (auto s = put("radial_residuals.svg", radial_residual_plot(r, ro)); !s.ok()) {
+    return s;
+  }
   if (auto s = put("position_residuals.svg", position_residual_plot(r, po)); !s.ok()) return s;
   if (auto s = put("position_residuals_velocity.svg", position_residual_plot(r, pv)); !s.ok()) return s;
   if (auto s = put("checkpoints.svg", checkpoint_map_plot(r, co)); !s.ok()) return s;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -82,25 +83,45 @@ VectorStats position_residual_stats(const method::OrientationResult& r) {
   return vector_stats(r.position_residuals_m);
 }
 
-/// Image residuals over the measurements that entered (mm): RMS and max |.| of x, y, RMS of the
-/// radial and tangential components about the principal point of the measuring camera.
+/// Image residuals over the measurements that entered, in one image unit (`unit`: "mm" for the
+/// photogrammetric cameras, "px" for the computer-vision ones and BAL): RMS and max |.| of x, y.
+/// Residuals of different units are never mixed: `image_residual_stats(r, unit)` takes the
+/// measurements of the cameras whose image unit is `unit`; an empty `unit` takes the block's unit
+/// when all its cameras share one, else "mm" (in a block that mixes units the px cameras' RMS is in
+/// `OrientationResult::groups`, one image-point group per unit, or asked for with unit "px").
 struct ImageResidualStats {
   int count = 0;
-  Eigen::Vector2d rms_mm = Eigen::Vector2d::Zero();
-  Eigen::Vector2d max_abs_mm = Eigen::Vector2d::Zero();
+  std::string unit;  ///< image unit of `rms` and `max_abs`: "mm" or "px"
+  Eigen::Vector2d rms = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max_abs = Eigen::Vector2d::Zero();
 };
 
 template <class Lazy = void>
-ImageResidualStats image_residual_stats(const method::OrientationResult& r) {
+ImageResidualStats image_residual_stats(const method::OrientationResult& r, std::string_view unit = {}) {
   ImageResidualStats s;
+  const auto& b = r.adjusted;
+  if (unit.empty()) {
+    bool mm = false, px = false;
+    for (const auto& c : b.cameras) (c.info().pixels() ? px : mm) = true;
+    unit = px && !mm ? "px" : "mm";
+  }
+  s.unit = std::string(unit);
   Eigen::Vector2d sum2 = Eigen::Vector2d::Zero();
-  for (const auto& v : r.image_residuals) {
+  const std::size_t n = std::min(r.image_residuals.size(), b.measurements.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d& v = r.image_residuals[k];
     if (!v.allFinite()) continue;
+    const int im = b.measurements[k].image;
+    if (im < 0 || static_cast<std::size_t>(im) >= b.images.size()) continue;
+    const int cam = b.images[static_cast<std::size_t>(im)].camera;
+    if (cam < 0 || static_cast<std::size_t>(cam) >= b.cameras.size() ||
+        b.cameras[static_cast<std::size_t>(cam)].image_unit() != unit)
+      continue;
     sum2 += v.cwiseProduct(v);
-    s.max_abs_mm = s.max_abs_mm.cwiseMax(v.cwiseAbs());
+    s.max_abs = s.max_abs.cwiseMax(v.cwiseAbs());
     ++s.count;
   }
-  if (s.count > 0) s.rms_mm = (sum2 / s.count).cwiseSqrt();
+  if (s.count > 0) s.rms = (sum2 / s.count).cwiseSqrt();
   return s;
 }
 

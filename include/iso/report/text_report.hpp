@@ -4,8 +4,9 @@
 /// function, `TextFormat` chooses). Sections, in order (thesis §4.10-4.11, ch. 6-7 tables):
 ///  1. method and convergence: termination, iterations (successful), seconds, solver message;
 ///  2. global test: sigma0 (eq 4.10.8) and redundancy n, u, r = n - u;
-///  3. residual RMS per observation type in its unit (image residuals also in micrometres and, when
-///     `pixel_mm` > 0, in pixels; attitude also in degrees), RMS of the normalised residuals, sum r_i;
+///  3. residual RMS per observation type in its unit (image residuals converted by the group's unit:
+///     mm groups also in micrometres and, when `pixel_mm` > 0, in pixels; px groups in pixels as
+///     they are; attitude also in degrees), RMS of the normalised residuals, sum r_i;
 ///  4. check points: count, mean, RMS and max |d| in X, Y, Z (mm), as Tabs. 7.2-7.19;
 ///  5. estimated parameters (IO, lever-arm, boresight, dt, GNSS shifts) with a-posteriori sigmas,
 ///     displayed in the unit of the name's suffix (`_rad` in deg, `_s` in ms, `_m`, `_mm`); fixed
@@ -42,7 +43,7 @@ enum class TextFormat { kPlain, kMarkdown };
 struct TextReportOptions {
   TextFormat format = TextFormat::kPlain;
   std::string title;            ///< empty: "Orientation report: <method>"
-  double pixel_mm = 0.0;        ///< pixel pitch (mm); > 0 adds image residuals in pixels
+  double pixel_mm = 0.0;        ///< pixel pitch (mm); > 0 adds the image residuals of mm cameras in pixels
   double min_abs_correlation = 0.0;  ///< additional filter on `result.correlations` (|rho| >= this)
   int max_rejections = 100;     ///< list at most this many rejections (the count is always given)
   bool show_fixed_parameters = false;  ///< false: fixed parameters in one line "fixed: name = value, ..."
