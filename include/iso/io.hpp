@@ -5,7 +5,10 @@
 ///
 /// Contents (foreign formats, io-foreign): BAL (bal.hpp), COLMAP text and binary models (colmap.hpp,
 /// colmap_binary.hpp, colmap_model.hpp), MicMac/IGN (micmac.hpp), OpenSfM
-/// gcp_list.txt (opensfm_gcp.hpp), AICON flat files (aicon.hpp).
+/// gcp_list.txt (opensfm_gcp.hpp), AICON flat files (aicon.hpp); drone metadata (per-image GNSS
+/// position and attitude, `ImageGeotags`, image_geotags.hpp): senseFly geoinfo
+/// (sensefly_geoinfo.hpp), OpenDroneMap geo.txt (odm_geo.hpp), exiftool -n -csv exports of DJI
+/// tags (exiftool_dji.hpp), each a project input (`observations.exterior_orientations.format`).
 ///
 /// Contents (iso formats)
 /// - `Table`, `parse_table`, `read_table` (table.hpp): whitespace or CSV tables with a header line
@@ -46,10 +49,14 @@
 #include "iso/io/camera_file.hpp"
 #include "iso/io/control_points.hpp"
 #include "iso/io/elevation_grid.hpp"
+#include "iso/io/exiftool_dji.hpp"
 #include "iso/io/exterior_orientations.hpp"
+#include "iso/io/image_geotags.hpp"
 #include "iso/io/image_observations.hpp"
 #include "iso/io/micmac.hpp"
+#include "iso/io/odm_geo.hpp"
 #include "iso/io/opensfm_gcp.hpp"
 #include "iso/io/project.hpp"
+#include "iso/io/sensefly_geoinfo.hpp"
 #include "iso/io/table.hpp"
 #include "iso/io/trajectory_table.hpp"
