@@ -55,6 +55,7 @@
 #include "iso/geodesy/crs.hpp"
 #include "iso/io/camera_file.hpp"
 #include "iso/io/control_points.hpp"
+#include "iso/io/detail/eo_input.hpp"
 #include "iso/io/detail/json.hpp"
 #include "iso/io/detail/text.hpp"
 #include "iso/io/exterior_orientations.hpp"
@@ -498,7 +499,7 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
   const Json *oi = nullptr, *oc = nullptr, *oe = nullptr, *og = nullptr, *om = nullptr, *ot = nullptr;
   if (auto s = section("image", {"file", "sigma_px", "sigma_mm"}, &oi); !s.ok()) return s;
   if (auto s = section("control_points", {"file", "crs", "sigma_m"}, &oc); !s.ok()) return s;
-  if (auto s = section("exterior_orientations", {"file", "crs", "use_as"}, &oe); !s.ok()) return s;
+  if (auto s = section("exterior_orientations", {"file", "crs", "use_as", "format", "attitude"}, &oe); !s.ok()) return s;
   if (auto s = section("gnss", {"use", "sigma_m", "sigma_velocity_mps"}, &og); !s.ok()) return s;
   if (auto s = section("imu", {"use", "sigma", "sigma_rate"}, &om); !s.ok()) return s;
   if (auto s = section("trajectory", {"file", "crs"}, &ot); !s.ok()) return s;
@@ -584,9 +585,33 @@ core::Status load_project_impl(const std::filesystem::path& project_json, Projec
     const std::string f = path.string();
     std::optional<geodesy::Crs> from;
     if (auto s = table_crs(jr, *oe, "observations.exterior_orientations", mapping, &from); !s.ok()) return s;
-    auto recs = read_exterior_orientations(path, P->angle_unit);
-    if (!recs.ok()) return recs.status();
-    for (const auto& r : *recs) {
+    // The input's format: iso's table, or a drone program's metadata whose file fixes the CRS.
+    const std::string ek = "observations.exterior_orientations";
+    EoInputSpec spec;
+    if (auto s = jr.string(*oe, ek, "format", &spec.format); !s.ok()) return s;
+    if (spec.format.empty()) spec.format = "iso";
+    if (auto s = jr.string(*oe, ek, "attitude", &spec.attitude); !s.ok()) return s;
+    bool format_wrong = false;
+    if (auto why = check_eo_input_spec(spec, &format_wrong); !why.empty())
+      return format_wrong ? jr.error(ek + ".format", &oe->at("format"), why) : jr.error(ek + ".attitude", &oe->at("attitude"), why);
+    auto input = read_eo_input(spec, path, P->angle_unit, M);
+    if (!input.ok()) return input.status();
+    if (!input->crs.empty()) {  // positions in the file's CRS (a "crs" key must agree with it)
+      std::string key_crs;
+      if (auto s = jr.string(*oe, ek, "crs", &key_crs); !s.ok()) return s;
+      auto c = geodesy::Crs::parse(input->crs);
+      if (!c.ok()) return at_line(f, 1, c.status().message(), c.status().code());
+      if (!key_crs.empty() && key_crs != c->name())
+        return jr.error(ek + ".crs", &oe->at("crs"), "the " + spec.format + " file's positions are in " + c->name() +
+                                                         ": leave \"crs\" out or give " + c->name());
+      if (!mapping)
+        return jr.error(ek + ".format", &oe->at("format"), "the " + spec.format + " positions are in " + c->name() +
+                                                               " and the mapping frame is \"none\": set \"frame\"");
+      from.reset();
+      if (c->name() != mapping->name()) from = *c;
+    }
+    const auto& recs = input->records;
+    for (const auto& r : recs) {
       auto x = to_mapping(from, mapping, r.nav.position);
       if (!x.ok()) return at_line(f, r.line, "position: " + x.status().message(), x.status().code());
       if (from && r.nav.attitude == AttitudeConvention::kOpk)
