@@ -20,6 +20,11 @@ if(ISO_BUILD_TESTS)
             --json "${_out}/regenerated.json")
   set_tests_properties("example: iso_adjust on the regenerated demo project" PROPERTIES
     DEPENDS "example: make_demo_project")
+  # The fixture block with its GNSS/IMU input as iso's table, senseFly geoinfo, ODM geo.txt and an
+  # exiftool -n -csv DJI export (tests/io/data/drone): the same adjustment from each.
+  add_test(NAME "example: iso_adjust reads the GNSS/IMU input as senseFly geoinfo, ODM geo.txt and DJI CSV"
+    COMMAND ${CMAKE_COMMAND} -DADJUST=$<TARGET_FILE:iso_adjust> -DDIR=${PROJECT_SOURCE_DIR}/tests/io/data/drone
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drone_inputs -P ${CMAKE_CURRENT_SOURCE_DIR}/check_drone_inputs.cmake)
   add_test(NAME "example: iso_adjust names a missing project file" COMMAND iso_adjust "${_out}/missing.json")
   set_tests_properties("example: iso_adjust names a missing project file" PROPERTIES
     PASS_REGULAR_EXPRESSION "missing.json")
