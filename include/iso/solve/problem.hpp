@@ -22,6 +22,7 @@
 #include "iso/core/parameter_block.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/text.hpp"
+#include "iso/solve/detail/describe.hpp"
 #include "iso/solve/loss.hpp"
 #include "iso/solve/manifold.hpp"
 #include "iso/solve/memory.hpp"
@@ -48,6 +49,8 @@ class ResidualGroupBase {
                         double* const* jacobians) const = 0;
   virtual const std::type_info& observation_type() const noexcept = 0;
   virtual const void* observation(std::size_t i) const noexcept = 0;
+  /// explain_observation of observation i (cold).
+  virtual core::Status explain(std::size_t i, const double* const* params) const = 0;
 };
 
 template <class O>
@@ -61,6 +64,9 @@ class ResidualGroup final : public ResidualGroupBase {
   }
   const std::type_info& observation_type() const noexcept override { return typeid(O); }
   const void* observation(std::size_t i) const noexcept override { return &obs_[i]; }
+  core::Status explain(std::size_t i, const double* const* params) const override {
+    return explain_observation(obs_[i], params);
+  }
   std::size_t add(O o) {
     obs_.push_back(std::move(o));
     return obs_.size() - 1;
@@ -245,6 +251,37 @@ class Problem {
     for (int k = 0; k < rb.num_blocks && k < 16; ++k)
       params[k] = blocks_[static_cast<std::size_t>(block_ids_[static_cast<std::size_t>(rb.first_block + k)])].data;
     return groups_[static_cast<std::size_t>(rb.group)]->evaluate(rb.index, params, residuals, jacobians);
+  }
+
+  /// Why residual block r is not evaluable at the current parameter values (off the hot path; see
+  /// "Why not evaluable" in observation.hpp). ok when it is evaluable with finite whitened residuals
+  /// and a finite squared norm (inactive blocks are explained too). Otherwise the cause's status
+  /// code with the message
+  ///   "residual 17 (Whitened<ImagePoint<...>>): <cause>; blocks #3 (1.5, -2, 120), #4 (...), ..."
+  /// naming the observation type (namespaces dropped, cut to 100 characters), the observation's
+  /// cause with its offending value, and the values of its parameter blocks (block ids as in
+  /// parameter_block(), 6 digits, at most ~80 characters per block). invalid_argument for an
+  /// unknown id.
+  core::Status explain(ResidualId r) const {
+    if (r < 0 || r >= num_residual_blocks())
+      return core::Status::invalid_argument("Problem::explain: no residual block " + core::to_text(r) + " (there are " +
+                                            core::to_text(num_residual_blocks()) + ")");
+    const ResidualBlock& rb = residuals_[static_cast<std::size_t>(r)];
+    std::vector<const double*> params(static_cast<std::size_t>(rb.num_blocks));
+    for (int k = 0; k < rb.num_blocks; ++k)
+      params[static_cast<std::size_t>(k)] =
+          blocks_[static_cast<std::size_t>(block_ids_[static_cast<std::size_t>(rb.first_block + k)])].data;
+    const auto& group = *groups_[static_cast<std::size_t>(rb.group)];
+    core::Status cause = group.explain(rb.index, params.data());
+    if (cause.ok()) return cause;
+    std::string m = "residual " + core::to_text(r) + " (" + detail::readable_type_name(group.observation_type()) +
+                    "): " + cause.message() + "; blocks";
+    for (int k = 0; k < rb.num_blocks; ++k) {
+      const int b = block_ids_[static_cast<std::size_t>(rb.first_block + k)];
+      const ParameterBlock& pb = blocks_[static_cast<std::size_t>(b)];
+      m += (k ? ", #" : " #") + core::to_text(b) + " " + detail::brief_values(pb.data, pb.info.size);
+    }
+    return core::Status(cause.code(), std::move(m));
   }
 
  private:
