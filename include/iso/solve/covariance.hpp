@@ -73,6 +73,7 @@ struct NormalSystemT {
   std::unique_ptr<LinearizationT<Lazy>> lin;
   std::unique_ptr<ReducedSystemT<Lazy>> rs;
   double cost = 0;
+  ResidualId failed_residual = -1;  ///< after a failed setup: the residual that is not evaluable
 
   core::Status setup(const Problem& problem, int threads, int dense_limit, double dense_fill = 2.0) {
     // S dense up to dense_limit, or up to 2 dense_limit when its block pattern fills dense_fill of
@@ -80,8 +81,11 @@ struct NormalSystemT {
     core::Status s = build_structure<Lazy>(problem, true, DenseChoice{dense_limit, dense_fill}, st);
     if (!s.ok()) return s;
     lin = std::make_unique<LinearizationT<Lazy>>(problem, st);
-    if (!lin->evaluate(true, threads, cost))
-      return core::Status::numerical_failure("covariance: residuals not evaluable at the current values");
+    if (!lin->evaluate(true, threads, cost)) {
+      failed_residual = lin->failed_residual();
+      return core::Status::numerical_failure(
+          evaluation_failure_message(problem, *lin, "the residuals are not evaluable at the current values"));
+    }
     rs = std::make_unique<ReducedSystemT<Lazy>>(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);
     auto build = [&] {
       rs->build(*lin, fixed_diagonal<Lazy>(st), threads);
@@ -447,6 +451,9 @@ extern template core::Result<Covariances> covariances<void>(const Problem&, cons
 struct DatumReport {
   core::Status status;
   std::vector<int> free_blocks;
+  /// The residual block that is not evaluable at the current values (status numerical_failure
+  /// explaining it, see Summary::failed_residual), -1 otherwise.
+  ResidualId failed_residual = -1;
 };
 
 template <class Lazy = void>
@@ -459,7 +466,9 @@ DatumReport datum_report(const Problem& problem, int threads = 1) {
   detail::LinearizationT<Lazy> lin(problem, st);
   double cost = 0;
   if (!lin.evaluate(true, threads, cost)) {
-    rep.status = core::Status::numerical_failure("datum check: residuals not evaluable at the current values");
+    rep.failed_residual = lin.failed_residual();
+    rep.status = core::Status::numerical_failure(
+        detail::evaluation_failure_message(problem, lin, "datum check: the residuals are not evaluable at the current values"));
     return rep;
   }
   detail::ReducedSystemT<Lazy> rs(st, st.dense ? linear::ReducedSolver::kDense : linear::ReducedSolver::kSparse);

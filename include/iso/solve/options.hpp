@@ -77,6 +77,13 @@ struct Summary {
   double seconds_linear_solver = 0.0;  ///< normal equations (Schur complement, factorisation, back-substitution)
   int num_parameters = 0;   ///< tangent size of the variable blocks (n - fixed coordinates)
   int num_residuals = 0;    ///< active scalar residuals
+  /// The residual block (ResidualId) whose evaluation ended the solve, -1 when none: not evaluable
+  /// or not finite at the initial values, after an accepted step or at the kept values (the
+  /// smallest such id, the same for every thread count; an overflowing cost: the largest term), or
+  /// at every candidate of the last step (Gauss-Newton: the step and all its halvings; LM: the
+  /// trust region collapsed). `message` then explains it (Problem::explain): the observation type,
+  /// the cause with its value, the parameter values. The iso backends fill it; Ceres leaves -1.
+  int failed_residual = -1;
   std::vector<IterationLog> log;
   /// Usable result: converged or iteration limit (not a failure).
   bool usable() const noexcept { return termination != Termination::kFailure; }

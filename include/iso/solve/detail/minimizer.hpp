@@ -299,8 +299,11 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   double cost = 0;
   auto tl = Clock::now();
   if (!lin.evaluate(true, threads, cost)) {
-    sum.status = core::Status::numerical_failure("the residuals are not evaluable at the initial values");
+    sum.failed_residual = lin.failed_residual();
+    sum.status = core::Status::numerical_failure(
+        evaluation_failure_message(problem, lin, "the residuals are not evaluable at the initial values"));
     sum.message = sum.status.message();
+    sum.seconds_total = seconds_since(t0);
     return sum;
   }
   sum.seconds_linearize += seconds_since(tl);
@@ -321,7 +324,8 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     const bool good = lin.evaluate(true, threads, c);
     sum.seconds_linearize += seconds_since(t);
     if (!good) {
-      sum.status = core::Status::numerical_failure(what);
+      sum.failed_residual = lin.failed_residual();
+      sum.status = core::Status::numerical_failure(evaluation_failure_message(problem, lin, what));
       sum.termination = Termination::kFailure;
       sum.message = sum.status.message();
     }
@@ -363,6 +367,9 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
   D = dfix;
   Vec dx;
   double gmax = 0.0;
+  // the last candidate step's evaluation failure (": <explanation>"), for the termination message
+  std::string candidate_failure;
+  ResidualId candidate_failed_residual = -1;
   for (int it = 1; it <= o.max_iterations; ++it) {
     const auto ti = Clock::now();
     IterationLog lg;
@@ -426,6 +433,18 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     lg.step_norm = step.norm();
     lg.max_correction = step.cwiseAbs().maxCoeff();
     state.save();
+    if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance &&
+        candidate_failed_residual >= 0) {
+      // LM: the steps shrank to nothing because the last candidates left the residuals' domain (a
+      // huge but finite residual pulls a point behind its cameras, ...): not a solution
+      sum.failed_residual = candidate_failed_residual;
+      sum.termination = Termination::kFailure;
+      sum.status = core::Status::numerical_failure(
+          "the steps shrank to the parameter tolerance (|dx| = " + core::to_text(lg.step_norm) +
+          ") at the boundary of the residuals' domain: the last candidate step was not evaluable" + candidate_failure);
+      sum.message = sum.status.message();
+      break;
+    }
     if (lg.step_norm <= (state.saved_norm() + o.parameter_tolerance) * o.parameter_tolerance) {
       sum.termination = Termination::kConvergence;
       sum.message = "parameter tolerance reached: |dx| = " + core::to_text(lg.step_norm);
@@ -445,6 +464,14 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       sum.seconds_linearize += seconds_since(tl);
       if (kind == Kind::kLevenbergMarquardt || (ok && new_cost <= cost)) break;
       factor *= 0.5;
+    }
+    // a candidate that is not evaluable: explained at its values (cold; before they are restored)
+    if (!ok) {
+      candidate_failure = evaluation_failure_message(problem, lin, "");
+      candidate_failed_residual = lin.failed_residual();
+    } else {
+      candidate_failure.clear();
+      candidate_failed_residual = -1;
     }
     const double change = ok ? cost - new_cost : -std::numeric_limits<double>::infinity();
     lg.cost_change = change;
@@ -495,6 +522,16 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       }
       record(lg, ti, cost, false);
       if (kind == Kind::kGaussNewton) {
+        if (candidate_failed_residual >= 0) {  // even the shortest step leaves the domain
+          sum.failed_residual = candidate_failed_residual;
+          sum.termination = Termination::kFailure;
+          sum.status = core::Status::numerical_failure(
+              "no Gauss-Newton step is evaluable (the full step and " + core::to_text(halvings) +
+               " halvings, the shortest " + core::to_text(std::ldexp(1.0, -halvings)) + " of it; the parameters keep the values of iteration " +
+              core::to_text(it - 1) + ")" + candidate_failure);
+          sum.message = sum.status.message();
+          break;
+        }
         sum.termination = Termination::kConvergence;
         sum.message = "no Gauss-Newton step (with halving) decreases the cost";
         break;
@@ -504,6 +541,13 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
       if (radius < o.min_trust_region_radius) {
         sum.termination = Termination::kConvergence;
         sum.message = "trust region radius below its minimum";
+        if (candidate_failed_residual >= 0) {  // as at the parameter tolerance above
+          sum.failed_residual = candidate_failed_residual;
+          sum.termination = Termination::kFailure;
+          sum.status = core::Status::numerical_failure(sum.message + " at the boundary of the residuals' domain: the last "
+                                                       "candidate step was not evaluable" + candidate_failure);
+          sum.message = sum.status.message();
+        }
         break;
       }
     }

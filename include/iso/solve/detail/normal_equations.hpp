@@ -490,7 +490,8 @@ class LinearizationT {
   /// Evaluate cost (½ Σ rho) and, when `jacobians`, residuals and robustified tangent Jacobians
   /// with, in the same pass, the squared column norms |J_c|² and the gradient g = Jᵀ r. Once the
   /// Jacobi scaling is set (apply_jacobi_scaling), the Jacobians are written scaled by it. Returns
-  /// false when a residual is not evaluable or not finite. Deterministic for a fixed thread count:
+  /// false when a residual is not evaluable or not finite, or the cost overflows; failed_residual()
+  /// then names the residual (see there). Deterministic for a fixed thread count:
   /// the cost is summed per fixed chunk in chunk order; with Jacobians every thread takes a fixed
   /// run of chunks and its column-norm and gradient partials are reduced in thread order.
   bool evaluate(bool jacobians, int threads, double& cost) {
@@ -506,7 +507,7 @@ class LinearizationT {
     const int nr = static_cast<int>(st_.res_id.size());
     const int nc = num_chunks(nr, kGrain);
     std::vector<double> part(static_cast<std::size_t>(nc), 0.0);
-    std::vector<char> okv(part.size(), 1);
+    std::vector<int> failed(part.size(), -1);  // per chunk: its first failing residual id
     const int nt = jacobians ? std::max(1, std::min(threads, nc)) : 1;
     if (jacobians) prepare_partials(nt);
     const double* sc = scale_.data();
@@ -561,13 +562,13 @@ class LinearizationT {
           }
         }
         if (!p_.group(rb.group).evaluate(rb.index, par, r, jacobians ? amb : nullptr)) {
-          okv[static_cast<std::size_t>(t)] = 0;
+          failed[static_cast<std::size_t>(t)] = st_.res_id[static_cast<std::size_t>(i)];
           return;
         }
         double s = 0;
         for (int k = 0; k < m; ++k) s += r[k] * r[k];
         if (!std::isfinite(s)) {
-          okv[static_cast<std::size_t>(t)] = 0;
+          failed[static_cast<std::size_t>(t)] = st_.res_id[static_cast<std::size_t>(i)];
           return;
         }
         double rho[3];
@@ -649,14 +650,22 @@ class LinearizationT {
       parallel_chunks(threads, nr, kGrain, [&](int c, int b, int e) { chunk(c, b, e, nullptr, nullptr); });
     }
     cost = 0;
-    for (std::size_t t = 0; t < part.size(); ++t) {
-      if (!okv[t]) {
-        cost = std::numeric_limits<double>::infinity();
-        return false;
-      }
-      cost += part[t];
+    failed_residual_ = -1;
+    cost_overflow_ = false;
+    // chunks are fixed runs of ascending residual ids whatever the thread count, and each stops at
+    // its first failure: the smallest of those is the smallest failing id
+    for (int f : failed)
+      if (f >= 0 && (failed_residual_ < 0 || f < failed_residual_)) failed_residual_ = f;
+    if (failed_residual_ >= 0) {
+      cost = std::numeric_limits<double>::infinity();
+      return false;
     }
-    if (!std::isfinite(cost)) return false;
+    for (std::size_t t = 0; t < part.size(); ++t) cost += part[t];
+    if (!std::isfinite(cost)) {
+      cost_overflow_ = true;
+      failed_residual_ = largest_cost_residual();
+      return false;
+    }
     if (jacobians)
       for (int t = 1; t < nt; ++t) {  // in thread order
         col_norm2_.map() += parts_[2 * static_cast<std::size_t>(t)].map();
@@ -733,6 +742,14 @@ class LinearizationT {
     return c;
   }
 
+  /// After an evaluate() that returned false: the id of the failing residual block, -1 after a
+  /// success. A residual not evaluable or not finite: the smallest such id (the same for every
+  /// thread count). Every residual finite but the cost overflowing (cost_overflow()): the block
+  /// with the largest cost.
+  ResidualId failed_residual() const noexcept { return failed_residual_; }
+  /// The last evaluate() failed because the sum of finite residual costs overflowed.
+  bool cost_overflow() const noexcept { return cost_overflow_; }
+
   const BigVector<double>& residuals() const noexcept { return r_; }
   const BigVector<double>& jacobian_values() const noexcept { return jac_; }
   Eigen::Map<const Vec> column_norms2() const noexcept { return col_norm2_.map(); }
@@ -751,6 +768,26 @@ class LinearizationT {
     g_.map().setZero();
   }
 
+  // the active residual block of the largest cost ½ rho(|r|²) at the current values (serial, cold)
+  [[gnu::cold]] ResidualId largest_cost_residual() const {
+    ResidualId best = -1;
+    double best_cost = -1.0;
+    std::vector<double> r;
+    for (int r_id : st_.res_id) {
+      const auto& rb = p_.residual_block(r_id);
+      r.assign(static_cast<std::size_t>(rb.num_residuals), 0.0);
+      if (!p_.evaluate_residual_block(r_id, r.data())) return r_id;
+      double s = 0, rho[3];
+      for (double v : r) s += v * v;
+      rb.loss.evaluate(s, rho);
+      if (!(0.5 * rho[0] <= best_cost)) {
+        best_cost = 0.5 * rho[0];
+        best = r_id;
+      }
+    }
+    return best;
+  }
+
   static constexpr int kGrain = 1024;       // residual blocks per chunk
 
   const Problem& p_;
@@ -761,8 +798,34 @@ class LinearizationT {
   std::vector<BigVec> parts_;  // per-thread partials (threads 1..), kept across calls
   BigVec col_norm2_, scale_, g_;
   bool jacobi_applied_ = false;
+  ResidualId failed_residual_ = -1;
+  bool cost_overflow_ = false;
 };
 
 using Linearization = LinearizationT<>;
+
+/// "<what>: <explanation>" after a failed LinearizationT::evaluate at the current values: the
+/// failing residual explained (Problem::explain), or for an overflowing cost the residual with the
+/// largest cost and its value. Cold.
+template <class Lazy>
+[[gnu::cold]] std::string evaluation_failure_message(const Problem& p, const LinearizationT<Lazy>& lin, const char* what) {
+  std::string m = what;
+  const ResidualId r = lin.failed_residual();
+  if (r < 0) return m;
+  if (lin.cost_overflow()) {
+    const auto& rb = p.residual_block(r);
+    std::vector<double> v(static_cast<std::size_t>(rb.num_residuals), 0.0);
+    double s = 0;
+    if (p.evaluate_residual_block(r, v.data()))
+      for (double x : v) s += x * x;
+    return m + ": the cost (the sum of finite residual costs) overflows; the largest is residual " + core::to_text(r) +
+           " (" + readable_type_name(p.group(rb.group).observation_type()) + ") with |W r|^2 = " + core::to_text(s) +
+           ", whitened residual " + brief_values(v.data(), rb.num_residuals);
+  }
+  core::Status why = p.explain(r);
+  if (why.ok())  // evaluable now: should not happen (the values were not changed in between)
+    return m + ": residual " + core::to_text(r) + " (evaluable when explained again)";
+  return m + ": " + why.message();
+}
 
 }  // namespace iso::solve::detail
