@@ -18,7 +18,10 @@
 ///     d r/d X = J_in F R^T,  d r/d X0 = -d r/d X,  d r/d w = J_in F [N]x Jr(w),  d r/d params = J_par.
 /// Blocks, in order: X0 (3, m), w (SO3), X (3, m), camera parameters (Block<kNumParams>).
 /// A point behind the camera makes the observation "not evaluable" (returns false): the solver then
-/// rejects the step.
+/// rejects the step. `why_not_evaluable` (cold, solve/observation.hpp) gives the camera model's
+/// cause (point behind the camera, on the camera plane, outside the model's domain such as a fisheye
+/// angle beyond its range, a distortion's own domain) with the depth of the point in front of the
+/// camera (-N_z of c, m: negative behind it) and N in c.
 
 #include <array>
 #include <tuple>
@@ -27,11 +30,25 @@
 #include "iso/camera/stage.hpp"
 #include "iso/core/status.hpp"
 #include "iso/core/parameter_block.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 
 namespace iso::observation {
 
 namespace image_point_detail {
+/// N = R^T (X - X0) in c (R = m_from_c row-major) and the cause of `st` with the depth -N_z. Cold.
+[[gnu::cold]] inline core::Status with_depth(core::Status st, const double* n) {
+  if (st.ok()) return st;
+  return core::Status(st.code(), st.message() + " (depth of the point in front of the camera " +
+                                     core::to_text(-n[2]) + " m; N in the camera frame c (" + core::to_text(n[0]) +
+                                     ", " + core::to_text(n[1]) + ", " + core::to_text(n[2]) + ") m)");
+}
+inline void point_in_c(const double* x0, const double* w, const double* point, double* n) {
+  double R[9];
+  lie::so3_exp(w, R);
+  const double d[3] = {point[0] - x0[0], point[1] - x0[1], point[2] - x0[2]};
+  for (int i = 0; i < 3; ++i) n[i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2];
+}
 /// d r / d w (2x3, ambient angle-axis) = d r / d e (2x3, right perturbation R exp([e]x)) Jr(w).
 inline void times_right_jacobian(const double* d_r_d_e, const double* w, double* d_r_d_w) {
   double jr[9];
@@ -70,6 +87,16 @@ struct ImagePointBrown {
                         .ok();
     if (d_r_d_w != nullptr) image_point_detail::times_right_jacobian(d_rot, w, d_r_d_w);
     return ok;
+  }
+
+  /// The kernel's cause (point behind the camera, on the camera plane) with the depth; ok when it
+  /// finds none. parameters: X0, w, X, io. Cold.
+  [[gnu::cold]] core::Status why_not_evaluable(const double* const* parameters) const {
+    const double *x0 = parameters[0], *w = parameters[1], *point = parameters[2], *io = parameters[3];
+    double R[9], r[2], n[3];
+    lie::so3_exp(w, R);
+    image_point_detail::point_in_c(x0, w, point, n);
+    return image_point_detail::with_depth(camera::CollinearityBrown::residual(R, x0, point, io, measured_mm.data(), r), n);
   }
 };
 
@@ -155,6 +182,17 @@ struct ImagePoint {
       image_point_detail::times_right_jacobian(je, w, d_r_d_w);
     }
     return true;
+  }
+
+  /// The camera model's cause (Model::project's status: point behind the camera, outside the
+  /// model's or its distortion's domain, with the value) and the depth; ok when it finds none.
+  /// parameters: X0, w, X, camera parameters. Cold.
+  [[gnu::cold]] core::Status why_not_evaluable(const double* const* parameters) const {
+    double n[3];
+    image_point_detail::point_in_c(parameters[0], parameters[1], parameters[2], n);
+    const double nm[3] = {n[0], kFlip ? -n[1] : n[1], kFlip ? -n[2] : n[2]};
+    double out[2];
+    return image_point_detail::with_depth(model.project(nm, parameters[3], out), n);
   }
 };
 

@@ -13,6 +13,8 @@
 #include <tuple>
 
 #include "iso/core/parameter_block.hpp"
+#include "iso/core/status.hpp"
+#include "iso/core/text.hpp"
 #include "iso/lie/so3.hpp"
 
 namespace iso::observation {
@@ -39,7 +41,8 @@ struct EuclideanPrior {
 
 /// One coordinate of an N-vector block observed: r = x[index] - observed (1), e.g. the a-priori value
 /// of a single IO parameter (c, x0, y0, K1, ... of the thesis camera, §6.3) in self-calibration.
-/// Jacobian dr/dx = e_index^T. An index outside [0, N) is not evaluable (returns false).
+/// Jacobian dr/dx = e_index^T. An index outside [0, N) is not evaluable (returns false; its
+/// why_not_evaluable names the index).
 template <int N>
 struct ComponentPrior {
   static constexpr int kNumResiduals = 1;
@@ -59,6 +62,13 @@ struct ComponentPrior {
     if (d_r_d_x != nullptr)
       for (int i = 0; i < N; ++i) d_r_d_x[i] = i == index ? 1.0 : 0.0;
     return true;
+  }
+  /// invalid_argument for an index outside [0, N); ok otherwise (solve/observation.hpp). Cold.
+  core::Status why_not_evaluable(const double* const* /*parameters*/) const {
+    if (index < 0 || index >= N)
+      return core::Status::invalid_argument("ComponentPrior: component index " + core::to_text(index) +
+                                            " outside [0, " + core::to_text(N) + ") of its block");
+    return {};
   }
 };
 
