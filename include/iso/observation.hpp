@@ -16,6 +16,19 @@
 ///   S^m and drift D^m (3), velocity V^m (3, m/s), body rates omega (3, rad/s), delay dt (1, s) with
 ///   dt = t_exposure - t_mark.
 ///
+/// - Not evaluable: `operator()` / `evaluate` return false where the model is undefined (a point
+///   behind the camera or outside the camera model's domain, coincident points of a distance, a
+///   component index out of range). That hot path stays a bare bool; the cause is given, off the
+///   hot path, by the member `core::Status why_not_evaluable(const double* const* parameters) const`
+///   (parameters[k]: the values of block k; the solve contract's optional diagnostic, detected by
+///   `solve::kHasWhyNotEvaluable<O>`, see solve/observation.hpp): ImagePointBrown and ImagePoint<M>
+///   give the camera stage's status (what, value, domain) with the depth of the point in front of
+///   the camera (-N_z, m) and N in c; ComponentPrior the index; Distance both points. It returns
+///   ok where the observation is evaluable. `solve::Problem::explain(id)` and the solver's failure
+///   messages use it ("residual 17 (Whitened<ImagePoint<...>>): perspective: point behind the
+///   camera, z (value -3.2; valid: z > 0) (depth ... -3.2 m ...); blocks #3 (...), ...").
+///   A new observation that can return false should provide it.
+///
 /// Headers: `image_point.hpp` (eq 4.2.1 with 4.3.1; any camera model), `prior.hpp` (GCP, velocity, rate, delay, rotation priors), `absolute_position.hpp`
 /// (eq 4.5.1), `absolute_attitude.hpp` (eqs 4.5.2 and 4.6.2), `relative_position.hpp` (eq 4.6.1),
 /// `spatio_temporal.hpp` (eqs 4.7.1-4.8.2), `stochastic.hpp` (eqs 4.9.1-4.9.3), `distance.hpp`

@@ -9,7 +9,14 @@
 ///   from observation types (observation.hpp: kNumResiduals, `Blocks` tuple of descriptors, templated
 ///   `operator()`, optional analytic `evaluate`; without it solve differentiates the functor with
 ///   its own forward-mode dual number); stochastic model by the `Whitened<O>` decorator (sigma,
-///   sigmas, full covariance, eq 4.10.6); robust losses (`Loss`: Huber, Cauchy, soft-L1, Tukey).
+///   sigmas, full covariance, eq 4.10.6; sigmas whose whitening would overflow or whose weight
+///   would underflow are rejected); robust losses (`Loss`: Huber, Cauchy, soft-L1, Tukey).
+/// - Why not evaluable (observation.hpp, problem.hpp): an observation type may explain why it is
+///   not evaluable (`why_not_evaluable`, off the hot path); `Problem::explain(id)` names the
+///   residual, its type, the cause and its parameter values. A solve that fails on an evaluation
+///   reports the residual in `Summary::failed_residual` (the smallest failing id, independent of
+///   the thread count) and its explanation in the message; covariance, statistics and
+///   `datum_report` (`DatumReport::failed_residual`) do the same.
 /// - Backends, chosen at compile time (solve.hpp): `solve(problem, GaussNewton<L>{options})`,
 ///   `solve(problem, LevenbergMarquardt<L>{options})`, and `iso::ceres::Backend` (module ceres).
 ///   Linear policies L (linear.hpp): `linear::DenseLdlt`, `linear::SparseCholesky`,
