@@ -16,6 +16,10 @@
 ///   S^m and drift D^m (3), velocity V^m (3, m/s), body rates omega (3, rad/s), delay dt (1, s) with
 ///   dt = t_exposure - t_mark.
 ///
+/// - `RollingShutterImagePoint<Model>` (rolling_shutter_image_point.hpp): the image point of a sensor
+///   whose rows are exposed one after the other; the measured row's pose moved by V^m and omega^c
+///   over tau * (v - v_ref) / rows, three more blocks (V, omega, readout tau), analytic Jacobians.
+///
 /// - Not evaluable: `operator()` / `evaluate` return false where the model is undefined (a point
 ///   behind the camera or outside the camera model's domain, coincident points of a distance, a
 ///   component index out of range). That hot path stays a bare bool; the cause is given, off the
@@ -48,5 +52,6 @@
 #include "iso/observation/image_point.hpp"
 #include "iso/observation/prior.hpp"
 #include "iso/observation/relative_position.hpp"
+#include "iso/observation/rolling_shutter_image_point.hpp"
 #include "iso/observation/spatio_temporal.hpp"
 #include "iso/observation/stochastic.hpp"
