@@ -264,6 +264,45 @@ Vec fixed_diagonal(const Structure& st) {
   return D;
 }
 
+/// A whitened (robustified) residual block with |W r| above this (2^26 ~ 6.7e7 sigma) makes the
+/// adjustment numerically meaningless: its cost term is so large that a change of one sigma in
+/// any other observation is below the rounding of the cost (relative 2^-52), so no step can be
+/// judged (a GCP at Z = 1e20 with 5 cm stops every step at the rounding of the cost).
+inline constexpr double kHugeWhitenedResidual = 67108864.0;
+
+/// After a solve that did not fail: the residual block of the largest |W r| at the final values
+/// (the linearisation's residuals), and a failure naming it when it exceeds kHugeWhitenedResidual.
+template <class Lazy>
+void huge_residual_check(const Problem& p, const Structure& st, const LinearizationT<Lazy>& lin, Summary& sum) {
+  const auto& r = lin.residuals();
+  const int nr = static_cast<int>(st.res_id.size());
+  double best = 0.0;
+  int bi = -1;
+  for (int i = 0; i < nr; ++i) {
+    const int m = p.residual_block(st.res_id[static_cast<std::size_t>(i)]).num_residuals;
+    const double* ri = r.data() + st.row[static_cast<std::size_t>(i)];
+    double s = 0.0;
+    for (int k = 0; k < m; ++k) s += ri[k] * ri[k];
+    if (s > best) {
+      best = s;
+      bi = i;
+    }
+  }
+  if (bi < 0 || !(best > kHugeWhitenedResidual * kHugeWhitenedResidual)) return;
+  const ResidualId id = st.res_id[static_cast<std::size_t>(bi)];
+  const auto& rb = p.residual_block(id);
+  sum.failed_residual = id;
+  sum.termination = Termination::kFailure;
+  sum.status = core::Status::numerical_failure(
+      "residual " + core::to_text(id) + " (" + readable_type_name(p.group(rb.group).observation_type()) +
+      ") is |W r| = " + core::to_text(std::sqrt(best)) + " sigma at the final values (whitened " +
+      brief_values(r.data() + st.row[static_cast<std::size_t>(bi)], rb.num_residuals) + "), above " +
+      core::to_text(kHugeWhitenedResidual) +
+      ": the cost cannot resolve the other observations beside it, so the result is meaningless (a gross error "
+      "or a unit mistake in this observation or its sigma?); the iteration had ended with: " + sum.message);
+  sum.message = sum.status.message();
+}
+
 template <class Lazy = void>
 struct MinimizerT {
   enum class Kind { kGaussNewton, kLevenbergMarquardt };
@@ -557,6 +596,7 @@ Summary MinimizerT<Lazy>::run(Problem& problem, const SolverOptions& o, Kind kin
     sum.message = "iteration limit " + core::to_text(o.max_iterations) + " reached";
     sum.status = core::Status::not_converged(sum.message);
   }
+  if (sum.termination != Termination::kFailure) huge_residual_check(problem, st, lin, sum);
   sum.final_cost = cost;
   sum.seconds_total = seconds_since(t0);
   return sum;
