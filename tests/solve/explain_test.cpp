@@ -262,15 +262,23 @@ TEST_CASE("explain: f = 1e300 and a huge GCP: non-finite whitened values are nam
       REQUIRE(c.problem.add_residual_block(*Whitened<obs::GroundControlPoint>::from_sigma(gcp, 0.05), c.points[4].data()).ok());
       const Summary s = gn ? solve(c.problem, GaussNewton<linear::SchurDense>{quiet()})
                            : solve(c.problem, LevenbergMarquardt<linear::SchurDense>{quiet()});
-      // GN: every halving of the first step puts point 4 behind the camera; LM: the trust region
-      // shrinks the steps to nothing at that boundary. Both fail naming the image residual.
+      // GN: every halving of the first step puts point 4 behind the camera: fails naming the image
+      // residual. LM: every step short enough to be evaluable changes the cost 2e42 below its
+      // rounding, the steps shrink to the tolerance: fails naming the GCP, 4e21 sigma.
       CHECK(s.termination == Termination::kFailure);
       CHECK(s.status.code() == iso::core::StatusCode::kNumericalFailure);
-      CHECK(s.failed_residual == c.image_ids[4]);
-      CHECK(contains(s.message, gn ? "no Gauss-Newton step is evaluable" : "at the boundary of the residuals' domain"));
-      CHECK(contains(s.message, "residual " + std::to_string(c.image_ids[4]) + " (Whitened<ImagePoint<"));
-      CHECK(contains(s.message, "point behind the camera"));
-      CHECK(c.points[4][2] == 0.5);  // the initial values are kept
+      const ResidualId gcp_id = c.problem.num_residual_blocks() - 1;
+      if (gn) {
+        CHECK(s.failed_residual == c.image_ids[4]);
+        CHECK(contains(s.message, "no Gauss-Newton step is evaluable"));
+        CHECK(contains(s.message, "residual " + std::to_string(c.image_ids[4]) + " (Whitened<ImagePoint<"));
+        CHECK(contains(s.message, "point behind the camera"));
+      } else {
+        CHECK(s.failed_residual == gcp_id);
+        CHECK(contains(s.message, "residual " + std::to_string(gcp_id) + " (Whitened<EuclideanPrior<3>>) is |W r| = 2e+21"));
+        CHECK(contains(s.message, "a gross error or a unit mistake"));
+      }
+      CHECK(c.points[4][2] == doctest::Approx(0.5).epsilon(1e-6));  // about the initial values
     }
   }
 }
