@@ -69,7 +69,7 @@ void build(Block& b, int strips = 3) {
       const auto& S = b.stations[s];
       const auto& P = b.points[i];
       if (std::hypot(P[0] - S[0], P[1] - S[1]) > 70.0) continue;
-      const double noise = 1e-4 * static_cast<double>((s * 13 + i * 7) % 9 - 4);
+      const double noise = 1e-4 * static_cast<double>(static_cast<int>((s * 13 + i * 7) % 9) - 4);  // (size_t - 4 had wrapped to 1.8e19)
       Ray r;
       const double dz = P[2] - S[2] - g_true[2];
       r.u = (P[0] - S[0] - g_true[0]) / dz + noise;
