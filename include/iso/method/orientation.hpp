@@ -670,6 +670,13 @@ core::Status check_combinations(const ImageBlock& block, const OrientationConfig
 
 namespace detail {
 
+/// True when an image-point observation type holds its camera model as member `model`
+/// (`observation::ImagePoint<Model>`), false for the fused mm kernels.
+template <class O, class = void>
+struct HasCameraModelMember : std::false_type {};
+template <class O>
+struct HasCameraModelMember<O, std::void_t<decltype(std::declval<const O&>().model)>> : std::true_type {};
+
 /// The adjustment engine behind `orient` and `Adjustment` (adjustment.hpp): `build` composes the
 /// problem from the block and the configuration's groups, `solve` runs the datum check, the
 /// backend, the stochastic output and the write-back. Not templated on the backend (AnyBackend),
@@ -949,8 +956,8 @@ class OrientationEngineT {
     const double s = (m.xy.y() - v_ref) / rows;
     return visit_camera_model(c.model, [&](auto traits) -> core::Status {
       using Obs = typename decltype(traits)::Observation;
-      if constexpr (std::is_same_v<Obs, observation::ImagePointBrown>) {
-        return core::Status::unsupported(where() + ": rolling shutter of the thesis camera");
+      if constexpr (!HasCameraModelMember<Obs>::value) {  // the fused mm kernels (thesis, Australis)
+        return core::Status::unsupported(where() + ": rolling shutter of a photogrammetric (mm) camera");
       } else {
         using Model = std::decay_t<decltype(std::declval<const Obs&>().model)>;
         observation::RollingShutterImagePoint<Model> o;
