@@ -13,7 +13,7 @@ namespace iso_examples {
 /// What the simulation hands to the adjustment.
 struct Simulation {
   const char* preset = "cr1";                                       ///< simulation preset
-  std::function<void(iso::simulation::ScenarioOptions&)> scenario;  ///< changes to the preset
+  std::function<void(iso::simulation::ScenarioOptions&)> scenario{};  ///< changes to the preset
   bool calibrated_lever_arm = true;   ///< give the block the true lever-arm (calibrated, §7.3.2)
   bool calibrated_boresight = false;  ///< give it the true boresight too (calibrated beforehand, Fast AT §7.4)
 };
