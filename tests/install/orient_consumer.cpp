@@ -16,6 +16,7 @@ int main() {
   if (!options.ok()) return 1;
   auto sim = iso::simulation::simulate(*options);
   if (!sim.ok()) return 1;
+  sim->block.system.lever_arm_in_c = sim->truth.system.lever_arm_in_c;  // a calibrated lever-arm
   const auto lm = iso::solve::LevenbergMarquardt<iso::solve::linear::SchurDense>{};
   auto flat = m::orient(sim->block, m::OrientationConfig::iso_absolute_position(), lm);
   m::Adjustment adj(sim->block, m::presets::iso_absolute_position());

@@ -46,7 +46,10 @@ const std::set<std::string>& standard_headers() {
       "optional", "ostream", "queue", "random", "ratio", "regex", "scoped_allocator", "set",
       "shared_mutex", "span", "sstream", "stack", "stdexcept", "streambuf", "string", "string_view",
       "system_error", "thread", "tuple", "type_traits", "typeindex", "typeinfo", "unordered_map",
-      "unordered_set", "utility", "valarray", "variant", "vector", "version"};
+      "unordered_set", "utility", "valarray", "variant", "vector", "version",
+      // the Itanium C++ ABI header of GCC and Clang (type-name demangling in solve's messages,
+      // behind __has_include)
+      "cxxabi.h"};
   return k;
 }
 
